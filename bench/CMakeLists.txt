@@ -1,0 +1,1 @@
+# Benchmarks report ratios against a floor measured in the same run (see README "Benchmarks").

@@ -1,0 +1,24 @@
+# Compile settings shared by every kitchensim target: warnings are errors for our own code.
+function(kitchensim_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# kitchensim_add_test(NAME SOURCES src... LIBS lib...): one GoogleTest executable registered with
+# ctest test by test. LABELS marks long acceptance runs that the default suite skips.
+function(kitchensim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  kitchensim_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    KITCHENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KITCHENSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    KITCHENSIM_CLI="$<TARGET_FILE:kitchensim>")
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+      PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()

@@ -1,0 +1,13 @@
+# kitchensim_common: what every module shares: typed input errors, YAML reading with file and
+# line, atomic output files, named random streams, CSV formatting.
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/common/version.h @ONLY)
+add_library(kitchensim_common
+  atomic_file.cpp
+  csv.cpp
+  input_error.cpp
+  random.cpp
+  yaml_node.cpp
+)
+kitchensim_target_defaults(kitchensim_common)
+target_include_directories(kitchensim_common PUBLIC ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(kitchensim_common PUBLIC yaml-cpp Eigen3::Eigen)

@@ -1,0 +1,3 @@
+kitchensim_add_test(common_test
+  SOURCES yaml_node_test.cpp random_test.cpp csv_test.cpp atomic_file_test.cpp
+  LIBS kitchensim_common)
