@@ -25,6 +25,7 @@ include(cmake/Dependencies.cmake)
 include(cmake/KitchensimTarget.cmake)
 
 add_subdirectory(common)
+add_subdirectory(perception)
 
 
 

@@ -2,4 +2,5 @@
 # not part of the default run (ctest -LE acceptance); run them with ctest -L acceptance.
 include(GoogleTest)
 add_subdirectory(common)
+add_subdirectory(perception)
 add_subdirectory(cli)

@@ -1,0 +1,3 @@
+target_sources(kitchensim_perception PRIVATE
+  microphone_array.cpp
+)

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace kitchensim::perception {
+
+/// The geometry of a microphone array, shared by the simulator (which synthesises what each
+/// microphone hears) and perception (which localises sources from it).
+///
+/// Array frame M: x forward, y left, z up. Azimuth is measured counter-clockwise from +x in the
+/// x-y plane; elevation up from the x-y plane. Positions in metres.
+///
+/// File format (YAML map):
+///   microphones: [[x, y, z], ...]   required, at least 2 microphones
+///   name: text                      optional
+///   sample_rate_hz: number          optional, the rate recordings are expected at
+struct MicrophoneArray {
+  std::string name;
+  std::vector<Eigen::Vector3d> p_MMic;  ///< microphone positions in the array frame [m]
+  double sample_rate_hz = 16000.0;
+
+  /// The largest distance between two microphones [m].
+  double Aperture() const;
+};
+
+/// Reads an array file. @throws InputError with file, line and key on a malformed file.
+MicrophoneArray LoadMicrophoneArray(const std::filesystem::path& path);
+
+/// Unit vector in the array frame for an azimuth and elevation [rad].
+Eigen::Vector3d DirectionFromAngles(double azimuth, double elevation);
+
+}  // namespace kitchensim::perception

@@ -1,0 +1,1 @@
+# perception/vision tests are added here
