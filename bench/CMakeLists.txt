@@ -1,1 +1,2 @@
 # Benchmarks report ratios against a floor measured in the same run (see README "Benchmarks").
+add_subdirectory(sim)

@@ -5,6 +5,7 @@ add_library(kitchensim_common
   atomic_file.cpp
   csv.cpp
   input_error.cpp
+  json_writer.cpp
   random.cpp
   yaml_node.cpp
 )

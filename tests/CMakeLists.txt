@@ -3,4 +3,5 @@
 include(GoogleTest)
 add_subdirectory(common)
 add_subdirectory(perception)
+add_subdirectory(sim)
 add_subdirectory(cli)

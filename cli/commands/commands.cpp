@@ -1,10 +1,15 @@
 #include "cli/commands/commands.h"
 
+#include "cli/commands/export_command.h"
+#include "cli/commands/run_command.h"
+#include "cli/commands/scene_command.h"
+
 namespace kitchensim::cli {
 
 void AddAllCommands(CLI::App& app, CommandContext& context) {
-  (void)app;
-  (void)context;
+  AddRunCommand(app, context);
+  AddSceneCommand(app, context);
+  AddExportCommand(app, context);
 }
 
 }  // namespace kitchensim::cli

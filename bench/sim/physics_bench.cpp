@@ -1,0 +1,147 @@
+// Physics benchmark: our PhysicsWorld stepping the default kitchen (pose sync, impact
+// detection) against a bare Bullet world stepping the same bodies, built here directly with
+// Bullet calls. Prints the ratio of the medians and the physics-only real-time factor.
+//
+//   build/bench/sim/physics_bench [--benchmark_repetitions=N]
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "bench/common/ratio_reporter.h"
+#include "sim/physics/bullet_conversions.h"
+#include "sim/physics/bullet_world.h"
+#include "sim/physics/collision_shapes.h"
+#include "sim/physics/physics_world.h"
+#include "sim/scene/scene_loader.h"
+
+namespace kitchensim::bench {
+namespace {
+
+constexpr int kStepsPerIteration = 240;  // one simulated second at 240 Hz
+
+const sim::Scene& Kitchen() {
+  static sim::MeshCache meshes;
+  static const sim::Scene scene = sim::LoadScene(
+      std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml", meshes);
+  return scene;
+}
+
+// The floor: the same bodies, shapes, masses and materials, added straight to a Bullet world
+// and stepped with nothing around it.
+class BareBulletKitchen {
+ public:
+  explicit BareBulletKitchen(const sim::Scene& scene) {
+    const sim::PhysicsConfig config;
+    auto& world = bullet_.world();
+    world.setGravity(sim::ToBullet(scene.gravity()));
+    world.getSolverInfo().m_numIterations = config.solver_iterations;
+    for (int i = 0; i < static_cast<int>(scene.nodes().size()); ++i) {
+      const sim::SceneNode& n = scene.node(i);
+      const Eigen::Isometry3d& X_WN = scene.initial_world_poses()[i];
+      if (!n.shape) continue;
+      const int owner = scene.BodyOwner(i);
+      if (owner < 0 || owner != i || n.body->type == sim::BodySpec::Type::kStatic) {
+        if (owner >= 0 && (owner != i || n.body->type != sim::BodySpec::Type::kStatic)) {
+          continue;  // attached shapes: the owner carries them (kitchen props have none but
+                     // mug handles and the pan handle, which ride as compound children below)
+        }
+        auto* object = new btCollisionObject();
+        object->setCollisionShape(sim::MakeStaticShape(*n.shape, config.collision_margin_m, bullet_));
+        object->setWorldTransform(sim::ToBullet(X_WN));
+        world.addCollisionObject(object, btBroadphaseProxy::StaticFilter,
+                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+        bullet_.static_objects.emplace_back(object);
+        continue;
+      }
+      // a moving body: its own shape plus attached children as one compound
+      std::vector<std::pair<const sim::Shape*, Eigen::Isometry3d>> parts;
+      for (int j = i; j < static_cast<int>(scene.nodes().size()); ++j) {
+        if (scene.node(j).shape && scene.BodyOwner(j) == i) {
+          parts.emplace_back(&*scene.node(j).shape, X_WN.inverse() * scene.initial_world_poses()[j]);
+        }
+      }
+      const bool dynamic = n.body->type == sim::BodySpec::Type::kDynamic;
+      const sim::CompositeMass mass = sim::ComputeCompositeMass(parts, n.body->mass_kg);
+      btCollisionShape* shape;
+      if (parts.size() == 1 && mass.X_NC.matrix().isApprox(Eigen::Matrix4d::Identity(), 1e-12)) {
+        shape = sim::MakeMovingShape(*parts[0].first, config.collision_margin_m, bullet_);
+      } else {
+        auto compound = std::make_unique<btCompoundShape>();
+        for (const auto& [s, X_NS] : parts) {
+          compound->addChildShape(sim::ToBullet(mass.X_NC.inverse() * X_NS),
+                                  sim::MakeMovingShape(*s, config.collision_margin_m, bullet_));
+        }
+        shape = bullet_.Own(std::move(compound));
+      }
+      btRigidBody::btRigidBodyConstructionInfo info(
+          dynamic ? n.body->mass_kg : 0.0, nullptr, shape,
+          dynamic ? sim::ToBullet(mass.principal_inertia) : btVector3(0, 0, 0));
+      info.m_startWorldTransform = sim::ToBullet(X_WN * mass.X_NC);
+      info.m_friction = n.body->friction;
+      info.m_rollingFriction = n.body->rolling_friction;
+      info.m_restitution = n.body->restitution;
+      sim::BulletBody b;
+      b.body = std::make_unique<btRigidBody>(info);
+      if (!dynamic) {
+        b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+        b.body->setActivationState(DISABLE_DEACTIVATION);
+      }
+      world.addRigidBody(b.body.get());
+      bullet_.bodies.push_back(std::move(b));
+    }
+  }
+  void Step(double dt) { bullet_.world().stepSimulation(dt, 0); }
+
+ private:
+  sim::BulletWorld bullet_;
+};
+
+void BM_BareBullet(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    BareBulletKitchen world(Kitchen());
+    state.ResumeTiming();
+    for (int i = 0; i < kStepsPerIteration; ++i) world.Step(1.0 / 240.0);
+  }
+  state.counters["sim_s"] = 1.0;
+}
+
+void BM_KitchenWorld(benchmark::State& state) {
+  std::size_t impacts = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim::PhysicsWorld world(Kitchen(), sim::PhysicsConfig{});
+    state.ResumeTiming();
+    for (int i = 0; i < kStepsPerIteration; ++i) {
+      world.Step();
+      impacts += world.TakeImpacts().size();
+    }
+  }
+  benchmark::DoNotOptimize(impacts);
+  state.counters["sim_s"] = 1.0;
+}
+
+BENCHMARK(BM_BareBullet)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_KitchenWorld)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+
+}  // namespace
+}  // namespace kitchensim::bench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  kitchensim::bench::MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const double bare = reporter.Median("BM_BareBullet");
+  const double ours = reporter.Median("BM_KitchenWorld");
+  if (bare > 0 && ours > 0) {
+    std::printf("\nphysics, default kitchen, 1 s simulated at 240 Hz (medians of 9):\n");
+    std::printf("  bare Bullet world   %8.2f ms\n", bare);
+    std::printf("  kitchensim world    %8.2f ms\n", ours);
+    std::printf("  ratio ours / bare   %8.3f  (target <= 1.15)\n", ours / bare);
+    std::printf("  physics-only real-time factor on one core: %.1fx\n", 1000.0 / ours);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,64 @@
+#include "cli/commands/run_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "cli/episode.h"
+#include "cli/scenario.h"
+
+namespace kitchensim::cli {
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;
+  std::string out = "out/run";
+};
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one episode of a scenario and write its outputs");
+  cmd->add_option("scenario", options->scenario,
+                  "Scenario file (YAML); without it the default scenario shipped in assets");
+  cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
+  cmd->add_option("--duration", options->duration_s, "Simulated duration in seconds")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", options->out, "Output folder for trace.csv, events.csv, run.json")
+      ->capture_default_str();
+  cmd->callback([options, &context] {
+    const std::filesystem::path path =
+        options->scenario.empty() ? DefaultScenarioPath() : std::filesystem::path(options->scenario);
+    sim::MeshCache meshes;
+    const Scenario scenario = LoadScenario(path, meshes);
+    EpisodeOutputs outputs;
+    outputs.dir = options->out;
+    const auto start = std::chrono::steady_clock::now();
+    const EpisodeSummary s = RunEpisode(scenario, {options->seed, options->duration_s}, outputs);
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    char line[256];
+    context.out << "kitchensim run: " << scenario.name << " (seed " << s.seed << ")\n";
+    std::snprintf(line, sizeof(line), "  simulated %.2f s in %.2f s wall (%.1fx real time)\n",
+                  s.sim_time_s, wall_s, wall_s > 0 ? s.sim_time_s / wall_s : 0.0);
+    context.out << line;
+    context.out << "  outcome: " << s.outcome
+                << (s.failure_reason.empty() ? "" : " (" + s.failure_reason + ")") << "\n";
+    context.out << "  physics steps: " << s.physics_steps << ", control ticks: " << s.control_ticks
+                << ", impacts: " << s.impacts << ", disturbances: " << s.disturbances << "\n";
+    for (const auto& [name, value] : s.sampled) {
+      std::snprintf(line, sizeof(line), "  sampled %s = %.4g\n", name.c_str(), value);
+      context.out << line;
+    }
+    context.out << "  wrote " << (outputs.dir / "trace.csv").string() << ", "
+                << (outputs.dir / "events.csv").string() << ", "
+                << (outputs.dir / "run.json").string() << "\n";
+    if (s.outcome == "failed") context.exit_code = 1;
+  });
+}
+
+}  // namespace kitchensim::cli

@@ -1,0 +1,72 @@
+#include "cli/scenario.h"
+
+#include <cstdlib>
+
+#include "common/input_error.h"
+#include "sim/scene/scene_loader.h"
+
+namespace kitchensim::cli {
+
+const std::vector<std::string>& KnownSensorNames() {
+  static const std::vector<std::string> kNames = {
+      "head_left", "head_right", "palm", "head_mics", "wrist_ft", "left_pad", "right_pad"};
+  return kNames;
+}
+
+std::filesystem::path AssetsDirectory() {
+  if (const char* env = std::getenv("KITCHENSIM_ASSETS")) return env;
+  return std::filesystem::path(KITCHENSIM_ASSETS_DIR);
+}
+
+std::filesystem::path DefaultScenarioPath() {
+  return AssetsDirectory() / "scenarios" / "default.yaml";
+}
+
+Scenario LoadScenario(const std::filesystem::path& path, sim::MeshCache& meshes) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  if (!root.IsMap()) root.Fail("expected a scenario map with at least 'scene'");
+  root.ExpectKeys({"name", "description", "scene", "seed", "duration_s", "physics", "control",
+                   "disturbances"});
+  Scenario s;
+  s.file = path;
+  s.name = root.GetString("name", path.stem().string());
+  s.description = root.GetString("description", "");
+  const YamlNode scene = root.Get("scene");
+  s.scene_file = scene.ResolvePath(scene.AsString());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.scene_file, ec)) {
+    scene.Fail("scene file '" + s.scene_file.string() + "' not found");
+  }
+  if (auto seed = root.Find("seed")) {
+    const std::int64_t v = seed->AsInt();
+    if (v < 0) seed->Fail("expected a non-negative seed");
+    s.seed = static_cast<std::uint64_t>(v);
+  }
+  if (auto d = root.Find("duration_s")) s.duration_s = d->AsDoubleIn(1e-3, 1e6);
+  if (auto p = root.Find("physics")) {
+    p->ExpectKeys({"rate_hz", "solver_iterations", "impact_threshold_Ns", "impact_rise_factor",
+                   "impact_refractory_s", "impact_min_speed_mps", "collision_margin_m"});
+    if (auto r = p->Find("rate_hz")) s.physics.rate_hz = r->AsDoubleIn(30, 10000);
+    if (auto it = p->Find("solver_iterations")) {
+      const auto n = it->AsInt();
+      if (n < 1 || n > 1000) it->Fail("expected 1 to 1000 solver iterations");
+      s.physics.solver_iterations = static_cast<int>(n);
+    }
+    if (auto t = p->Find("impact_threshold_Ns")) s.physics.impact_threshold_Ns = t->AsDoubleIn(0, 1e3);
+    if (auto f = p->Find("impact_rise_factor")) s.physics.impact_rise_factor = f->AsDoubleIn(1, 1e3);
+    if (auto r = p->Find("impact_refractory_s")) s.physics.impact_refractory_s = r->AsDoubleIn(0, 10);
+    if (auto v = p->Find("impact_min_speed_mps")) s.physics.impact_min_speed_mps = v->AsDoubleIn(0, 100);
+    if (auto m = p->Find("collision_margin_m")) s.physics.collision_margin_m = m->AsDoubleIn(1e-5, 0.1);
+  }
+  if (auto c = root.Find("control")) {
+    c->ExpectKeys({"rate_hz"});
+    if (auto r = c->Find("rate_hz")) s.control_rate_hz = r->AsDoubleIn(1, 10000);
+  }
+  s.scene = std::make_shared<const sim::Scene>(sim::LoadScene(s.scene_file, meshes));
+  if (auto d = root.Find("disturbances")) {
+    s.disturbances = sim::ReadDisturbances(*d, *s.scene, KnownSensorNames());
+  }
+  return s;
+}
+
+}  // namespace kitchensim::cli

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/yaml_node.h"
+#include "sim/disturbances/disturbance_schedule.h"
+#include "sim/physics/physics_config.h"
+#include "sim/scene/mesh_loader.h"
+#include "sim/scene/scene.h"
+
+namespace kitchensim::cli {
+
+/// The sensors a scenario's faults may name: the default robot's cameras, microphone array,
+/// wrist force-torque sensor and finger pads.
+const std::vector<std::string>& KnownSensorNames();
+
+/// An experiment as the user wrote it (model, immutable after loading). Format (YAML):
+///   name: text                         optional
+///   description: text                  optional
+///   scene: ../scenes/kitchen.yaml      required, relative to this file
+///   seed: 1                            default 1
+///   duration_s: 10                     default 10
+///   physics: {rate_hz: 240, solver_iterations: 20, impact_threshold_Ns: 0.01}
+///   control: {rate_hz: 100}            the episode loop's tick (trace rows are written per tick)
+///   disturbances: [ ... ]              see sim::DisturbanceSpecs
+struct Scenario {
+  std::filesystem::path file;
+  std::string name;
+  std::string description;
+  std::filesystem::path scene_file;
+  std::uint64_t seed = 1;
+  double duration_s = 10.0;
+  sim::PhysicsConfig physics;
+  double control_rate_hz = 100.0;
+  sim::DisturbanceSpecs disturbances;
+  std::shared_ptr<const sim::Scene> scene;  ///< loaded with the scenario, shared read-only
+};
+
+/// Loads a scenario and its scene. @throws InputError with file, line and key.
+Scenario LoadScenario(const std::filesystem::path& path, sim::MeshCache& meshes);
+
+/// The default scenario shipped in assets (assets/scenarios/default.yaml).
+std::filesystem::path DefaultScenarioPath();
+/// The assets folder: $KITCHENSIM_ASSETS if set, else the source tree's assets/.
+std::filesystem::path AssetsDirectory();
+
+}  // namespace kitchensim::cli

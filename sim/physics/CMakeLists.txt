@@ -1,0 +1,5 @@
+target_sources(kitchensim_sim PRIVATE
+  bullet_world.cpp
+  collision_shapes.cpp
+  physics_world.cpp
+)

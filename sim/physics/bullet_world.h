@@ -1,0 +1,89 @@
+#pragma once
+
+// The Bullet objects behind a PhysicsWorld. Include only from sim/ .cpp files: Bullet types do
+// not leave sim/.
+
+#include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace kitchensim::sim {
+
+/// One rigid body made from a scene node (and its attached descendants).
+struct BulletBody {
+  int node = -1;
+  std::unique_ptr<btRigidBody> body;
+  /// The body frame used by Bullet is the centre of mass with principal axes: X_NC.
+  Eigen::Isometry3d X_NC = Eigen::Isometry3d::Identity();
+  bool enabled = true;
+  bool kinematic = false;
+  double mass_kg = 0.0;
+  int collision_group = 0;
+  int collision_mask = 0;
+};
+
+/// A collision object made outside the physics world (a robot link) whose pose a scene node
+/// follows: X_WN = X_W(object) * X_NC^-1.
+struct TrackedObject {
+  int node = -1;
+  const btCollisionObject* object = nullptr;
+  Eigen::Isometry3d X_NC = Eigen::Isometry3d::Identity();
+  double mass_kg = 0.0;
+};
+
+/// The Bullet object whose pose a scene node follows: X_WN = X_W(object) * X_CN.
+struct NodeDriver {
+  const btCollisionObject* object = nullptr;
+  Eigen::Isometry3d X_CN = Eigen::Isometry3d::Identity();
+};
+
+/// Per-pair contact bookkeeping for impact detection.
+struct ContactPairState {
+  double last_impulse_Ns = 0.0;
+  double last_event_time_s = -1e9;
+};
+
+class BulletWorld {
+ public:
+  BulletWorld();
+  ~BulletWorld();
+
+  btMultiBodyDynamicsWorld& world() { return *world_; }
+  const btMultiBodyDynamicsWorld& world() const { return *world_; }
+
+  /// Keeps a collision shape (and anything it points into) alive as long as the world.
+  btCollisionShape* Own(std::unique_ptr<btCollisionShape> shape);
+  btTriangleIndexVertexArray* Own(std::unique_ptr<btTriangleIndexVertexArray> mesh);
+  /// Storage for triangle data that a btTriangleIndexVertexArray points into.
+  std::vector<double>& NewVertexBuffer();
+  std::vector<int>& NewIndexBuffer();
+
+  std::vector<BulletBody> bodies;  ///< one per body node, in node order
+  std::vector<int> body_of_node;   ///< node index -> index into bodies, -1 for none
+  std::vector<std::unique_ptr<btCollisionObject>> static_objects;
+  std::vector<TrackedObject> tracked;  ///< filled by sim/robot
+  std::vector<NodeDriver> node_driver;  ///< one per scene node; null object: follows its parent
+  std::map<std::pair<int, int>, ContactPairState> contacts;  ///< keyed by (node a, node b)
+  /// Velocities of bodies at the start of the step, for relative normal speeds of impacts.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pre_step_velocity;
+
+ private:
+  std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btDbvtBroadphase> broadphase_;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver_;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btTriangleIndexVertexArray>> meshes_;
+  std::vector<std::unique_ptr<std::vector<double>>> vertex_buffers_;
+  std::vector<std::unique_ptr<std::vector<int>>> index_buffers_;
+};
+
+}  // namespace kitchensim::sim

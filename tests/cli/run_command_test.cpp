@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/app.h"
+#include "common/atomic_file.h"
+
+namespace kitchensim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+int RunCli(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
+  args.insert(args.begin(), "kitchensim");
+  std::ostringstream o, e;
+  const int code = RunCommandLine(args, o, e);
+  if (out) *out = o.str();
+  if (err) *err = e.str();
+  return code;
+}
+
+class RunCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // one folder per test: ctest runs the tests of this binary in parallel processes
+    dir_ = fs::temp_directory_path() / "kitchensim_run_command" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  fs::path Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  std::string Kitchen() const {
+    return (fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml").string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(RunCommandTest, DefaultScenarioWritesItsOutputs) {
+  std::string out;
+  ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", (dir_ / "default").string()}, &out), 0) << out;
+  for (const char* f : {"trace.csv", "events.csv", "run.json"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "default" / f)) << f;
+  }
+  // one row per control tick (100 Hz) plus the header
+  const std::string trace = ReadFile(dir_ / "default" / "trace.csv");
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 101);
+  EXPECT_NE(trace.find("red_mug_x_m"), std::string::npos);
+  EXPECT_NE(ReadFile(dir_ / "default" / "run.json").find("\"seed\": 1"), std::string::npos);
+}
+
+TEST_F(RunCommandTest, SameSeedIsByteIdenticalOtherSeedsDiffer) {
+  const auto scenario = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios/default.yaml";
+  for (const char* run : {"a", "b"}) {
+    ASSERT_EQ(RunCli({"run", scenario.string(), "--seed", "7", "--duration", "3", "--out",
+                      (dir_ / run).string()}),
+              0);
+  }
+  ASSERT_EQ(RunCli({"run", scenario.string(), "--seed", "8", "--duration", "3", "--out",
+                    (dir_ / "c").string()}),
+            0);
+  for (const char* f : {"trace.csv", "events.csv", "run.json"}) {
+    EXPECT_EQ(ReadFile(dir_ / "a" / f), ReadFile(dir_ / "b" / f)) << f;
+  }
+  // the default scenario randomises the drop: another seed drops elsewhere, at another time
+  EXPECT_NE(ReadFile(dir_ / "a" / "trace.csv"), ReadFile(dir_ / "c" / "trace.csv"));
+  EXPECT_NE(ReadFile(dir_ / "a" / "events.csv"), ReadFile(dir_ / "c" / "events.csv"));
+}
+
+TEST_F(RunCommandTest, SceneCommandListsTheTree) {
+  std::string out;
+  ASSERT_EQ(RunCli({"scene", Kitchen()}, &out), 0);
+  EXPECT_NE(out.find("red_mug"), std::string::npos);
+  EXPECT_NE(out.find("dynamic 0.3 kg"), std::string::npos);
+  EXPECT_NE(out.find("graspable"), std::string::npos);
+}
+
+TEST_F(RunCommandTest, ExportAfterSimulatingMovesTheDroppedProp) {
+  const auto scenario = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios/default.yaml";
+  EXPECT_EQ(RunCli({"export", scenario.string(), "--out", (dir_ / "t0.glb").string()}), 0);
+  EXPECT_EQ(RunCli({"export", scenario.string(), "--time", "3", "--out", (dir_ / "t3.glb").string()}), 0);
+  EXPECT_NE(ReadFile(dir_ / "t0.glb"), ReadFile(dir_ / "t3.glb"));
+}
+
+// Malformed scenarios: exit code 2 and `file:line:` on stderr, nothing written.
+struct BadScenario {
+  const char* label;
+  std::string body;  // after "scene: <kitchen>\n"
+  int line;
+};
+
+TEST_F(RunCommandTest, MalformedScenariosExitWith2AndFileLine) {
+  const std::vector<BadScenario> cases = {
+      {"unknown_key", "durration_s: 3\n", 2},
+      {"negative_duration", "duration_s: -1\n", 2},
+      {"seed_text", "seed: abc\n", 2},
+      {"unknown_node", "disturbances:\n  - drop: {node: ghost, time: 1, pose: {xyz: [0, 0, 1]}}\n", 3},
+      {"static_drop", "disturbances:\n  - drop: {node: counter, time: 1, pose: {xyz: [0, 0, 1]}}\n", 3},
+      {"bad_range", "disturbances:\n  - drop: {node: red_mug, time: {uniform: [3, 1]}, pose: {xyz: [0, 0, 1]}}\n", 3},
+      {"unknown_sensor", "disturbances:\n  - sensor_off: {sensor: nose, from: 1, to: 2}\n", 3},
+      {"probability", "disturbances:\n  - sensor_drop: {sensor: palm, probability: 1.5}\n", 3},
+      {"unknown_disturbance", "disturbances:\n  - earthquake: {time: 1}\n", 3},
+      {"move_static", "disturbances:\n  - move: {node: red_mug, waypoints: [{time: 0, pose: {xyz: [0, 0, 1]}}]}\n", 3},
+      {"physics_rate", "physics: {rate_hz: 0}\n", 2},
+  };
+  for (const BadScenario& c : cases) {
+    const auto path = Write(std::string(c.label) + ".yaml", "scene: " + Kitchen() + "\n" + c.body);
+    std::string err;
+    const auto out_dir = dir_ / (std::string("out_") + c.label);
+    EXPECT_EQ(RunCli({"run", path.string(), "--out", out_dir.string()}, nullptr, &err), 2) << c.label;
+    const std::string prefix = path.string() + ":" + std::to_string(c.line) + ":";
+    EXPECT_EQ(err.rfind(prefix, 0), 0u) << c.label << ": " << err;
+    EXPECT_FALSE(fs::exists(out_dir)) << c.label << ": nothing may be written";
+  }
+  std::string err;
+  EXPECT_EQ(RunCli({"run", (dir_ / "missing.yaml").string()}, nullptr, &err), 2);
+  EXPECT_EQ(RunCli({"scene", (dir_ / "missing.yaml").string()}, nullptr, &err), 2);
+  EXPECT_EQ(RunCli({"run", "--duration", "-3"}, nullptr, &err), 2);
+}
+
+}  // namespace
+}  // namespace kitchensim::cli

@@ -1,0 +1,6 @@
+add_subdirectory(scene)
+add_subdirectory(physics)
+add_subdirectory(disturbances)
+add_subdirectory(robot)
+add_subdirectory(render)
+add_subdirectory(acoustics)
