@@ -26,6 +26,7 @@ include(cmake/KitchensimTarget.cmake)
 
 add_subdirectory(common)
 add_subdirectory(perception)
+add_subdirectory(control)
 add_subdirectory(sim)
 
 

@@ -9,12 +9,14 @@ add_library(kitchensim_experiment
   trace_recorder.cpp
   commands/commands.cpp
   commands/export_command.cpp
+  commands/fuzzy_command.cpp
+  commands/net_command.cpp
   commands/run_command.cpp
   commands/scene_command.cpp
 )
 kitchensim_target_defaults(kitchensim_experiment)
 target_link_libraries(kitchensim_experiment PUBLIC kitchensim_common kitchensim_perception CLI11::CLI11)
-target_link_libraries(kitchensim_experiment PUBLIC kitchensim_sim)
+target_link_libraries(kitchensim_experiment PUBLIC kitchensim_sim kitchensim_control)
 target_compile_definitions(kitchensim_experiment PRIVATE KITCHENSIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 add_executable(kitchensim main.cpp)

@@ -3,5 +3,6 @@
 include(GoogleTest)
 add_subdirectory(common)
 add_subdirectory(perception)
+add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(cli)

@@ -1,6 +1,8 @@
 #include "cli/commands/commands.h"
 
 #include "cli/commands/export_command.h"
+#include "cli/commands/fuzzy_command.h"
+#include "cli/commands/net_command.h"
 #include "cli/commands/run_command.h"
 #include "cli/commands/scene_command.h"
 
@@ -10,6 +12,8 @@ void AddAllCommands(CLI::App& app, CommandContext& context) {
   AddRunCommand(app, context);
   AddSceneCommand(app, context);
   AddExportCommand(app, context);
+  AddFuzzyCommand(app, context);
+  AddNetCommand(app, context);
 }
 
 }  // namespace kitchensim::cli

@@ -1,0 +1,20 @@
+# A slower alternative to place_with_contact that needs no camera: move to the stored place
+# point and lower until the force-torque sensor feels contact. Eq. (4) with k = 0.5 against the
+# 3 s of place_with_contact: a = 1 - 0.5 * (5 - 3) / 5 = 0.8.
+skill: place_blind
+description: place at the remembered point, guided by force only
+goals: [object_placed]
+comparison: {parameter: time, value: 5.0, gain: 0.5}
+resources:
+  - column: contact
+    cooperative:
+      - {resource: wrist_force_torque, rule_base: ../fuzzy/force_torque_quality.fll}
+hybrid_motion:
+  controller: guarded_move
+  control_frame: E
+  target: stored_place_point
+  set_points: {contact_force_n: 3.0, approach_speed_mps: 0.01}
+  gains: {force_gain: 0.002}
+leave_condition: {condition: contact_established, parameters: {force_n: 3.0}}
+commands:
+  - {command: activate, resource: wrist_force_torque}

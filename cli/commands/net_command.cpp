@@ -1,0 +1,72 @@
+#include "cli/commands/net_command.h"
+
+#include <memory>
+#include <string>
+
+#include "common/atomic_file.h"
+#include "common/input_error.h"
+#include "control/petri/net_export.h"
+#include "control/petri/net_loader.h"
+
+namespace kitchensim::cli {
+namespace {
+
+struct NetOptions {
+  std::string task;
+  std::string format = "text";
+  std::string out;
+};
+
+// The analysis as one line per finding, for the comment block of the DOT and PNML outputs.
+std::vector<std::string> Findings(const control::petri::PetriNet& net) {
+  std::vector<std::string> lines;
+  for (int p : net.StructuralConflicts()) {
+    std::string line = "conflict at " + net.places()[p].name + ":";
+    for (const auto& e : net.successors()[p]) line += " " + net.transitions()[e.transition].name;
+    lines.push_back(line);
+  }
+  for (int p : net.DeadEnds()) {
+    lines.push_back("dead end: " + net.places()[p].name + " (goal unreachable)");
+  }
+  if (lines.empty()) lines.push_back("no conflicts, no dead ends");
+  return lines;
+}
+
+void Run(const NetOptions& options, CommandContext& context) {
+  const control::petri::PetriNet net = control::petri::LoadNetFile(options.task);
+  std::string text;
+  if (options.format == "text") {
+    text = control::petri::FormatNetText(net);
+  } else if (options.format == "dot") {
+    for (const std::string& line : Findings(net)) text += "// " + line + "\n";
+    text += control::petri::FormatNetDot(net, net.InitialMarking());
+  } else {
+    text = control::petri::FormatNetPnml(net);
+    // an XML comment may not precede the declaration, so it follows it
+    const std::size_t declaration_end = text.find("?>\n") + 3;
+    std::string comments;
+    for (const std::string& line : Findings(net)) comments += "<!-- " + line + " -->\n";
+    text.insert(declaration_end, comments);
+  }
+  if (options.out.empty()) {
+    context.out << text;
+  } else {
+    WriteFileAtomically(options.out, text);
+  }
+}
+
+}  // namespace
+
+void AddNetCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<NetOptions>();
+  CLI::App* command = app.add_subcommand(
+      "net", "Validate a Petri-net task and print it with its conflicts and dead ends");
+  command->add_option("task", options->task, "the task net (YAML)")->required();
+  command->add_option("--format", options->format, "text, dot (Graphviz) or pnml (ISO/IEC 15909-2)")
+      ->check(CLI::IsMember({"text", "dot", "pnml"}))
+      ->capture_default_str();
+  command->add_option("--out", options->out, "write here (atomically) instead of standard output");
+  command->callback([options, &context]() { Run(*options, context); });
+}
+
+}  // namespace kitchensim::cli

@@ -1,0 +1,1 @@
+# control/arm: kinematics and arm control (next commit)

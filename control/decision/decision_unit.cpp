@@ -1,0 +1,243 @@
+#include "control/decision/decision_unit.h"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <set>
+#include <utility>
+
+#include "common/input_error.h"
+
+namespace kitchensim::control::decision {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool IsPermit(const petri::PetriNet& net, int place) {
+  for (const petri::Process& p : net.processes()) {
+    if (p.permit == place) return true;
+  }
+  return false;
+}
+
+// The first input place that carries task state (not a permit).
+int TaskInput(const petri::PetriNet& net, int transition) {
+  for (const petri::Arc& a : net.transitions()[transition].inputs) {
+    if (!IsPermit(net, a.place)) return a.place;
+  }
+  return -1;
+}
+
+bool IsMandatory(const petri::Transition& t) { return !t.optional_switch; }
+
+// A preemption: it takes a permit and does not put it back.
+bool TakesPermit(const petri::PetriNet& net, int transition) {
+  const petri::Transition& t = net.transitions()[transition];
+  for (const petri::Arc& in : t.inputs) {
+    if (!IsPermit(net, in.place)) continue;
+    const bool returned = std::any_of(t.outputs.begin(), t.outputs.end(),
+                                      [&](const petri::Arc& out) { return out.place == in.place; });
+    if (!returned) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<int> BindSkills(const petri::PetriNet& net, const SkillLibrary& library) {
+  std::vector<int> out;
+  for (const petri::Place& place : net.places()) {
+    if (place.skill.empty()) {
+      out.push_back(-1);
+      continue;
+    }
+    const int index = library.IndexOf(place.skill);
+    if (index < 0) {
+      throw InputError(net.file(), place.line, "places." + place.name + ".skill",
+                       "unknown skill '" + place.skill + "' (not in the skill library)");
+    }
+    out.push_back(index);
+  }
+  return out;
+}
+
+std::vector<PlaceScore> ScorePlaces(const std::vector<int>& skill_of_place,
+                                    const std::vector<SkillUtility>& utilities) {
+  std::vector<PlaceScore> scores(skill_of_place.size());
+  for (std::size_t p = 0; p < skill_of_place.size(); ++p) {
+    if (skill_of_place[p] < 0) continue;
+    const SkillUtility& u = utilities.at(skill_of_place[p]);
+    scores[p] = PlaceScore{u.efficiency, u.affinity};
+  }
+  return scores;
+}
+
+DecisionUnit::DecisionUnit(const petri::PetriNet& net, DecisionOptions options)
+    : net_(&net), options_(options), entered_s_(net.places().size(), 0.0) {}
+
+std::vector<double> DecisionUnit::CostToGoal(int process,
+                                             const std::vector<PlaceScore>& scores) const {
+  // Dijkstra backwards from the goal: cost(p) = min over edges p -> q of w(q) + cost(q), with
+  // w(q) = 1 - E_q a_q, never negative because E and a lie in [0, 1]
+  const std::size_t n = net_->places().size();
+  std::vector<std::vector<std::pair<int, double>>> predecessors(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    for (const auto& edge : net_->successors()[p]) {
+      const double w = std::max(0.0, 1.0 - scores.at(edge.to).utility());
+      predecessors[edge.to].emplace_back(static_cast<int>(p), w);
+    }
+  }
+  std::vector<double> cost(n, kInf);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  const int goal = net_->processes().at(process).goal;
+  cost[goal] = 0.0;
+  queue.emplace(0.0, goal);
+  while (!queue.empty()) {
+    const auto [c, q] = queue.top();
+    queue.pop();
+    if (c > cost[q]) continue;
+    for (const auto& [p, w] : predecessors[q]) {
+      if (c + w < cost[p]) {
+        cost[p] = c + w;
+        queue.emplace(cost[p], p);
+      }
+    }
+  }
+  return cost;
+}
+
+DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::NetSignals& signals,
+                                  const std::vector<PlaceScore>& scores, double time_s) {
+  const petri::PetriNet& net = *net_;
+  DecisionStep step;
+  const std::vector<int> enabled = net.Enabled(marking, signals);
+  if (enabled.empty()) return step;
+
+  // groups of competing transitions; the rest stand alone
+  std::vector<std::vector<int>> groups = net.Conflicts(marking, enabled);
+  std::set<int> grouped;
+  for (const auto& g : groups) grouped.insert(g.begin(), g.end());
+  for (int t : enabled) {
+    if (!grouped.count(t)) groups.push_back({t});
+  }
+  std::sort(groups.begin(), groups.end());
+
+  std::vector<std::vector<double>> costs(net.processes().size());
+  const auto cost_to_goal = [&](int place) {
+    std::vector<double>& c = costs[net.places()[place].process];
+    if (c.empty()) c = CostToGoal(net.places()[place].process, scores);
+    return c[place];
+  };
+  const auto weight = [&](int place) { return std::max(0.0, 1.0 - scores.at(place).utility()); };
+  // a transition leads as far as its weakest branch
+  const auto candidate_for = [&](int t) {
+    Candidate c;
+    c.transition = net.transitions()[t].name;
+    c.efficiency = c.affinity = c.utility = kInf;
+    c.path_cost = options_.policy == DecisionPolicy::kGlobal ? -kInf : kNaN;
+    for (const petri::Arc& out : net.transitions()[t].outputs) {
+      if (IsPermit(net, out.place)) continue;
+      const PlaceScore& s = scores.at(out.place);
+      if (s.utility() < c.utility) {
+        c.target = net.places()[out.place].name;
+        c.efficiency = s.efficiency;
+        c.affinity = s.affinity;
+        c.utility = s.utility();
+      }
+      if (options_.policy == DecisionPolicy::kGlobal) {
+        c.path_cost = std::max(c.path_cost, weight(out.place) + cost_to_goal(out.place));
+      }
+    }
+    if (c.target.empty()) {  // no task output: it leads nowhere
+      c.efficiency = c.affinity = c.utility = 0.0;
+      if (options_.policy == DecisionPolicy::kGlobal) c.path_cost = kInf;
+    }
+    return c;
+  };
+
+  for (const std::vector<int>& group : groups) {
+    std::vector<int> mandatory;
+    for (int t : group) {
+      if (IsMandatory(net.transitions()[t])) mandatory.push_back(t);
+    }
+    const std::vector<int>& choices = mandatory.empty() ? group : mandatory;
+    const int current = TaskInput(net, choices.front());
+    if (choices.size() == 1 && !mandatory.empty()) {
+      step.fire.push_back(choices.front());
+      continue;
+    }
+
+    DecisionRecord record;
+    record.time_s = time_s;
+    record.policy = options_.policy;
+    record.place = current >= 0 ? net.places()[current].name : std::string();
+    for (int t : choices) record.candidates.push_back(candidate_for(t));
+    int stay = -1;
+    if (mandatory.empty() && current >= 0) {
+      Candidate c;
+      c.target = net.places()[current].name;
+      c.efficiency = scores.at(current).efficiency;
+      c.affinity = scores.at(current).affinity;
+      c.utility = scores.at(current).utility();
+      c.path_cost = kNaN;
+      if (options_.policy == DecisionPolicy::kGlobal) {
+        // staying: the current place's own weight plus its cheapest continuation without a switch
+        double continuation = kInf;
+        for (std::size_t t = 0; t < net.transitions().size(); ++t) {
+          const petri::Transition& tr = net.transitions()[t];
+          if (tr.optional_switch || TaskInput(net, static_cast<int>(t)) != current) continue;
+          continuation = std::min(continuation, candidate_for(static_cast<int>(t)).path_cost);
+        }
+        if (continuation == kInf) continuation = cost_to_goal(current);
+        c.path_cost = weight(current) + continuation;
+      }
+      stay = static_cast<int>(record.candidates.size());
+      record.candidates.push_back(c);
+    }
+
+    // the best candidate; ties keep the earlier one, and "stay" is compared first
+    const auto better = [&](const Candidate& a, const Candidate& b) {
+      return options_.policy == DecisionPolicy::kGlobal ? a.path_cost < b.path_cost
+                                                        : a.utility > b.utility;
+    };
+    int best = stay >= 0 ? stay : 0;
+    for (int i = 0; i < static_cast<int>(record.candidates.size()); ++i) {
+      if (i != best && better(record.candidates[i], record.candidates[best])) best = i;
+    }
+    record.reason = options_.policy == DecisionPolicy::kGlobal ? "cheapest path to the goal"
+                                                               : "highest utility E*a";
+    if (stay >= 0 && best != stay) {
+      const Candidate& s = record.candidates[stay];
+      const Candidate& b = record.candidates[best];
+      const double held_s = time_s - entered_s_[current];
+      const double margin = options_.policy == DecisionPolicy::kGlobal ? s.path_cost - b.path_cost
+                                                                       : b.utility - s.utility;
+      if (held_s < options_.min_dwell_s) {
+        best = stay;
+        record.reason = "dwell time not reached";
+      } else if (margin <= options_.hysteresis && options_.hysteresis > 0.0) {
+        best = stay;
+        record.reason = "gain within the hysteresis";
+      }
+    }
+    record.chosen = best;
+    if (best != stay) step.fire.push_back(choices[best]);
+    step.records.push_back(std::move(record));
+  }
+  // net order, except that a preemption fires after the steps of the process it suspends, which
+  // still read that process's permit
+  std::sort(step.fire.begin(), step.fire.end());
+  std::stable_partition(step.fire.begin(), step.fire.end(),
+                        [&](int t) { return !TakesPermit(net, t); });
+  return step;
+}
+
+void DecisionUnit::OnFired(const std::vector<int>& transitions, double time_s) {
+  for (int t : transitions) {
+    for (const petri::Arc& out : net_->transitions().at(t).outputs) entered_s_[out.place] = time_s;
+  }
+}
+
+}  // namespace kitchensim::control::decision

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <vector>
+
+#include "control/decision/decision_record.h"
+#include "control/petri/net.h"
+#include "control/skills/skill_library.h"
+#include "control/skills/skill_state.h"
+
+namespace kitchensim::control::decision {
+
+/// E and a of the skill a place stands for; a place without a skill needs no resources and
+/// scores 1, 1 (arc weight 0 in the global decision).
+struct PlaceScore {
+  double efficiency = 1.0;
+  double affinity = 1.0;
+  double utility() const { return efficiency * affinity; }
+};
+
+struct DecisionOptions {
+  DecisionPolicy policy = DecisionPolicy::kLocal;
+  /// Optional switches are not taken before the current place has been held this long [s].
+  /// Off (0) by default: the paper switches on pure utility.
+  double min_dwell_s = 0.0;
+  /// An optional switch must beat staying by this margin: in E*a for the local policy, in path
+  /// cost for the global one. Off (0) by default for the same reason.
+  double hysteresis = 0.0;
+};
+
+/// The transitions to fire this tick and the record of each choice.
+struct DecisionStep {
+  /// Transition indices, pairwise free of conflict, in the order to fire them (net order, with
+  /// preemptions after the steps of the process they suspend).
+  std::vector<int> fire;
+  std::vector<DecisionRecord> records;  ///< one per group of competing alternatives
+};
+
+/// The library index of each place's skill (-1 for places without a skill).
+/// @throws InputError (net file, place line) when a place names a skill the library lacks.
+std::vector<int> BindSkills(const petri::PetriNet& net, const SkillLibrary& library);
+
+/// Place scores from this tick's skill utilities. @param skill_of_place from BindSkills().
+/// @param utilities indexed like the library (SkillState::Evaluate()).
+std::vector<PlaceScore> ScorePlaces(const std::vector<int>& skill_of_place,
+                                    const std::vector<SkillUtility>& utilities);
+
+/// The decision unit of sec. 4.1: every tick it resolves the conflicts of the net. Per-episode
+/// state (the time each place was entered, for the dwell time); the net must outlive it.
+///
+/// Enabled transitions are grouped by the tokens they compete for. A group without conflict is
+/// fired as it is. Within a group, a transition whose guard holds because a leave condition or
+/// an event demands it must fire, so the group's best one fires; when the group holds only
+/// optional switches, staying in the current place is one more alternative. "Best" is:
+/// - local: the highest E*a of the place the transition leads to (eq. 8);
+/// - global: the lowest cost of the path from the transition to the process goal, where the
+///   arc entering place k weighs 1 - E_k a_k (Dijkstra on the place graph, sec. 4.1, Fig. 4);
+///   a fork costs as much as its dearest branch. Staying costs the current place's own weight
+///   plus the cheapest continuation that does not switch.
+/// Ties go to staying, then to the first transition in net order, so decisions are
+/// deterministic.
+class DecisionUnit {
+ public:
+  DecisionUnit(const petri::PetriNet& net, DecisionOptions options);
+
+  /// @param scores per place (ScorePlaces()).
+  /// @param time_s the tick's time, for the dwell time and the records.
+  DecisionStep Decide(const petri::Marking& marking, const petri::NetSignals& signals,
+                      const std::vector<PlaceScore>& scores, double time_s);
+
+  /// Tells the unit which transitions fired (the runner may fire others, e.g. in tests) so that
+  /// entry times stay right. Decide() does not fire anything itself.
+  void OnFired(const std::vector<int>& transitions, double time_s);
+
+  /// Dijkstra towards the goal of `process`: the cost of the cheapest path from every place,
+  /// infinity where the goal cannot be reached. Exposed for tests and traces.
+  std::vector<double> CostToGoal(int process, const std::vector<PlaceScore>& scores) const;
+
+  const DecisionOptions& options() const { return options_; }
+
+ private:
+  const petri::PetriNet* net_;
+  DecisionOptions options_;
+  std::vector<double> entered_s_;  // per place: when it last received a token
+};
+
+}  // namespace kitchensim::control::decision

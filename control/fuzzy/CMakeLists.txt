@@ -1,0 +1,3 @@
+target_sources(kitchensim_control PRIVATE
+  rule_base.cpp
+)

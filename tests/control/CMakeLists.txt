@@ -1,0 +1,6 @@
+add_subdirectory(fuzzy)
+add_subdirectory(skills)
+add_subdirectory(petri)
+add_subdirectory(decision)
+add_subdirectory(arm)
+add_subdirectory(cli)

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/app.h"
+#include "common/atomic_file.h"
+#include "common/csv.h"
+
+namespace kitchensim::cli {
+namespace {
+
+const std::string kCamera = std::string(KITCHENSIM_SOURCE_DIR) + "/assets/fuzzy/camera_quality.fll";
+
+int RunCli(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
+  args.insert(args.begin(), "kitchensim");
+  std::ostringstream o, e;
+  const int code = RunCommandLine(args, o, e);
+  if (out) *out = o.str();
+  if (err) *err = e.str();
+  return code;
+}
+
+std::filesystem::path TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("kitchensim_control_cli_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(FuzzyCommandTest, PrintsTheOutputs) {
+  std::string out;
+  ASSERT_EQ(RunCli({"fuzzy", kCamera, "--set", "illumination=0.8", "--set", "noise=0.001", "--set",
+                    "range=0.5"},
+                   &out),
+            0);
+  EXPECT_EQ(out, "quality = 1\n");
+}
+
+TEST(FuzzyCommandTest, TableSweepsOneInputAsCsv) {
+  std::string out;
+  ASSERT_EQ(RunCli({"fuzzy", kCamera, "--set", "illumination=0.8", "--set", "range=0.5", "--table",
+                    "noise=0.004:0.015:3"},
+                   &out),
+            0);
+  // noise 0.004 (all low), 0.0095 (halfway), 0.015 (all high): q = 1, 0.5, 0
+  EXPECT_EQ(out, "noise,quality\n0.004,1\n0.0095,0.5\n0.015,0\n");
+}
+
+TEST(FuzzyCommandTest, TableGoesToAFileWhenAsked) {
+  const auto file = TempDir("table") / "sweep.csv";
+  std::string out;
+  ASSERT_EQ(RunCli({"fuzzy", kCamera, "--set", "illumination=0.8", "--set", "noise=0.001",
+                    "--table", "range=-1:2:4", "--out", file.string()},
+                   &out),
+            0);
+  EXPECT_TRUE(out.empty());
+  // range -1 and 2: too close / too far, q = 0; range 0 and 1: good = 0.4 and the bad rule
+  // 0.6, q = 0.4 up to the rounding of (1.2 - 1) / 0.5
+  std::istringstream csv(ReadFile(file));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "range,quality");
+  for (const auto& [range, quality] :
+       std::vector<std::pair<double, double>>{{-1.0, 0.0}, {0.0, 0.4}, {1.0, 0.4}, {2.0, 0.0}}) {
+    ASSERT_TRUE(std::getline(csv, line));
+    const std::vector<std::string> fields = SplitCsvRow(line);
+    ASSERT_EQ(fields.size(), 2u);
+    EXPECT_EQ(std::stod(fields[0]), range);
+    EXPECT_NEAR(std::stod(fields[1]), quality, 1e-12);
+  }
+  EXPECT_FALSE(std::getline(csv, line));
+}
+
+TEST(FuzzyCommandTest, BadRuleFilesAndBadValuesExitWithCode2) {
+  const auto dir = TempDir("bad");
+  const auto bad = dir / "bad.fll";
+  WriteFileAtomically(bad, "Engine: e\nInputVariable: x\n  range: 0 1\n  term: a Rump 0 1\n");
+  std::string err;
+  EXPECT_EQ(RunCli({"fuzzy", bad.string(), "--set", "x=1"}, nullptr, &err), 2);
+  EXPECT_NE(err.find(bad.string() + ":4: "), std::string::npos) << err;
+  EXPECT_EQ(RunCli({"fuzzy", (dir / "missing.fll").string()}, nullptr, &err), 2);
+  EXPECT_EQ(RunCli({"fuzzy", kCamera, "--set", "illumination=bright"}, nullptr, &err), 2);
+  EXPECT_EQ(RunCli({"fuzzy", kCamera, "--set", "illumination=0.5"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("missing a value for input 'noise'"), std::string::npos) << err;
+  EXPECT_EQ(RunCli({"fuzzy", kCamera, "--set", "colour=1"}, nullptr, &err), 2);
+  EXPECT_EQ(RunCli({"fuzzy", kCamera, "--set", "illumination=0.8", "--set", "noise=0.001",
+                    "--table", "range=0:1:1"},
+                   nullptr, &err),
+            2);
+}
+
+}  // namespace
+}  // namespace kitchensim::cli

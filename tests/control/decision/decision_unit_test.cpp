@@ -1,0 +1,221 @@
+#include "control/decision/decision_unit.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+
+#include "common/input_error.h"
+#include "control/petri/net_loader.h"
+
+namespace kitchensim::control::decision {
+namespace {
+
+using petri::Marking;
+using petri::NetSignals;
+using petri::PetriNet;
+
+const std::string kSource = KITCHENSIM_SOURCE_DIR;
+
+std::vector<PlaceScore> Scores(const PetriNet& net,
+                               const std::vector<std::pair<std::string, double>>& utilities) {
+  std::vector<PlaceScore> scores(net.places().size());
+  for (const auto& [place, e] : utilities) scores.at(net.PlaceIndex(place)) = PlaceScore{e, 1.0};
+  return scores;
+}
+
+// Runs the task: every tick, each marked skill whose utility is above 0 reaches its leave
+// condition (a skill whose resources all fail, E = 0, cannot run and never finishes), the
+// decision unit chooses and its choices fire. Returns the places visited, in order.
+std::vector<std::string> Walk(const PetriNet& net, const std::vector<PlaceScore>& scores,
+                              DecisionPolicy policy, Marking& marking) {
+  DecisionUnit unit(net, DecisionOptions{policy, 0.0, 0.0});
+  std::vector<std::string> visited{"start"};
+  for (int tick = 0; tick < 10; ++tick) {
+    NetSignals signals;
+    for (std::size_t p = 0; p < net.places().size(); ++p) {
+      if (marking[p] > 0 && scores[p].utility() > 0.0)
+        signals.left_skills.insert(net.places()[p].skill);
+    }
+    const DecisionStep step = unit.Decide(marking, signals, scores, 0.01 * tick);
+    for (int t : step.fire) {
+      net.Fire(marking, t);
+      visited.push_back(net.places()[net.transitions()[t].outputs[0].place].name);
+    }
+    unit.OnFired(step.fire, 0.01 * tick);
+  }
+  return visited;
+}
+
+// Fig. 4: the first step of branch a looks better, but its next skill c has E = 0.
+class GlobalVersusLocalTest : public ::testing::Test {
+ protected:
+  PetriNet net_ = petri::LoadNetFile(kSource + "/assets/tasks/global_vs_local.yaml");
+  std::vector<PlaceScore> scores_ =
+      Scores(net_, {{"start", 1.0}, {"a", 0.9}, {"b", 0.6}, {"c", 0.0}, {"d", 0.9}});
+};
+
+TEST_F(GlobalVersusLocalTest, LocalDecisionWalksIntoTheDeadEnd) {
+  Marking m = net_.InitialMarking();
+  EXPECT_EQ(Walk(net_, scores_, DecisionPolicy::kLocal, m),
+            (std::vector<std::string>{"start", "a", "c"}));
+  EXPECT_EQ(m[net_.PlaceIndex("goal")], 0);
+  EXPECT_EQ(m[net_.PlaceIndex("c")], 1);  // stuck: c cannot run
+}
+
+TEST_F(GlobalVersusLocalTest, GlobalDecisionTakesTheBranchThatReachesTheGoal) {
+  Marking m = net_.InitialMarking();
+  EXPECT_EQ(Walk(net_, scores_, DecisionPolicy::kGlobal, m),
+            (std::vector<std::string>{"start", "b", "d", "goal"}));
+  EXPECT_EQ(m[net_.PlaceIndex("goal")], 1);
+}
+
+TEST_F(GlobalVersusLocalTest, DijkstraCostsAreTheSumsOfOneMinusUtility) {
+  DecisionUnit unit(net_, {DecisionPolicy::kGlobal, 0.0, 0.0});
+  const std::vector<double> cost = unit.CostToGoal(0, scores_);
+  // arcs into c weigh 1 - 0 = 1, into d 0.1, into a 0.1, into b 0.4, into goal 0
+  EXPECT_NEAR(cost[net_.PlaceIndex("c")], 0.0, 1e-12);
+  EXPECT_NEAR(cost[net_.PlaceIndex("a")], 1.0, 1e-12);
+  EXPECT_NEAR(cost[net_.PlaceIndex("b")], 0.1, 1e-12);
+  EXPECT_NEAR(cost[net_.PlaceIndex("start")], 0.4 + 0.1, 1e-12);
+
+  NetSignals left;
+  left.left_skills = {"start_skill"};
+  const DecisionStep step = unit.Decide(net_.InitialMarking(), left, scores_, 0.0);
+  ASSERT_EQ(step.records.size(), 1u);
+  const DecisionRecord& r = step.records[0];
+  ASSERT_EQ(r.candidates.size(), 2u);
+  EXPECT_NEAR(r.candidates[0].path_cost, 0.1 + 1.0, 1e-12);  // to_a
+  EXPECT_NEAR(r.candidates[1].path_cost, 0.4 + 0.1, 1e-12);  // to_b
+  EXPECT_EQ(r.candidates[r.chosen].transition, "to_b");
+}
+
+// The approach of sec. 5.2: switch between head stereo and palm camera by utility.
+const char* kApproach = R"(net: approach
+goal: grasped
+places:
+  - {name: head, skill: approach_head_stereo, tokens: 1}
+  - {name: hand, skill: approach_palm_camera}
+  - grasped
+transitions:
+  - {name: head_to_hand, from: [head], to: [hand], switch: true}
+  - {name: hand_to_head, from: [hand], to: [head], switch: true}
+  - {name: reached_head, from: [head], to: [grasped], guard: leave}
+  - {name: reached_hand, from: [hand], to: [grasped], guard: leave}
+)";
+
+std::vector<PlaceScore> ApproachScores(double e_head, double e_hand) {
+  // case-study affinities: head stereo 0.8, palm camera 1
+  return {PlaceScore{e_head, 0.8}, PlaceScore{e_hand, 1.0}, PlaceScore{}};
+}
+
+TEST(SwitchDecisionTest, LocalSwitchesOnlyWhenTheAlternativeHasHigherUtility) {
+  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+  DecisionUnit unit(net, {});
+  const Marking m = net.InitialMarking();
+  // 0.8 * 1 against 1 * 0.5: stay with the head camera
+  DecisionStep step = unit.Decide(m, {}, ApproachScores(1.0, 0.5), 0.0);
+  EXPECT_TRUE(step.fire.empty());
+  ASSERT_EQ(step.records.size(), 1u);
+  EXPECT_FALSE(step.records[0].fires());
+  // the palm camera comes into range: 0.9 > 0.8, switch
+  step = unit.Decide(m, {}, ApproachScores(1.0, 0.9), 0.1);
+  EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("head_to_hand")});
+  // equal utilities: stay (no chattering on ties)
+  step = unit.Decide(m, {}, ApproachScores(1.0, 0.8), 0.2);
+  EXPECT_TRUE(step.fire.empty());
+}
+
+TEST(SwitchDecisionTest, AMandatoryTransitionWinsOverAnOptionalSwitch) {
+  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+  DecisionUnit unit(net, {});
+  NetSignals left;
+  left.left_skills = {"approach_head_stereo"};
+  const DecisionStep step = unit.Decide(net.InitialMarking(), left, ApproachScores(1.0, 1.0), 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("reached_head")});
+}
+
+TEST(SwitchDecisionTest, GlobalSwitchComparesTheCostOfStayingWithTheCostOfSwitching) {
+  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+  DecisionUnit unit(net, {DecisionPolicy::kGlobal, 0.0, 0.0});
+  const DecisionStep step = unit.Decide(net.InitialMarking(), {}, ApproachScores(1.0, 0.9), 0.0);
+  ASSERT_EQ(step.records.size(), 1u);
+  const DecisionRecord& r = step.records[0];
+  // stay: w(head) = 1 - 0.8 = 0.2 plus 0 to the goal; switch: w(hand) = 0.1 plus 0
+  EXPECT_NEAR(r.candidates[1].path_cost, 0.2, 1e-12);
+  EXPECT_NEAR(r.candidates[0].path_cost, 0.1, 1e-12);
+  EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("head_to_hand")});
+}
+
+TEST(SwitchDecisionTest, HysteresisAndDwellTimeHoldBackASwitch) {
+  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+  const Marking m = net.InitialMarking();
+  DecisionUnit hysteresis(net, {DecisionPolicy::kLocal, 0.0, 0.15});
+  // 0.9 - 0.8 = 0.1 is within the 0.15 margin; 1.0 - 0.8 = 0.2 is not
+  EXPECT_TRUE(hysteresis.Decide(m, {}, ApproachScores(1.0, 0.9), 0.0).fire.empty());
+  EXPECT_EQ(hysteresis.Decide(m, {}, ApproachScores(1.0, 1.0), 0.0).fire.size(), 1u);
+
+  DecisionUnit dwell(net, {DecisionPolicy::kLocal, 1.0, 0.0});
+  const DecisionStep early = dwell.Decide(m, {}, ApproachScores(1.0, 1.0), 0.5);
+  EXPECT_TRUE(early.fire.empty());
+  EXPECT_EQ(early.records[0].reason, "dwell time not reached");
+  EXPECT_EQ(dwell.Decide(m, {}, ApproachScores(1.0, 1.0), 1.5).fire.size(), 1u);
+}
+
+TEST(DecisionPipelineTest, ShippedSkillsDriveTheApproachSwitch) {
+  const SkillLibrary library = SkillLibrary::LoadDirectory(kSource + "/assets/skills");
+  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+  const std::vector<int> skill_of_place = BindSkills(net, library);
+  SkillState state(library);
+  DecisionUnit unit(net, {});
+  const auto camera = [](double noise_m) {
+    return ResourceReading{true, true, {{"illumination", 0.8}, {"noise", noise_m}, {"range", 0.5}}};
+  };
+  ResourceReadings readings{{"arm", {true, true, {}}},
+                            {"head_stereo_camera", camera(0.001)},  // q = 1:   E*a = 0.8
+                            {"palm_camera", camera(0.0095)}};       // q = 0.5: E*a = 0.5
+  const Marking m = net.InitialMarking();
+  EXPECT_TRUE(
+      unit.Decide(m, {}, ScorePlaces(skill_of_place, state.Evaluate(readings)), 0.0).fire.empty());
+  readings["palm_camera"] = camera(0.001);  // E*a = 1 > 0.8
+  const DecisionStep step =
+      unit.Decide(m, {}, ScorePlaces(skill_of_place, state.Evaluate(readings)), 0.01);
+  EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("head_to_hand")});
+  EXPECT_NEAR(step.records[0].candidates[0].utility, 1.0, 1e-12);
+  EXPECT_NEAR(step.records[0].candidates[1].utility, 0.8, 1e-12);
+}
+
+TEST(PreemptionTest, TheMainStepFiresBeforeTheListenerTakesThePermit) {
+  const PetriNet net = petri::LoadNetFile(kSource + "/assets/tasks/case_study.yaml");
+  DecisionUnit unit(net, {});
+  Marking m = net.InitialMarking();
+  // in the same tick the localisation finishes and an impact is heard
+  NetSignals signals;
+  signals.left_skills = {"localise_stereo"};
+  signals.events = {"impact_sound"};
+  std::vector<PlaceScore> scores(net.places().size());
+  scores[net.PlaceIndex("approach_head")] = {1.0, 0.8};
+  scores[net.PlaceIndex("approach_hand")] = {0.5, 1.0};
+  const DecisionStep step = unit.Decide(m, signals, scores, 0.0);
+  ASSERT_EQ(step.fire.size(), 2u);
+  EXPECT_EQ(step.fire[0], net.TransitionIndex("located_head"));  // 0.8 > 0.5
+  EXPECT_EQ(step.fire[1], net.TransitionIndex("sound_heard"));
+  for (int t : step.fire) net.Fire(m, t);
+  EXPECT_EQ(net.ActiveSkillPlaces(m), std::vector<int>{net.PlaceIndex("classify_sound")});
+  EXPECT_EQ(m[net.PlaceIndex("approach_head")], 1);  // where the main task will resume
+}
+
+TEST(BindSkillsTest, APlaceNamingAnUnknownSkillIsAnInputError) {
+  const SkillLibrary library = SkillLibrary::LoadDirectory(kSource + "/assets/skills");
+  const PetriNet net = petri::LoadNetFile(kSource + "/assets/tasks/global_vs_local.yaml");
+  try {
+    BindSkills(net, library);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "places.start.skill");
+    EXPECT_GT(e.line(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace kitchensim::control::decision
