@@ -1,22 +1,12 @@
-#include "cli/app.h"
-
 #include <gtest/gtest.h>
 
 #include <sstream>
 
 #include "common/version.h"
+#include "tests/cli/cli_runner.h"
 
 namespace kitchensim::cli {
 namespace {
-
-int RunCli(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
-  args.insert(args.begin(), "kitchensim");
-  std::ostringstream o, e;
-  const int code = RunCommandLine(args, o, e);
-  if (out) *out = o.str();
-  if (err) *err = e.str();
-  return code;
-}
 
 TEST(AppTest, VersionPrintsTheProjectVersion) {
   std::string out;

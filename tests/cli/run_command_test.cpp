@@ -4,22 +4,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/app.h"
 #include "common/atomic_file.h"
+#include "tests/cli/cli_runner.h"
 
 namespace kitchensim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-int RunCli(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
-  args.insert(args.begin(), "kitchensim");
-  std::ostringstream o, e;
-  const int code = RunCommandLine(args, o, e);
-  if (out) *out = o.str();
-  if (err) *err = e.str();
-  return code;
-}
 
 class RunCommandTest : public ::testing::Test {
  protected:
@@ -42,7 +33,8 @@ class RunCommandTest : public ::testing::Test {
 
 TEST_F(RunCommandTest, DefaultScenarioWritesItsOutputs) {
   std::string out;
-  ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", (dir_ / "default").string()}, &out), 0) << out;
+  ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", (dir_ / "default").string()}, &out), 0)
+      << out;
   for (const char* f : {"trace.csv", "events.csv", "run.json"}) {
     EXPECT_TRUE(fs::exists(dir_ / "default" / f)) << f;
   }
@@ -82,7 +74,8 @@ TEST_F(RunCommandTest, SceneCommandListsTheTree) {
 TEST_F(RunCommandTest, ExportAfterSimulatingMovesTheDroppedProp) {
   const auto scenario = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios/default.yaml";
   EXPECT_EQ(RunCli({"export", scenario.string(), "--out", (dir_ / "t0.glb").string()}), 0);
-  EXPECT_EQ(RunCli({"export", scenario.string(), "--time", "3", "--out", (dir_ / "t3.glb").string()}), 0);
+  EXPECT_EQ(
+      RunCli({"export", scenario.string(), "--time", "3", "--out", (dir_ / "t3.glb").string()}), 0);
   EXPECT_NE(ReadFile(dir_ / "t0.glb"), ReadFile(dir_ / "t3.glb"));
 }
 
@@ -98,20 +91,28 @@ TEST_F(RunCommandTest, MalformedScenariosExitWith2AndFileLine) {
       {"unknown_key", "durration_s: 3\n", 2},
       {"negative_duration", "duration_s: -1\n", 2},
       {"seed_text", "seed: abc\n", 2},
-      {"unknown_node", "disturbances:\n  - drop: {node: ghost, time: 1, pose: {xyz: [0, 0, 1]}}\n", 3},
-      {"static_drop", "disturbances:\n  - drop: {node: counter, time: 1, pose: {xyz: [0, 0, 1]}}\n", 3},
-      {"bad_range", "disturbances:\n  - drop: {node: red_mug, time: {uniform: [3, 1]}, pose: {xyz: [0, 0, 1]}}\n", 3},
+      {"unknown_node", "disturbances:\n  - drop: {node: ghost, time: 1, pose: {xyz: [0, 0, 1]}}\n",
+       3},
+      {"static_drop", "disturbances:\n  - drop: {node: counter, time: 1, pose: {xyz: [0, 0, 1]}}\n",
+       3},
+      {"bad_range",
+       "disturbances:\n  - drop: {node: red_mug, time: {uniform: [3, 1]}, pose: {xyz: [0, 0, "
+       "1]}}\n",
+       3},
       {"unknown_sensor", "disturbances:\n  - sensor_off: {sensor: nose, from: 1, to: 2}\n", 3},
       {"probability", "disturbances:\n  - sensor_drop: {sensor: palm, probability: 1.5}\n", 3},
       {"unknown_disturbance", "disturbances:\n  - earthquake: {time: 1}\n", 3},
-      {"move_static", "disturbances:\n  - move: {node: red_mug, waypoints: [{time: 0, pose: {xyz: [0, 0, 1]}}]}\n", 3},
+      {"move_static",
+       "disturbances:\n  - move: {node: red_mug, waypoints: [{time: 0, pose: {xyz: [0, 0, 1]}}]}\n",
+       3},
       {"physics_rate", "physics: {rate_hz: 0}\n", 2},
   };
   for (const BadScenario& c : cases) {
     const auto path = Write(std::string(c.label) + ".yaml", "scene: " + Kitchen() + "\n" + c.body);
     std::string err;
     const auto out_dir = dir_ / (std::string("out_") + c.label);
-    EXPECT_EQ(RunCli({"run", path.string(), "--out", out_dir.string()}, nullptr, &err), 2) << c.label;
+    EXPECT_EQ(RunCli({"run", path.string(), "--out", out_dir.string()}, nullptr, &err), 2)
+        << c.label;
     const std::string prefix = path.string() + ":" + std::to_string(c.line) + ":";
     EXPECT_EQ(err.rfind(prefix, 0), 0u) << c.label << ": " << err;
     EXPECT_FALSE(fs::exists(out_dir)) << c.label << ": nothing may be written";
