@@ -9,6 +9,7 @@
 #include "common/atomic_file.h"
 #include "common/random.h"
 #include "sim/physics/physics_world.h"
+#include "sim/robot/robot_articulation.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -40,7 +41,51 @@ std::string MaterialPair(const sim::ImpactEvent& e) {
 
 bool Finite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
 
+// Trace columns of one robot: joint positions, the tcp pose, the gripper opening and the pads'
+// normal forces.
+struct RobotColumns {
+  int first_joint = -1;
+  int tcp_node = -1;
+  int first_tcp = -1;
+  int gripper = -1;
+  int first_pad = -1;
+};
+
+RobotColumns DeclareRobotColumns(const sim::Scene& scene, int robot_index,
+                                 const sim::RobotArticulation& robot, TraceRecorder& trace) {
+  const sim::RobotPlacement& placement = scene.robots()[robot_index];
+  const std::string p = placement.name + "_";
+  RobotColumns c;
+  for (const std::string& joint : robot.joint_names()) {
+    const int col = trace.AddColumn(p + joint + "_q");
+    if (c.first_joint < 0) c.first_joint = col;
+  }
+  if (auto tcp = scene.Find(placement.prefix + "tcp")) {
+    c.tcp_node = *tcp;
+    c.first_tcp = trace.AddColumn(p + "tcp_x_m");
+    for (const char* suffix : {"tcp_y_m", "tcp_z_m", "tcp_qw", "tcp_qx", "tcp_qy", "tcp_qz"}) {
+      trace.AddColumn(p + suffix);
+    }
+  }
+  c.gripper = trace.AddColumn(p + "gripper_width_m");
+  c.first_pad = trace.AddColumn(p + "left_pad_force_N");
+  trace.AddColumn(p + "right_pad_force_N");
+  return c;
+}
+
+void RecordPose(const Eigen::Isometry3d& X, int first_column, TraceRecorder& trace) {
+  const Eigen::Quaterniond q(X.linear());
+  const double values[7] = {
+      X.translation().x(), X.translation().y(), X.translation().z(), q.w(), q.x(), q.y(), q.z()};
+  for (int k = 0; k < 7; ++k) trace.Set(first_column + k, values[k]);
+}
+
 }  // namespace
+
+const std::vector<std::string>& KnownPolicies() {
+  static const std::vector<std::string> kPolicies = {"none"};
+  return kPolicies;
+}
 
 EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& overrides,
                           const EpisodeOutputs& outputs) {
@@ -56,10 +101,25 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   summary.sampled = disturbances.sampled();
   disturbances.Begin(world);
 
+  // every robot of the scene stands in its zero configuration, held by its joint motors, until
+  // a controller drives it
+  std::vector<std::unique_ptr<sim::RobotArticulation>> robots;
+  for (int r = 0; r < static_cast<int>(scene.robots().size()); ++r) {
+    sim::ArticulationConfig config;
+    config.prefix = scene.robots()[r].prefix;
+    robots.push_back(
+        std::make_unique<sim::RobotArticulation>(world, r, *scene.robots()[r].description, config));
+    robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
+  }
+
   TraceRecorder trace;
   const int time_column = trace.AddColumn("time_s");
   const int light_column = trace.AddColumn("light_level");
   const auto pose_columns = DeclarePoseColumns(scene, trace);
+  std::vector<RobotColumns> robot_columns;
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    robot_columns.push_back(DeclareRobotColumns(scene, static_cast<int>(r), *robots[r], trace));
+  }
   EventLog events;
 
   const double control_dt = 1.0 / scenario.control_rate_hz;
@@ -67,6 +127,16 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   summary.outcome = "completed";
   for (long tick = 1; tick <= n_ticks; ++tick) {
     const double t_tick = tick * control_dt;
+    if (overrides.deadline && std::chrono::steady_clock::now() > *overrides.deadline) {
+      summary.outcome = "failed";
+      summary.failure_reason = "wall-time limit";
+      break;
+    }
+    if (overrides.cancel && overrides.cancel->load(std::memory_order_relaxed)) {
+      summary.outcome = "failed";
+      summary.failure_reason = "cancelled";
+      break;
+    }
     // physics substeps up to this tick; contacts -> impacts; disturbances fire
     while (world.time() < t_tick - 1e-9) {
       const double t_next = world.time() + world.dt();
@@ -96,10 +166,18 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
         summary.failure_reason = "physics diverged: non-finite pose of " + scene.node(pc.node).name;
         break;
       }
-      const Eigen::Quaterniond q(X_WN.linear());
-      const double values[7] = {X_WN.translation().x(), X_WN.translation().y(),
-                                X_WN.translation().z(), q.w(), q.x(), q.y(), q.z()};
-      for (int k = 0; k < 7; ++k) trace.Set(pc.first_column + k, values[k]);
+      RecordPose(X_WN, pc.first_column, trace);
+    }
+    for (std::size_t r = 0; r < robots.size(); ++r) {
+      const RobotColumns& c = robot_columns[r];
+      const Eigen::VectorXd q = robots[r]->positions();
+      for (int j = 0; j < q.size(); ++j) trace.Set(c.first_joint + j, q[j]);
+      if (c.tcp_node >= 0) RecordPose(world.world_pose(c.tcp_node), c.first_tcp, trace);
+      trace.Set(c.gripper, robots[r]->gripper_width());
+      const auto pads = robots[r]->Pads();
+      for (std::size_t k = 0; k < pads.size() && k < 2; ++k) {
+        trace.Set(c.first_pad + static_cast<int>(k), pads[k].normal_force_N);
+      }
     }
     if (summary.outcome == "failed") break;
   }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -19,10 +21,19 @@ struct EpisodeOutputs {
   bool run_json = true;       ///< run.json
 };
 
+/// The decision policies an episode can run under (today only `none`: the case study adds its
+/// policies here, one line each; sweeps validate their policy lists against this).
+const std::vector<std::string>& KnownPolicies();
+
 /// One episode's overrides of the scenario.
 struct EpisodeOverrides {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
+  std::string policy = "none";  ///< one of KnownPolicies()
+  /// Cooperative limits, checked once per control tick: past the deadline (steady clock) or once
+  /// `*cancel` is true the episode stops and is reported failed with the reason.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// What came of an episode: one summary row.

@@ -16,8 +16,8 @@ std::string EventLog::ToCsv() const {
   for (const auto& r : rows_) sorted.push_back(&r);
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const EventRow* a, const EventRow* b) { return a->time_s < b->time_s; });
-  std::string out = CsvRow({"time_s", "category", "kind", "subject", "other", "value", "x_m",
-                            "y_m", "z_m", "detail"});
+  std::string out = CsvRow(
+      {"time_s", "category", "kind", "subject", "other", "value", "x_m", "y_m", "z_m", "detail"});
   for (const EventRow* r : sorted) {
     out += CsvRow({FormatDouble(r->time_s), r->category, r->kind, r->subject, r->other,
                    FormatDouble(r->value), FormatDouble(r->p_W.x()), FormatDouble(r->p_W.y()),

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "common/input_error.h"
+#include "sim/render/camera_config.h"
 #include "sim/scene/scene_loader.h"
 
 namespace kitchensim::cli {
@@ -23,10 +24,14 @@ std::filesystem::path DefaultScenarioPath() {
 }
 
 Scenario LoadScenario(const std::filesystem::path& path, sim::MeshCache& meshes) {
-  const YamlNode root = YamlNode::LoadFile(path);
+  return LoadScenario(YamlNode::LoadFile(path), meshes);
+}
+
+Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenario* base) {
+  const std::filesystem::path path = root.file();
   if (!root.IsMap()) root.Fail("expected a scenario map with at least 'scene'");
   root.ExpectKeys({"name", "description", "scene", "seed", "duration_s", "physics", "control",
-                   "disturbances"});
+                   "disturbances", "cameras"});
   Scenario s;
   s.file = path;
   s.name = root.GetString("name", path.stem().string());
@@ -52,20 +57,31 @@ Scenario LoadScenario(const std::filesystem::path& path, sim::MeshCache& meshes)
       if (n < 1 || n > 1000) it->Fail("expected 1 to 1000 solver iterations");
       s.physics.solver_iterations = static_cast<int>(n);
     }
-    if (auto t = p->Find("impact_threshold_Ns")) s.physics.impact_threshold_Ns = t->AsDoubleIn(0, 1e3);
-    if (auto f = p->Find("impact_rise_factor")) s.physics.impact_rise_factor = f->AsDoubleIn(1, 1e3);
-    if (auto r = p->Find("impact_refractory_s")) s.physics.impact_refractory_s = r->AsDoubleIn(0, 10);
-    if (auto v = p->Find("impact_min_speed_mps")) s.physics.impact_min_speed_mps = v->AsDoubleIn(0, 100);
-    if (auto m = p->Find("collision_margin_m")) s.physics.collision_margin_m = m->AsDoubleIn(1e-5, 0.1);
+    if (auto t = p->Find("impact_threshold_Ns"))
+      s.physics.impact_threshold_Ns = t->AsDoubleIn(0, 1e3);
+    if (auto f = p->Find("impact_rise_factor"))
+      s.physics.impact_rise_factor = f->AsDoubleIn(1, 1e3);
+    if (auto r = p->Find("impact_refractory_s"))
+      s.physics.impact_refractory_s = r->AsDoubleIn(0, 10);
+    if (auto v = p->Find("impact_min_speed_mps"))
+      s.physics.impact_min_speed_mps = v->AsDoubleIn(0, 100);
+    if (auto m = p->Find("collision_margin_m"))
+      s.physics.collision_margin_m = m->AsDoubleIn(1e-5, 0.1);
   }
   if (auto c = root.Find("control")) {
     c->ExpectKeys({"rate_hz"});
     if (auto r = c->Find("rate_hz")) s.control_rate_hz = r->AsDoubleIn(1, 10000);
   }
-  s.scene = std::make_shared<const sim::Scene>(sim::LoadScene(s.scene_file, meshes));
+  if (base && base->scene && base->scene_file == s.scene_file) {
+    s.scene = base->scene;
+  } else {
+    s.scene = std::make_shared<const sim::Scene>(sim::LoadScene(s.scene_file, meshes));
+  }
   if (auto d = root.Find("disturbances")) {
     s.disturbances = sim::ReadDisturbances(*d, *s.scene, KnownSensorNames());
   }
+  const std::optional<YamlNode> cameras = root.Find("cameras");
+  s.cameras = sim::ReadCameraSpecs(cameras ? &*cameras : nullptr, *s.scene);
   return s;
 }
 

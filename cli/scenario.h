@@ -9,6 +9,7 @@
 #include "common/yaml_node.h"
 #include "sim/disturbances/disturbance_schedule.h"
 #include "sim/physics/physics_config.h"
+#include "sim/render/camera_sensor.h"
 #include "sim/scene/mesh_loader.h"
 #include "sim/scene/scene.h"
 
@@ -27,6 +28,8 @@ const std::vector<std::string>& KnownSensorNames();
 ///   physics: {rate_hz: 240, solver_iterations: 20, impact_threshold_Ns: 0.01}
 ///   control: {rate_hz: 100}            the episode loop's tick (trace rows are written per tick)
 ///   disturbances: [ ... ]              see sim::DisturbanceSpecs
+///   cameras: {head_left: {...}, ...}   see sim::ReadCameraSpecs; head_left, head_right and palm
+///                                      exist with defaults wherever the scene has such a node
 struct Scenario {
   std::filesystem::path file;
   std::string name;
@@ -37,11 +40,17 @@ struct Scenario {
   sim::PhysicsConfig physics;
   double control_rate_hz = 100.0;
   sim::DisturbanceSpecs disturbances;
+  std::vector<sim::CameraSpec> cameras;     ///< in name order
   std::shared_ptr<const sim::Scene> scene;  ///< loaded with the scenario, shared read-only
 };
 
 /// Loads a scenario and its scene. @throws InputError with file, line and key.
 Scenario LoadScenario(const std::filesystem::path& path, sim::MeshCache& meshes);
+/// Loads a scenario from a parsed, possibly edited YAML tree (a sweep sets sampled values in it);
+/// `root.file()` names the file for messages and relative paths. When `base` is given and names
+/// the same scene file, its loaded scene is shared instead of loading the scene again.
+/// @throws InputError with file, line and key.
+Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenario* base = nullptr);
 
 /// The default scenario shipped in assets (assets/scenarios/default.yaml).
 std::filesystem::path DefaultScenarioPath();

@@ -15,6 +15,12 @@ function(kitchensim_add_test name)
     KITCHENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     KITCHENSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     KITCHENSIM_CLI="$<TARGET_FILE:kitchensim>")
+  # a source shared by a fast test and its acceptance run picks its tests with this switch
+  if("acceptance" IN_LIST ARG_LABELS)
+    target_compile_definitions(${name} PRIVATE KITCHENSIM_ACCEPTANCE=1)
+  else()
+    target_compile_definitions(${name} PRIVATE KITCHENSIM_ACCEPTANCE=0)
+  endif()
   if(ARG_LABELS)
     gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
       PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)

@@ -33,7 +33,9 @@ std::uint64_t DeriveSeed(std::uint64_t parent_seed, std::uint64_t index) {
   return SplitMix64(parent_seed ^ SplitMix64(index + 0x632be59bd9b4e019ULL));
 }
 
-double RandomStream::Uniform(double lo, double hi) { return lo + (hi - lo) * UnitInterval(engine_); }
+double RandomStream::Uniform(double lo, double hi) {
+  return lo + (hi - lo) * UnitInterval(engine_);
+}
 
 double RandomStream::Normal(double mean, double stddev) {
   // Box-Muller on our own uniforms, so the numbers do not depend on the standard library.

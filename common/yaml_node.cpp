@@ -45,8 +45,7 @@ YamlNode YamlNode::LoadString(const std::string& text, const std::string& name) 
   try {
     return YamlNode(YAML::Load(text), name, "");
   } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "",
-                     "invalid YAML: " + e.msg);
+    throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg);
   }
 }
 
@@ -165,8 +164,8 @@ bool YamlNode::AsBool() const {
 
 std::vector<double> YamlNode::AsDoubles(std::size_t n) const {
   if (!node_.IsSequence()) {
-    Fail("expected a list of " + (n ? std::to_string(n) + " " : std::string()) +
-         "numbers, found " + Describe(node_));
+    Fail("expected a list of " + (n ? std::to_string(n) + " " : std::string()) + "numbers, found " +
+         Describe(node_));
   }
   if (n != 0 && node_.size() != n) {
     Fail("expected a list of " + std::to_string(n) + " numbers, found " +

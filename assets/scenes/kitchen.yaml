@@ -188,3 +188,9 @@ nodes:
     tags: [occluder]
 
   - include: kitchen_props.yaml
+
+# the robot stands at the origin facing +x: counter in front, table on its left
+robots:
+  - name: robot
+    urdf: ../robots/kitchen_robot.urdf
+    pose: {xyz: [0, 0, 0]}

@@ -21,7 +21,8 @@ class MedianReporter : public benchmark::ConsoleReporter {
     }
     ConsoleReporter::ReportRuns(runs);
   }
-  /// Median CPU time per iteration (robust to other load on a shared machine) of a benchmark, in the benchmark's time unit.
+  /// Median CPU time per iteration (robust to other load on a shared machine) of a benchmark, in
+  /// the benchmark's time unit.
   double Median(const std::string& name) const {
     auto it = medians_.find(name);
     return it == medians_.end() ? 0.0 : it->second;

@@ -48,7 +48,8 @@ class BareBulletKitchen {
                      // mug handles and the pan handle, which ride as compound children below)
         }
         auto* object = new btCollisionObject();
-        object->setCollisionShape(sim::MakeStaticShape(*n.shape, config.collision_margin_m, bullet_));
+        object->setCollisionShape(
+            sim::MakeStaticShape(*n.shape, config.collision_margin_m, bullet_));
         object->setWorldTransform(sim::ToBullet(X_WN));
         world.addCollisionObject(object, btBroadphaseProxy::StaticFilter,
                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
@@ -59,7 +60,8 @@ class BareBulletKitchen {
       std::vector<std::pair<const sim::Shape*, Eigen::Isometry3d>> parts;
       for (int j = i; j < static_cast<int>(scene.nodes().size()); ++j) {
         if (scene.node(j).shape && scene.BodyOwner(j) == i) {
-          parts.emplace_back(&*scene.node(j).shape, X_WN.inverse() * scene.initial_world_poses()[j]);
+          parts.emplace_back(&*scene.node(j).shape,
+                             X_WN.inverse() * scene.initial_world_poses()[j]);
         }
       }
       const bool dynamic = n.body->type == sim::BodySpec::Type::kDynamic;
@@ -85,7 +87,8 @@ class BareBulletKitchen {
       sim::BulletBody b;
       b.body = std::make_unique<btRigidBody>(info);
       if (!dynamic) {
-        b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+        b.body->setCollisionFlags(b.body->getCollisionFlags() |
+                                  btCollisionObject::CF_KINEMATIC_OBJECT);
         b.body->setActivationState(DISABLE_DEACTIVATION);
       }
       world.addRigidBody(b.body.get());
@@ -124,7 +127,10 @@ void BM_KitchenWorld(benchmark::State& state) {
 }
 
 BENCHMARK(BM_BareBullet)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
-BENCHMARK(BM_KitchenWorld)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_KitchenWorld)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace kitchensim::bench

@@ -2,9 +2,16 @@
 
 #include "cli/commands/export_command.h"
 #include "cli/commands/fuzzy_command.h"
+#include "cli/commands/localize_command.h"
+#include "cli/commands/locate_command.h"
+#include "cli/commands/merge_command.h"
 #include "cli/commands/net_command.h"
+#include "cli/commands/render_command.h"
+#include "cli/commands/replay_command.h"
+#include "cli/commands/robot_command.h"
 #include "cli/commands/run_command.h"
 #include "cli/commands/scene_command.h"
+#include "cli/commands/sweep_command.h"
 
 namespace kitchensim::cli {
 
@@ -14,6 +21,13 @@ void AddAllCommands(CLI::App& app, CommandContext& context) {
   AddExportCommand(app, context);
   AddFuzzyCommand(app, context);
   AddNetCommand(app, context);
+  AddLocateCommand(app, context);
+  AddRobotCommand(app, context);
+  AddRenderCommand(app, context);
+  AddLocalizeCommand(app, context);
+  AddSweepCommand(app, context);
+  AddMergeCommand(app, context);
+  AddReplayCommand(app, context);
 }
 
 }  // namespace kitchensim::cli

@@ -56,8 +56,8 @@ void AddExportCommand(CLI::App& app, CommandContext& context) {
       X_WN = world.world_poses();
     }
     sim::ExportGltf(*scene, X_WN, options->out);
-    context.out << "wrote " << options->out << " (" << scene->nodes().size() << " nodes at t = "
-                << options->time_s << " s)\n";
+    context.out << "wrote " << options->out << " (" << scene->nodes().size()
+                << " nodes at t = " << options->time_s << " s)\n";
   });
 }
 

@@ -30,8 +30,9 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "Output folder for trace.csv, events.csv, run.json")
       ->capture_default_str();
   cmd->callback([options, &context] {
-    const std::filesystem::path path =
-        options->scenario.empty() ? DefaultScenarioPath() : std::filesystem::path(options->scenario);
+    const std::filesystem::path path = options->scenario.empty()
+                                           ? DefaultScenarioPath()
+                                           : std::filesystem::path(options->scenario);
     sim::MeshCache meshes;
     const Scenario scenario = LoadScenario(path, meshes);
     EpisodeOutputs outputs;

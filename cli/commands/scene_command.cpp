@@ -57,8 +57,8 @@ void PrintNode(const sim::Scene& scene, int index, int depth, std::ostream& out)
 
 void AddSceneCommand(CLI::App& app, CommandContext& context) {
   auto file = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand(
-      "scene", "Print a scene's tree with world poses, shapes, masses and tags");
+  CLI::App* cmd =
+      app.add_subcommand("scene", "Print a scene's tree with world poses, shapes, masses and tags");
   cmd->add_option("file", *file, "Scene file (YAML)")->required();
   cmd->callback([file, &context] {
     sim::MeshCache meshes;
@@ -71,8 +71,8 @@ void AddSceneCommand(CLI::App& app, CommandContext& context) {
         ++dynamic;
       }
     }
-    context.out << "scene " << scene.name() << ": " << scene.nodes().size() << " nodes, "
-                << dynamic << " dynamic bodies (" << total_mass << " kg)\n";
+    context.out << "scene " << scene.name() << ": " << scene.nodes().size() << " nodes, " << dynamic
+                << " dynamic bodies (" << total_mass << " kg)\n";
     for (int i = 0; i < static_cast<int>(scene.nodes().size()); ++i) {
       if (scene.node(i).parent < 0) PrintNode(scene, i, 1, context.out);
     }

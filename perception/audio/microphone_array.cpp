@@ -1,5 +1,6 @@
 #include "perception/audio/microphone_array.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "common/yaml_node.h"
@@ -34,13 +35,24 @@ MicrophoneArray LoadMicrophoneArray(const std::filesystem::path& path) {
       }
     }
   }
-  if (auto rate = root.Find("sample_rate_hz")) array.sample_rate_hz = rate->AsDoubleIn(1000, 384000);
+  if (auto rate = root.Find("sample_rate_hz"))
+    array.sample_rate_hz = rate->AsDoubleIn(1000, 384000);
   return array;
 }
 
 Eigen::Vector3d DirectionFromAngles(double azimuth, double elevation) {
   return Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth),
                          std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+}
+
+DirectionAngles AnglesFromDirection(const Eigen::Vector3d& u) {
+  const double horizontal = std::hypot(u.x(), u.y());
+  return {std::atan2(u.y(), u.x()), std::atan2(u.z(), horizontal)};
+}
+
+double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  // atan2 of cross and dot: accurate for small angles, where acos of the dot product is not
+  return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
 }  // namespace kitchensim::perception

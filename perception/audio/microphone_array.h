@@ -32,4 +32,15 @@ MicrophoneArray LoadMicrophoneArray(const std::filesystem::path& path);
 /// Unit vector in the array frame for an azimuth and elevation [rad].
 Eigen::Vector3d DirectionFromAngles(double azimuth, double elevation);
 
+/// Azimuth in (-pi, pi] and elevation in [-pi/2, pi/2] [rad] of a direction (need not be unit;
+/// must not be zero).
+struct DirectionAngles {
+  double azimuth_rad = 0.0;
+  double elevation_rad = 0.0;
+};
+DirectionAngles AnglesFromDirection(const Eigen::Vector3d& u);
+
+/// The angle between two directions [rad], in [0, pi].
+double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
 }  // namespace kitchensim::perception

@@ -7,8 +7,7 @@
 namespace kitchensim::sim {
 namespace {
 
-int ReadNode(const YamlNode& key, const Scene& scene, BodySpec::Type required,
-             const char* what) {
+int ReadNode(const YamlNode& key, const Scene& scene, BodySpec::Type required, const char* what) {
   const std::string name = key.AsString();
   auto index = scene.Find(name);
   if (!index) key.Fail("unknown node '" + name + "'");
@@ -55,9 +54,8 @@ DisturbanceSpecs ReadDisturbances(const YamlNode& list, const Scene& scene,
       }
       drop.pose = ReadRandomPose(d.Get("pose"));
       drop.velocity = d.Has("velocity") ? ReadRandomVector3(d.Get("velocity")) : ZeroVector();
-      drop.angular_velocity = d.Has("angular_velocity")
-                                  ? ReadRandomVector3(d.Get("angular_velocity"))
-                                  : ZeroVector();
+      drop.angular_velocity =
+          d.Has("angular_velocity") ? ReadRandomVector3(d.Get("angular_velocity")) : ZeroVector();
       specs.drops.push_back(drop);
     } else if (kind == "move") {
       d.ExpectKeys({"node", "waypoints"});
@@ -133,12 +131,14 @@ DisturbanceSchedule::DisturbanceSchedule(const DisturbanceSpecs& specs, RandomSt
   };
   for (std::size_t i = 0; i < specs.drops.size(); ++i) {
     const auto& d = specs.drops[i];
-    const std::string name = std::string(d.spawn ? "spawn" : "drop") + "[" + std::to_string(i) + "]";
+    const std::string name =
+        std::string(d.spawn ? "spawn" : "drop") + "[" + std::to_string(i) + "]";
     Drop drop{d.node, d.spawn, std::max(0.0, draw(d.time, name + ".time")), {}, {}, {}};
     drop.X_WN = draw_pose(d.pose, name + ".pose");
     for (int k = 0; k < 3; ++k) {
       drop.v_W[k] = draw(d.velocity[k], name + ".velocity[" + std::to_string(k) + "]");
-      drop.w_W[k] = draw(d.angular_velocity[k], name + ".angular_velocity[" + std::to_string(k) + "]");
+      drop.w_W[k] =
+          draw(d.angular_velocity[k], name + ".angular_velocity[" + std::to_string(k) + "]");
     }
     drops_.push_back(drop);
   }
@@ -146,7 +146,8 @@ DisturbanceSchedule::DisturbanceSchedule(const DisturbanceSpecs& specs, RandomSt
     Move move{specs.moves[i].node, {}};
     for (std::size_t w = 0; w < specs.moves[i].waypoints.size(); ++w) {
       const auto& wp = specs.moves[i].waypoints[w];
-      const std::string name = "move[" + std::to_string(i) + "].waypoint[" + std::to_string(w) + "]";
+      const std::string name =
+          "move[" + std::to_string(i) + "].waypoint[" + std::to_string(w) + "]";
       const double t = draw(wp.time, name + ".time");
       move.waypoints.emplace_back(t, draw_pose(wp.pose, name + ".pose"));
     }
@@ -211,7 +212,8 @@ std::vector<DisturbanceRecord> DisturbanceSchedule::BeforeStep(PhysicsWorld& wor
           const double s = (t_next_s - wps[k].first) / (wps[k + 1].first - wps[k].first);
           const Eigen::Quaterniond q0(wps[k].second.linear()), q1(wps[k + 1].second.linear());
           X.linear() = q0.slerp(s, q1).toRotationMatrix();
-          X.translation() = (1 - s) * wps[k].second.translation() + s * wps[k + 1].second.translation();
+          X.translation() =
+              (1 - s) * wps[k].second.translation() + s * wps[k + 1].second.translation();
         }
       }
     }
@@ -219,7 +221,8 @@ std::vector<DisturbanceRecord> DisturbanceSchedule::BeforeStep(PhysicsWorld& wor
     const std::string& name = world.scene().node(m.node).name;
     if (!m.started && t_next_s > wps.front().first && wps.size() > 1) {
       m.started = true;
-      records.push_back({wps.front().first, "move_start", name, 0.0, wps.front().second.translation()});
+      records.push_back(
+          {wps.front().first, "move_start", name, 0.0, wps.front().second.translation()});
     }
     if (!m.ended && t_next_s >= wps.back().first && wps.size() > 1) {
       m.ended = true;

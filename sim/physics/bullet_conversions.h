@@ -26,7 +26,8 @@ inline Eigen::Matrix3d ToEigen(const btMatrix3x3& m) {
 }
 
 inline btTransform ToBullet(const Eigen::Isometry3d& X) {
-  return btTransform(ToBullet(Eigen::Matrix3d(X.linear())), ToBullet(Eigen::Vector3d(X.translation())));
+  return btTransform(ToBullet(Eigen::Matrix3d(X.linear())),
+                     ToBullet(Eigen::Vector3d(X.translation())));
 }
 
 inline Eigen::Isometry3d ToEigen(const btTransform& t) {

@@ -1,5 +1,7 @@
 #include "sim/physics/bullet_world.h"
 
+#include "sim/physics/bullet_conversions.h"
+
 namespace kitchensim::sim {
 
 BulletWorld::BulletWorld()
@@ -43,6 +45,14 @@ std::vector<double>& BulletWorld::NewVertexBuffer() {
 std::vector<int>& BulletWorld::NewIndexBuffer() {
   index_buffers_.push_back(std::make_unique<std::vector<int>>());
   return *index_buffers_.back();
+}
+
+Eigen::Isometry3d MultiBodyLinkPose(const btMultiBody& multibody, int link) {
+  if (link < 0) return ToEigen(multibody.getBaseWorldTransform());
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = ToEigen(multibody.localPosToWorld(link, btVector3(0, 0, 0)));
+  X.linear() = ToEigen(multibody.localFrameToWorld(link, btMatrix3x3::getIdentity()));
+  return X;
 }
 
 }  // namespace kitchensim::sim

@@ -38,11 +38,18 @@ struct TrackedObject {
   double mass_kg = 0.0;
 };
 
-/// The Bullet object whose pose a scene node follows: X_WN = X_W(object) * X_CN.
+/// The Bullet object whose pose a scene node follows: X_WN = X_W(object) * X_CN, where the
+/// object is a collision object, or a multibody link (link -1: the base).
 struct NodeDriver {
   const btCollisionObject* object = nullptr;
+  const btMultiBody* multibody = nullptr;
+  int link = -1;
   Eigen::Isometry3d X_CN = Eigen::Isometry3d::Identity();
 };
+
+/// The world pose of a multibody link's frame (its centre of mass, principal axes); link -1 is
+/// the base.
+Eigen::Isometry3d MultiBodyLinkPose(const btMultiBody& multibody, int link);
 
 /// Per-pair contact bookkeeping for impact detection.
 struct ContactPairState {
@@ -68,7 +75,7 @@ class BulletWorld {
   std::vector<BulletBody> bodies;  ///< one per body node, in node order
   std::vector<int> body_of_node;   ///< node index -> index into bodies, -1 for none
   std::vector<std::unique_ptr<btCollisionObject>> static_objects;
-  std::vector<TrackedObject> tracked;  ///< filled by sim/robot
+  std::vector<TrackedObject> tracked;   ///< filled by sim/robot
   std::vector<NodeDriver> node_driver;  ///< one per scene node; null object: follows its parent
   std::map<std::pair<int, int>, ContactPairState> contacts;  ///< keyed by (node a, node b)
   /// Velocities of bodies at the start of the step, for relative normal speeds of impacts.

@@ -22,7 +22,7 @@ struct CompositeMass {
   Eigen::Isometry3d X_NC = Eigen::Isometry3d::Identity();  ///< centre of mass, principal axes
   Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();
 };
-CompositeMass ComputeCompositeMass(const std::vector<std::pair<const Shape*, Eigen::Isometry3d>>& parts,
-                                   double mass_kg);
+CompositeMass ComputeCompositeMass(
+    const std::vector<std::pair<const Shape*, Eigen::Isometry3d>>& parts, double mass_kg);
 
 }  // namespace kitchensim::sim

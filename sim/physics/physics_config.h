@@ -4,8 +4,10 @@ namespace kitchensim::sim {
 
 /// Physics settings a scenario can change.
 struct PhysicsConfig {
-  double rate_hz = 240.0;      ///< fixed step rate; one Bullet step of 1/rate_hz per Step()
-  int solver_iterations = 20;  ///< sequential-impulse iterations per step
+  double rate_hz = 240.0;  ///< fixed step rate; one Bullet step of 1/rate_hz per Step()
+  /// Sequential-impulse iterations per step. 50, not Bullet's 10: a friction grasp of a 0.25 kg
+  /// cup crept out of the fingers at 0.55 mm/s with 20 iterations and at most 0.3 mm/s with 50.
+  int solver_iterations = 50;
   /// An impact is reported when a body pair's summed normal impulse in one step exceeds this
   /// [N s] and either the pair was not in contact the step before or its impulse rose by more
   /// than `impact_rise_factor`. The default is ten times the resting impulse of a 0.25 kg cup

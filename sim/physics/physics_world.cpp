@@ -105,13 +105,17 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const PhysicsConfig& config)
     info.m_angularDamping = spec.angular_damping;
     b.body = std::make_unique<btRigidBody>(info);
     b.body->setUserIndex(i);
+    // friction anchors keep a contact's friction point in place from step to step: without
+    // them a held object creeps out of a friction grasp at about a millimetre per second
+    b.body->setCollisionFlags(b.body->getCollisionFlags() |
+                              btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     if (b.kinematic) {
       b.body->setCollisionFlags(b.body->getCollisionFlags() |
                                 btCollisionObject::CF_KINEMATIC_OBJECT);
       b.body->setActivationState(DISABLE_DEACTIVATION);
     }
     world.addRigidBody(b.body.get());
-    bullet_->node_driver[i] = {b.body.get(), b.X_NC.inverse()};
+    bullet_->node_driver[i] = {b.body.get(), nullptr, -1, b.X_NC.inverse()};
     bullet_->body_of_node[i] = static_cast<int>(bullet_->bodies.size());
     bullet_->bodies.push_back(std::move(b));
   }
@@ -141,7 +145,9 @@ void PhysicsWorld::SyncWorldPoses() {
   const auto& drivers = bullet_->node_driver;
   for (std::size_t i = 0; i < X_WN_.size(); ++i) {
     const SceneNode& n = scene_.node(static_cast<int>(i));
-    if (drivers[i].object) {
+    if (drivers[i].multibody) {
+      X_WN_[i] = MultiBodyLinkPose(*drivers[i].multibody, drivers[i].link) * drivers[i].X_CN;
+    } else if (drivers[i].object) {
       X_WN_[i] = ToEigen(drivers[i].object->getWorldTransform()) * drivers[i].X_CN;
     } else if (n.parent >= 0) {
       X_WN_[i] = X_WN_[n.parent] * n.X_PN;
@@ -181,8 +187,8 @@ void PhysicsWorld::DetectImpacts() {
       // normalWorldOnB points from body1 towards body0; our normal points from b towards a
       const Eigen::Vector3d n_B = ToEigen(pt.m_normalWorldOnB);
       sum.weighted_normal += j * (flip ? -n_B : n_B);
-      sum.weighted_point += j * 0.5 * (ToEigen(pt.getPositionWorldOnA()) +
-                                       ToEigen(pt.getPositionWorldOnB()));
+      sum.weighted_point +=
+          j * 0.5 * (ToEigen(pt.getPositionWorldOnA()) + ToEigen(pt.getPositionWorldOnB()));
     }
   }
 
@@ -238,8 +244,8 @@ void PhysicsWorld::DetectImpacts() {
     const double t_start = time_s_ - dt();
     e.time_s = time_s_;
     if (e.normal_speed_mps > 1e-6) {
-      e.time_s = std::clamp(t_start + sum.min_distance / e.normal_speed_mps, t_start - dt(),
-                            time_s_);
+      e.time_s =
+          std::clamp(t_start + sum.min_distance / e.normal_speed_mps, t_start - dt(), time_s_);
     }
     auto describe = [this](int node, std::string& name, AcousticMaterial& material) {
       if (node < 0) return;
@@ -247,9 +253,8 @@ void PhysicsWorld::DetectImpacts() {
       name = n.name;
       // attached shapes sound like the body that carries them
       const int owner = scene_.BodyOwner(node);
-      material = n.acoustic != AcousticMaterial::kNone || owner < 0
-                     ? n.acoustic
-                     : scene_.node(owner).acoustic;
+      material = n.acoustic != AcousticMaterial::kNone || owner < 0 ? n.acoustic
+                                                                    : scene_.node(owner).acoustic;
     };
     describe(a, e.node_a, e.material_a);
     describe(b, e.node_b, e.material_b);
@@ -280,8 +285,8 @@ Eigen::Vector3d PhysicsWorld::AngularVelocity(int node) const {
   return ToEigen(bullet_->bodies[k].body->getAngularVelocity());
 }
 
-void PhysicsWorld::SetBodyState(int node, const Eigen::Isometry3d& X_WN,
-                                const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W) {
+void PhysicsWorld::SetBodyState(int node, const Eigen::Isometry3d& X_WN, const Eigen::Vector3d& v_W,
+                                const Eigen::Vector3d& w_W) {
   const int k = bullet_->body_of_node.at(node);
   if (k < 0 || bullet_->bodies[k].kinematic || bullet_->bodies[k].mass_kg <= 0) {
     throw std::logic_error("SetBodyState needs a dynamic body: " + scene_.node(node).name);

@@ -1,2 +1,6 @@
 target_sources(kitchensim_sim PRIVATE
+  camera_config.cpp
+  camera_rays.cpp
+  camera_sensor.cpp
+  renderer.cpp
 )

@@ -1,2 +1,4 @@
 target_sources(kitchensim_sim PRIVATE
+  robot_articulation.cpp
+  robot_nodes.cpp
 )

@@ -35,7 +35,8 @@ aiMesh* ToAssimpMesh(const TriangleMesh& mesh, unsigned material) {
   for (unsigned f = 0; f < m->mNumFaces; ++f) {
     m->mFaces[f].mNumIndices = 3;
     m->mFaces[f].mIndices = new unsigned[3];
-    for (int k = 0; k < 3; ++k) m->mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
+    for (int k = 0; k < 3; ++k)
+      m->mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
   }
   return m;
 }
@@ -53,8 +54,7 @@ void ExportGltf(const Scene& scene, const std::vector<Eigen::Isometry3d>& X_WN,
   out.mRootNode = new aiNode("world");
   // z-up to y-up: rotate -90 degrees about x
   Eigen::Matrix4d R = Eigen::Matrix4d::Identity();
-  R.block<3, 3>(0, 0) =
-      Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  R.block<3, 3>(0, 0) = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   out.mRootNode->mTransformation = ToAssimp(R);
   out.mNumMeshes = static_cast<unsigned>(shaped.size());
   out.mMeshes = new aiMesh*[std::max<std::size_t>(shaped.size(), 1)];
@@ -66,7 +66,8 @@ void ExportGltf(const Scene& scene, const std::vector<Eigen::Isometry3d>& X_WN,
   for (unsigned k = 0; k < shaped.size(); ++k) {
     const SceneNode& n = scene.node(shaped[k]);
     auto* material = new aiMaterial();
-    const aiColor4D colour(static_cast<ai_real>(n.look.rgb.x()), static_cast<ai_real>(n.look.rgb.y()),
+    const aiColor4D colour(static_cast<ai_real>(n.look.rgb.x()),
+                           static_cast<ai_real>(n.look.rgb.y()),
                            static_cast<ai_real>(n.look.rgb.z()), 1);
     material->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
     material->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);

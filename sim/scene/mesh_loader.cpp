@@ -53,9 +53,9 @@ std::vector<TriangleMesh> Import(const std::filesystem::path& path,
   Assimp::Importer importer;
   const std::string ext = Extension(path);
   // COLLADA: assimp applies <unit> and turns <up_axis> into +y up; we then take +y to +z below.
-  const aiScene* scene = importer.ReadFile(
-      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType | aiProcess_FindDegenerates);
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                           aiProcess_SortByPType | aiProcess_FindDegenerates);
   if (!scene || !scene->mRootNode) {
     throw InputError(path.string(), 0, "",
                      std::string("cannot read mesh: ") + importer.GetErrorString());
@@ -77,8 +77,8 @@ std::vector<TriangleMesh> Import(const std::filesystem::path& path,
       TriangleMesh part;
       part.vertices.reserve(m->mNumVertices);
       for (unsigned v = 0; v < m->mNumVertices; ++v) {
-        const Eigen::Vector4d p = T * Eigen::Vector4d(m->mVertices[v].x, m->mVertices[v].y,
-                                                      m->mVertices[v].z, 1.0);
+        const Eigen::Vector4d p =
+            T * Eigen::Vector4d(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z, 1.0);
         part.vertices.push_back((R * p.head<3>()).cwiseProduct(options.scale));
       }
       for (unsigned f = 0; f < m->mNumFaces; ++f) {

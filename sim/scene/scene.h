@@ -3,10 +3,12 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/robot_description.h"
 #include "sim/scene/acoustic_material.h"
 #include "sim/scene/shape.h"
 
@@ -64,10 +66,13 @@ struct SceneNode {
   bool HasTag(const std::string& tag) const;
 };
 
-/// A robot placed in the scene (its URDF is loaded by sim/robot).
+/// A robot placed in the scene: its URDF, read and checked at load time, and where it stands.
+/// Its links are scene nodes named `prefix + link name` (see sim/robot/robot_nodes.h).
 struct RobotPlacement {
   std::string name;
   std::filesystem::path urdf;  ///< resolved against the scene file's folder
+  std::string prefix;          ///< node-name prefix of its links, empty by default
+  std::shared_ptr<const RobotDescription> description;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   std::string file;
   int line = 0;

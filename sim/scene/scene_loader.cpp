@@ -6,6 +6,7 @@
 
 #include "common/input_error.h"
 #include "common/yaml_node.h"
+#include "sim/robot/robot_nodes.h"
 #include "sim/scene/pose_yaml.h"
 
 namespace kitchensim::sim {
@@ -63,8 +64,8 @@ class SceneBuilder {
 
   void ReadNode(const YamlNode& n, int parent) {
     if (!n.IsMap()) n.Fail("expected a node map with at least 'name'");
-    n.ExpectKeys({"name", "pose", "shape", "body", "look", "acoustic", "tags", "light",
-                  "children"});
+    n.ExpectKeys(
+        {"name", "pose", "shape", "body", "look", "acoustic", "tags", "light", "children"});
     SceneNode node;
     const YamlNode name = n.Get("name");
     node.name = name.AsString();
@@ -87,8 +88,7 @@ class SceneBuilder {
       if (!material) {
         std::string names;
         for (const auto& m : AcousticMaterialNames()) names += (names.empty() ? "" : ", ") + m;
-        acoustic->Fail("unknown acoustic material '" + text + "' (expected one of: " + names +
-                       ")");
+        acoustic->Fail("unknown acoustic material '" + text + "' (expected one of: " + names + ")");
       }
       node.acoustic = *material;
     }
@@ -206,7 +206,8 @@ class SceneBuilder {
     }
     if (auto mass = b.Find("mass")) {
       body.mass_kg = mass->AsDouble();
-      if (body.mass_kg <= 0) mass->Fail("expected a positive mass in kg, found " + mass->AsString());
+      if (body.mass_kg <= 0)
+        mass->Fail("expected a positive mass in kg, found " + mass->AsString());
       if (body.type != BodySpec::Type::kDynamic) {
         mass->Fail("only dynamic bodies have a mass (this body is " + type + ")");
       }
@@ -272,7 +273,7 @@ class SceneBuilder {
   }
 
   void ReadRobot(const YamlNode& r) {
-    r.ExpectKeys({"name", "urdf", "pose"});
+    r.ExpectKeys({"name", "urdf", "pose", "prefix"});
     RobotPlacement robot;
     robot.name = r.GetString("name", "robot");
     const YamlNode urdf = r.Get("urdf");
@@ -282,12 +283,19 @@ class SceneBuilder {
       urdf.Fail("URDF '" + robot.urdf.string() + "' not found");
     }
     if (auto pose = r.Find("pose")) robot.X_WB = ReadPose(*pose);
+    robot.prefix = r.GetString("prefix", "");
+    robot.description = std::make_shared<const RobotDescription>(
+        LoadRobotDescription(robot.urdf, {robot.urdf.parent_path()}));
     robot.file = r.file();
     robot.line = r.line();
     for (const auto& other : scene_.robots()) {
       if (other.name == robot.name) r.Fail("duplicate robot name '" + robot.name + "'");
     }
+    const std::string prefix = robot.prefix;
+    const auto description = robot.description;
     scene_.AddRobot(std::move(robot));
+    AddRobotNodes(scene_, static_cast<int>(scene_.robots().size()) - 1, *description, prefix,
+                  meshes_);
   }
 
   Scene& scene_;

@@ -21,8 +21,8 @@ MeshMassProperties ComputeMeshMassProperties(const TriangleMesh& mesh) {
     first += v * (a + b + c) / 4.0;
     // covariance of a tetrahedron with one vertex at the origin: v/20 (sum x x^T + s s^T)
     const Eigen::Vector3d s = a + b + c;
-    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                          s * s.transpose());
+    second +=
+        v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
   MeshMassProperties out;
   if (std::abs(volume) < 1e-15) return out;

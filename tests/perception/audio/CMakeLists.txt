@@ -1,3 +1,3 @@
 kitchensim_add_test(perception_audio_test
-  SOURCES microphone_array_test.cpp
-  LIBS kitchensim_perception)
+  SOURCES microphone_array_test.cpp wav_file_test.cpp
+  LIBS kitchensim_perception PkgConfig::SNDFILE)

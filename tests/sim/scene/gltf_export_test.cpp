@@ -15,7 +15,8 @@ namespace {
 
 TEST(GltfExportTest, ExportedSceneImportsAgainWithTheSameNodes) {
   MeshCache meshes;
-  const Scene scene = LoadScene(std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml", meshes);
+  const Scene scene = LoadScene(
+      std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml", meshes);
   const auto path = std::filesystem::temp_directory_path() / "kitchensim_export_test.glb";
   ExportGltf(scene, scene.initial_world_poses(), path);
 

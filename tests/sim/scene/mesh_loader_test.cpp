@@ -30,14 +30,16 @@ class MeshFormatTest : public ::testing::Test {
     EXPECT_TRUE(m.Min().isApprox(Eigen::Vector3d::Zero(), 1e-6) || m.Min().norm() < 1e-6);
     EXPECT_TRUE(m.Max().isApprox(Eigen::Vector3d::Constant(s), 1e-6)) << m.Max().transpose();
     bool z_corner = false;
-    for (const auto& v : m.vertices) z_corner = z_corner || (v - Eigen::Vector3d(0, 0, s)).norm() < 1e-6;
+    for (const auto& v : m.vertices)
+      z_corner = z_corner || (v - Eigen::Vector3d(0, 0, s)).norm() < 1e-6;
     EXPECT_TRUE(z_corner) << "the +z corner must stay up";
   }
   std::filesystem::path dir_;
 };
 
-const char* kObj = "mtllib tet.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nusemtl red\n"
-                   "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+const char* kObj =
+    "mtllib tet.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nusemtl red\n"
+    "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 
 TEST_F(MeshFormatTest, ObjWithMtl) {
   Write("tet.mtl", "newmtl red\nKd 1 0 0\n");
@@ -47,10 +49,14 @@ TEST_F(MeshFormatTest, ObjWithMtl) {
 TEST_F(MeshFormatTest, StlAscii) {
   const std::string stl =
       "solid tet\n"
-      "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
-      "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
-      "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
-      "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+      "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 "
+      "0\nendloop\nendfacet\n"
+      "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 "
+      "1\nendloop\nendfacet\n"
+      "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 "
+      "0\nendloop\nendfacet\n"
+      "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 "
+      "1\nendloop\nendfacet\n"
       "endsolid tet\n";
   ExpectTetrahedron(LoadMesh(Write("tet_ascii.stl", stl)), 1.0);
 }
@@ -83,9 +89,11 @@ TEST_F(MeshFormatTest, Ply) {
 std::string Dae(const std::string& unit, const std::string& up, const std::string& positions) {
   return R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-  <asset><unit name="u" meter=")" + unit + R"("/><up_axis>)" + up + R"(</up_axis></asset>
+  <asset><unit name="u" meter=")" +
+         unit + R"("/><up_axis>)" + up + R"(</up_axis></asset>
   <library_geometries><geometry id="tet" name="tet"><mesh>
-    <source id="pos"><float_array id="pos-array" count="12">)" + positions + R"(</float_array>
+    <source id="pos"><float_array id="pos-array" count="12">)" +
+         positions + R"(</float_array>
       <technique_common><accessor source="#pos-array" count="4" stride="3">
         <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
       </accessor></technique_common></source>
@@ -102,12 +110,14 @@ std::string Dae(const std::string& unit, const std::string& up, const std::strin
 
 TEST_F(MeshFormatTest, DaeHonoursUnitAndZUp) {
   // centimetres, z up: 100 units along each axis is one metre, and z stays up
-  ExpectTetrahedron(LoadMesh(Write("tet_cm_zup.dae", Dae("0.01", "Z_UP", "0 0 0 100 0 0 0 100 0 0 0 100"))), 1.0);
+  ExpectTetrahedron(
+      LoadMesh(Write("tet_cm_zup.dae", Dae("0.01", "Z_UP", "0 0 0 100 0 0 0 100 0 0 0 100"))), 1.0);
 }
 
 TEST_F(MeshFormatTest, DaeYUpComesInZUp) {
   // the same tetrahedron modelled y-up: its "up" corner (0, 1, 0) must end at +z
-  const TriangleMesh m = LoadMesh(Write("tet_yup.dae", Dae("1", "Y_UP", "0 0 0 1 0 0 0 0 -1 0 1 0")));
+  const TriangleMesh m =
+      LoadMesh(Write("tet_yup.dae", Dae("1", "Y_UP", "0 0 0 1 0 0 0 0 -1 0 1 0")));
   ExpectTetrahedron(m, 1.0);
 }
 
@@ -159,8 +169,9 @@ TEST_F(MeshFormatTest, MissingEmptyAndBrokenFilesAreInputErrors) {
 }
 
 TEST_F(MeshFormatTest, DecompositionKeepsPiecesApart) {
-  const std::string two = std::string(kObj) + "o second\nv 2 0 0\nv 3 0 0\nv 2 1 0\nv 2 0 1\n"
-                                              "f 5 7 6\nf 5 6 8\nf 5 8 7\nf 6 7 8\n";
+  const std::string two = std::string(kObj) +
+                          "o second\nv 2 0 0\nv 3 0 0\nv 2 1 0\nv 2 0 1\n"
+                          "f 5 7 6\nf 5 6 8\nf 5 8 7\nf 6 7 8\n";
   const auto parts = LoadMeshParts(Write("two.obj", std::string("o first\n") + two));
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[0].triangles.size(), 4u);

@@ -63,7 +63,8 @@ nodes:
   ASSERT_EQ(scene.nodes().size(), 5u);
   const int ball = *scene.Find("ball");
   // base rotated 90 degrees about z: its +x child lands at world +y
-  EXPECT_TRUE(scene.initial_world_poses()[ball].translation().isApprox(Eigen::Vector3d(1, 1, 0), 1e-12));
+  EXPECT_TRUE(
+      scene.initial_world_poses()[ball].translation().isApprox(Eigen::Vector3d(1, 1, 0), 1e-12));
   EXPECT_EQ(scene.node(ball).shape->kind, Shape::Kind::kSphere);
   EXPECT_DOUBLE_EQ(scene.node(ball).body->mass_kg, 2.0);
   EXPECT_EQ(scene.node(*scene.Find("can")).shape->kind, Shape::Kind::kCylinder);
@@ -77,7 +78,8 @@ nodes:
 }
 
 TEST_F(SceneLoaderTest, IncludesInsertNodesUnderTheirParent) {
-  Write("props.yaml", "nodes:\n  - name: cup\n    shape: {sphere: 0.04}\n    pose: {xyz: [0, 0, 1]}\n");
+  Write("props.yaml",
+        "nodes:\n  - name: cup\n    shape: {sphere: 0.04}\n    pose: {xyz: [0, 0, 1]}\n");
   const auto path = Write("with_include.yaml", R"(
 nodes:
   - name: table
@@ -92,7 +94,8 @@ nodes:
 }
 
 TEST_F(SceneLoaderTest, TheDefaultKitchenLoads) {
-  const Scene scene = LoadScene(std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml", meshes_);
+  const Scene scene = LoadScene(
+      std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml", meshes_);
   int graspable = 0;
   std::set<std::string> kinds;
   for (const auto& n : scene.nodes()) {
@@ -121,7 +124,8 @@ struct BadScene {
   int line;  // expected line, 0 = any positive line
 };
 
-class MalformedSceneTest : public SceneLoaderTest, public ::testing::WithParamInterface<BadScene> {};
+class MalformedSceneTest : public SceneLoaderTest,
+                           public ::testing::WithParamInterface<BadScene> {};
 
 TEST_P(MalformedSceneTest, GivesFileLineAndKey) {
   const BadScene& bad = GetParam();
@@ -145,25 +149,37 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"syntax", "nodes:\n  - name: a\n    pose: {xyz: [0, 0\n", 0},
         BadScene{"unknown_key", "nodes:\n  - name: a\n    colour: red\n", 3},
         BadScene{"wrong_type", "nodes:\n  - name: a\n    shape: {sphere: big}\n", 3},
-        BadScene{"negative_mass", "nodes:\n  - name: a\n    shape: {sphere: 0.1}\n    body: {type: dynamic, mass: -1}\n", 4},
-        BadScene{"missing_mass", "nodes:\n  - name: a\n    shape: {sphere: 0.1}\n    body: {type: dynamic}\n", 4},
+        BadScene{
+            "negative_mass",
+            "nodes:\n  - name: a\n    shape: {sphere: 0.1}\n    body: {type: dynamic, mass: -1}\n",
+            4},
+        BadScene{"missing_mass",
+                 "nodes:\n  - name: a\n    shape: {sphere: 0.1}\n    body: {type: dynamic}\n", 4},
         BadScene{"nan_pose", "nodes:\n  - name: a\n    pose: {xyz: [0, .nan, 0]}\n", 3},
-        BadScene{"missing_mesh", "nodes:\n  - name: a\n    shape: {mesh: {file: nowhere.obj}}\n", 3},
+        BadScene{"missing_mesh", "nodes:\n  - name: a\n    shape: {mesh: {file: nowhere.obj}}\n",
+                 3},
         BadScene{"empty_mesh", "nodes:\n  - name: a\n    shape: {mesh: {file: empty.obj}}\n", 3},
         BadScene{"duplicate_name", "nodes:\n  - name: a\n  - name: a\n", 3},
         BadScene{"zero_size", "nodes:\n  - name: a\n    shape: {box: [1, 0, 1]}\n", 3},
         BadScene{"two_shapes", "nodes:\n  - name: a\n    shape: {box: [1, 1, 1], sphere: 1}\n", 3},
-        BadScene{"bad_body_type", "nodes:\n  - name: a\n    shape: {sphere: 1}\n    body: {type: floating}\n", 4},
+        BadScene{"bad_body_type",
+                 "nodes:\n  - name: a\n    shape: {sphere: 1}\n    body: {type: floating}\n", 4},
         BadScene{"unknown_material", "nodes:\n  - name: a\n    acoustic: jelly\n", 3},
         BadScene{"colour_range", "nodes:\n  - name: a\n    look: {rgb: [2, 0, 0]}\n", 3},
-        BadScene{"friction_negative", "nodes:\n  - name: a\n    shape: {sphere: 1}\n    body: {friction: -0.5}\n", 4},
+        BadScene{"friction_negative",
+                 "nodes:\n  - name: a\n    shape: {sphere: 1}\n    body: {friction: -0.5}\n", 4},
         BadScene{"zero_quaternion", "nodes:\n  - name: a\n    pose: {quat: [0, 0, 0, 0]}\n", 3},
-        BadScene{"two_rotations", "nodes:\n  - name: a\n    pose: {rpy: [0, 0, 0], quat: [1, 0, 0, 0]}\n", 3},
+        BadScene{"two_rotations",
+                 "nodes:\n  - name: a\n    pose: {rpy: [0, 0, 0], quat: [1, 0, 0, 0]}\n", 3},
         BadScene{"cyclic_include", "nodes:\n  - include: cycle_b.yaml\n", 0},
         BadScene{"missing_include", "nodes:\n  - include: nowhere.yaml\n", 2},
         BadScene{"missing_nodes", "name: x\n", 1},
-        BadScene{"dynamic_without_shape", "nodes:\n  - name: a\n    body: {type: dynamic, mass: 1}\n", 2},
-        BadScene{"bad_inertia", "nodes:\n  - name: a\n    shape: {sphere: 1}\n    body: {type: dynamic, mass: 1, inertia: [1, 1, 5]}\n", 4},
+        BadScene{"dynamic_without_shape",
+                 "nodes:\n  - name: a\n    body: {type: dynamic, mass: 1}\n", 2},
+        BadScene{"bad_inertia",
+                 "nodes:\n  - name: a\n    shape: {sphere: 1}\n    body: {type: dynamic, mass: 1, "
+                 "inertia: [1, 1, 5]}\n",
+                 4},
         BadScene{"missing_urdf", "nodes: []\nrobots:\n  - {name: r, urdf: nowhere.urdf}\n", 3}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.label); });
 

@@ -1,0 +1,4 @@
+add_executable(acoustics_bench acoustics_bench.cpp)
+kitchensim_target_defaults(acoustics_bench)
+target_link_libraries(acoustics_bench PRIVATE kitchensim_sim benchmark::benchmark)
+target_compile_definitions(acoustics_bench PRIVATE KITCHENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

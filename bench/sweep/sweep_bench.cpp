@@ -1,0 +1,150 @@
+// Sweep throughput and memory: episodes per second with --jobs 1 against --jobs 2 (the floor is
+// the one-thread run of the same sweep in the same process run), peak RSS per extra job, and
+// what re-loading an episode's scenario costs against loading it with its scene.
+//
+// Each sweep runs in a forked child so that its peak RSS (wait4's ru_maxrss) is its own.
+
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "cli/scenario.h"
+#include "cli/sweep/episode_draw.h"
+#include "cli/sweep/sweep_runner.h"
+#include "cli/sweep/sweep_spec.h"
+
+namespace kitchensim::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using cli::SweepSpec;
+
+constexpr int kEpisodes = 16;
+
+fs::path BenchDir() { return fs::temp_directory_path() / "kitchensim_sweep_bench"; }
+
+SweepSpec BenchSpec() {
+  fs::create_directories(BenchDir());
+  const fs::path file = BenchDir() / "sweep.yaml";
+  std::ofstream(file) << "scenario: " << KITCHENSIM_SOURCE_DIR
+                      << "/assets/scenarios/default.yaml\nepisodes: " << kEpisodes
+                      << "\nseed: 3\nparameters:\n  duration_s: {uniform: [1.5, 2.5]}\n"
+                         "  disturbances[0].drop.time: {uniform: [0.2, 1.0]}\n";
+  return cli::LoadSweepSpec(file);
+}
+
+void BM_Sweep(benchmark::State& state) {
+  const SweepSpec spec = BenchSpec();
+  const int jobs = static_cast<int>(state.range(0));
+  double peak_rss_mib = 0.0;
+  for (auto _ : state) {
+    const fs::path out = BenchDir() / ("out_" + std::to_string(jobs));
+    fs::remove_all(out);
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t child = ::fork();
+    if (child == 0) {
+      cli::SweepOptions options;
+      options.jobs = jobs;
+      options.out = out;
+      const cli::SweepReport report = cli::RunSweep(spec, options);
+      ::_exit(report.finished ? 0 : 1);
+    }
+    int status = 0;
+    rusage usage{};
+    ::wait4(child, &status, 0, &usage);
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) state.SkipWithError("sweep failed");
+    state.SetIterationTime(wall_s);
+    peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB
+  }
+  state.counters["episodes_per_s"] = benchmark::Counter(
+      kEpisodes * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MiB"] = peak_rss_mib;
+}
+BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->UseManualTime()->Iterations(1)->Repetitions(3)->Unit(
+    benchmark::kSecond);
+
+// What a sweep pays per episode to make its scenario: parse the base text, set the values, run
+// the scenario loader with the base scene shared...
+void BM_InstantiateScenario(benchmark::State& state) {
+  const SweepSpec spec = BenchSpec();
+  sim::MeshCache meshes;
+  const cli::ScenarioTemplate base(spec.scenario, meshes);
+  const cli::EpisodeDraw draw = cli::DrawEpisode(spec, 0);
+  for (auto _ : state) benchmark::DoNotOptimize(base.Instantiate(spec, draw.values, meshes));
+}
+BENCHMARK(BM_InstantiateScenario)->Repetitions(3)->Unit(benchmark::kMicrosecond);
+
+// ...against loading the scenario and its scene from the files (with a warm mesh cache).
+void BM_LoadScenarioWithScene(benchmark::State& state) {
+  const SweepSpec spec = BenchSpec();
+  sim::MeshCache meshes;
+  for (auto _ : state) benchmark::DoNotOptimize(cli::LoadScenario(spec.scenario, meshes));
+}
+BENCHMARK(BM_LoadScenarioWithScene)->Repetitions(3)->Unit(benchmark::kMicrosecond);
+
+// Keeps the median real time and counters of each benchmark to print the ratios at the end.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
+        time_[r.run_name.str()] = r.GetAdjustedRealTime();
+        counters_[r.run_name.str()] = r.counters;
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  double Time(const std::string& prefix) const { return Find(time_, prefix); }
+  double Counter(const std::string& prefix, const std::string& name) const {
+    for (const auto& [key, counters] : counters_) {
+      if (key.rfind(prefix, 0) == 0 && counters.count(name)) return counters.at(name);
+    }
+    return 0.0;
+  }
+
+ private:
+  static double Find(const std::map<std::string, double>& m, const std::string& prefix) {
+    for (const auto& [key, value] : m) {
+      if (key.rfind(prefix, 0) == 0) return value;
+    }
+    return 0.0;
+  }
+  std::map<std::string, double> time_;
+  std::map<std::string, benchmark::UserCounters> counters_;
+};
+
+}  // namespace
+}  // namespace kitchensim::bench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  kitchensim::bench::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const double rate1 = reporter.Counter("BM_Sweep/1/", "episodes_per_s");
+  const double rate2 = reporter.Counter("BM_Sweep/2/", "episodes_per_s");
+  const double rss1 = reporter.Counter("BM_Sweep/1/", "peak_rss_MiB");
+  const double rss2 = reporter.Counter("BM_Sweep/2/", "peak_rss_MiB");
+  const double instantiate = reporter.Time("BM_InstantiateScenario");
+  const double load = reporter.Time("BM_LoadScenarioWithScene");
+  std::printf(
+      "\nsweep: --jobs 1 %.2f episodes/s, --jobs 2 %.2f episodes/s: speed-up %.2fx "
+      "(target >= 1.85x on 2 idle cores)\n",
+      rate1, rate2, rate1 > 0 ? rate2 / rate1 : 0.0);
+  std::printf("sweep: peak RSS --jobs 1 %.1f MiB, --jobs 2 %.1f MiB: %.1f MiB per extra job\n",
+              rss1, rss2, rss2 - rss1);
+  std::printf(
+      "sweep: per-episode scenario instantiation %.0f us vs full load with scene %.0f us "
+      "(%.2fx)\n",
+      instantiate, load, load > 0 ? instantiate / load : 0.0);
+  benchmark::Shutdown();
+  return 0;
+}

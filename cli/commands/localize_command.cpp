@@ -1,0 +1,82 @@
+#include "cli/commands/localize_command.h"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "common/atomic_file.h"
+#include "common/csv.h"
+#include "common/input_error.h"
+#include "perception/audio/microphone_array.h"
+#include "perception/audio/sound_classifier.h"
+#include "perception/audio/sound_event_detector.h"
+#include "perception/audio/wav_file.h"
+
+namespace kitchensim::cli {
+namespace {
+
+struct LocalizeOptions {
+  std::string recording;
+  std::string array;
+  std::string out;
+  std::string classifier = KITCHENSIM_ASSETS_DIR "/audio/sound_classifier.yaml";
+};
+
+std::string EventsCsv(const std::vector<perception::SoundEvent>& events) {
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  std::string csv = CsvRow({"time_s", "azimuth_deg", "elevation_deg", "class", "confidence",
+                            "snr_db", "peak_sharpness", "direction_confidence", "duration_s"});
+  for (const auto& e : events) {
+    csv += CsvRow({FormatDouble(e.time_s), FormatDouble(e.direction.azimuth_rad * kRadToDeg),
+                   FormatDouble(e.direction.elevation_rad * kRadToDeg),
+                   std::string(perception::SoundClassName(e.classification.sound_class)),
+                   FormatDouble(e.classification.confidence), FormatDouble(e.snr_db),
+                   FormatDouble(e.peak_sharpness), FormatDouble(e.direction_confidence),
+                   FormatDouble(e.duration_s)});
+  }
+  return csv;
+}
+
+void RunLocalize(const LocalizeOptions& options, CommandContext& context) {
+  const perception::MicrophoneArray array = perception::LoadMicrophoneArray(options.array);
+  const perception::SoundClassifier classifier =
+      perception::LoadSoundClassifier(options.classifier);
+  const perception::MultichannelAudio recording = perception::ReadWav(options.recording);
+  if (recording.channels != static_cast<int>(array.p_MMic.size())) {
+    throw InputError(options.recording, 0, "channels",
+                     "expected " + std::to_string(array.p_MMic.size()) +
+                         " channels, one per microphone of " + options.array + ", found " +
+                         std::to_string(recording.channels));
+  }
+  const auto events = perception::DetectSoundEvents(recording, array, classifier);
+  const std::string csv = EventsCsv(events);
+  if (options.out.empty()) {
+    context.out << csv;
+  } else {
+    WriteFileAtomically(options.out, csv);
+    context.out << events.size() << " sound events written to " << options.out << "\n";
+  }
+}
+
+}  // namespace
+
+void AddLocalizeCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<LocalizeOptions>();
+  CLI::App* command = app.add_subcommand(
+      "localize",
+      "Detect, localise and classify the sound events of a multichannel WAV recording.\n"
+      "One CSV row per event: time_s, azimuth_deg, elevation_deg (array frame: x forward, y left,\n"
+      "z up; azimuth counter-clockwise from x), class (impact, alarm, unknown), confidence (of "
+      "the\n"
+      "class), snr_db, peak_sharpness, direction_confidence, duration_s.");
+  command->add_option("recording", options->recording, "the WAV file (one channel per microphone)")
+      ->required();
+  command->add_option("--array", options->array, "the microphone array file (YAML)")->required();
+  command->add_option("--out", options->out, "write the events here (CSV) instead of stdout");
+  command->add_option("--classifier", options->classifier, "the sound classifier (YAML)")
+      ->capture_default_str();
+  command->callback([options, &context] { RunLocalize(*options, context); });
+}
+
+}  // namespace kitchensim::cli

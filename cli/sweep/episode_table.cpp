@@ -1,0 +1,88 @@
+#include "cli/sweep/episode_table.h"
+
+#include <algorithm>
+
+#include "common/csv.h"
+
+namespace kitchensim::cli {
+namespace {
+
+std::string NoNewlines(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  return text;
+}
+
+}  // namespace
+
+const std::vector<SummaryColumn>& EpisodeSummaryColumns() {
+  static const std::vector<SummaryColumn> kColumns = {
+      {"outcome", [](const EpisodeSummary& s) { return s.outcome; }},
+      {"failure_reason", [](const EpisodeSummary& s) { return NoNewlines(s.failure_reason); }},
+      {"sim_time_s", [](const EpisodeSummary& s) { return FormatDouble(s.sim_time_s); }},
+      {"physics_steps", [](const EpisodeSummary& s) { return std::to_string(s.physics_steps); }},
+      {"control_ticks", [](const EpisodeSummary& s) { return std::to_string(s.control_ticks); }},
+      {"impacts", [](const EpisodeSummary& s) { return std::to_string(s.impacts); }},
+      {"disturbances", [](const EpisodeSummary& s) { return std::to_string(s.disturbances); }},
+      // the scenario's own random draws (name=value;...), one column whatever their number
+      {"scenario_draws",
+       [](const EpisodeSummary& s) {
+         std::string text;
+         for (const auto& [name, value] : s.sampled) {
+           text += (text.empty() ? "" : ";") + name + "=" + FormatDouble(value);
+         }
+         return text;
+       }},
+  };
+  return kColumns;
+}
+
+std::vector<std::string> EpisodeHeader(const SweepSpec& spec) {
+  std::vector<std::string> header = {"index", "policy", "seed"};
+  for (const SweepParameter& p : spec.parameters) header.push_back(p.path);
+  for (const SummaryColumn& c : EpisodeSummaryColumns()) header.push_back(c.name);
+  return header;
+}
+
+std::string EpisodeRow(const EpisodeDraw& draw, const std::string& policy,
+                       const EpisodeSummary& summary) {
+  std::vector<std::string> fields = {std::to_string(draw.index), policy, std::to_string(draw.seed)};
+  for (const std::string& v : draw.values) fields.push_back(NoNewlines(v));
+  for (const SummaryColumn& c : EpisodeSummaryColumns()) fields.push_back(c.format(summary));
+  return CsvRow(fields);
+}
+
+std::optional<EpisodeRecord> ParseEpisodeRow(const std::string& line, const SweepSpec& spec) {
+  if (line.empty() || line.back() != '\n') return std::nullopt;
+  EpisodeRecord r;
+  r.line = line;
+  r.fields = SplitCsvRow(std::string_view(line).substr(0, line.size() - 1));
+  if (r.fields.size() != EpisodeHeader(spec).size()) return std::nullopt;
+  try {
+    std::size_t used = 0;
+    r.index = std::stoll(r.fields[0], &used);
+    if (used != r.fields[0].size() || r.index < 0 || r.index >= spec.episodes) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  r.policy = r.fields[1];
+  if (std::find(spec.policies.begin(), spec.policies.end(), r.policy) == spec.policies.end()) {
+    return std::nullopt;
+  }
+  return r;
+}
+
+std::string EpisodesCsv(const SweepSpec& spec, std::vector<EpisodeRecord> rows) {
+  auto rank = [&spec](const std::string& policy) {
+    return std::find(spec.policies.begin(), spec.policies.end(), policy) - spec.policies.begin();
+  };
+  std::sort(rows.begin(), rows.end(), [&rank](const EpisodeRecord& a, const EpisodeRecord& b) {
+    if (a.index != b.index) return a.index < b.index;
+    return rank(a.policy) < rank(b.policy);
+  });
+  std::string text = CsvRow(EpisodeHeader(spec));
+  for (const EpisodeRecord& r : rows) text += r.line;
+  return text;
+}
+
+}  // namespace kitchensim::cli

@@ -1,0 +1,114 @@
+#include "perception/audio/wav_file.h"
+
+#include <sndfile.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "common/input_error.h"
+
+namespace kitchensim::perception {
+namespace {
+
+struct SndfileCloser {
+  void operator()(SNDFILE* file) const { sf_close(file); }
+};
+using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
+
+[[noreturn]] void Fail(const std::filesystem::path& path, const std::string& message) {
+  throw InputError(path.string(), 0, "", message);
+}
+
+// libsndfile accepts a truncated file and reports the frames that are really there; the header's
+// promise is only visible in its log, where it notes the mismatch. A recording cut short is a
+// damaged input, so it is refused rather than read silently short.
+bool LogSaysTruncated(SNDFILE* file) {
+  char log[4096] = {};
+  sf_command(file, SFC_GET_LOG_INFO, log, sizeof(log));
+  const std::string text(log);
+  return text.find("truncated") != std::string::npos || text.find("should be") != std::string::npos;
+}
+
+}  // namespace
+
+MultichannelAudio ReadWav(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) Fail(path, "cannot open the file: it does not exist");
+  if (std::filesystem::file_size(path) == 0) Fail(path, "expected a WAV file, found an empty file");
+  SF_INFO info{};
+  SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
+  if (!file) {
+    Fail(path, std::string("expected a WAV file, libsndfile says: ") + sf_strerror(nullptr));
+  }
+  const int major = info.format & SF_FORMAT_TYPEMASK;
+  if (major != SF_FORMAT_WAV && major != SF_FORMAT_WAVEX) {
+    Fail(path, "expected a WAV file, found another audio format");
+  }
+  if (info.frames <= 0 || info.channels <= 0) Fail(path, "expected samples, found none");
+  if (LogSaysTruncated(file.get())) {
+    Fail(path, "the file is truncated: its header promises more samples than it holds");
+  }
+  std::vector<float> interleaved(static_cast<std::size_t>(info.frames * info.channels));
+  const sf_count_t read = sf_readf_float(file.get(), interleaved.data(), info.frames);
+  if (read != info.frames) {
+    Fail(path, "the file is truncated: expected " + std::to_string(info.frames) + " frames, read " +
+                   std::to_string(read));
+  }
+  MultichannelAudio audio(info.channels, info.frames, static_cast<double>(info.samplerate));
+  for (int c = 0; c < info.channels; ++c) {
+    float* channel = audio.Channel(c);
+    for (sf_count_t n = 0; n < info.frames; ++n) channel[n] = interleaved[n * info.channels + c];
+  }
+  return audio;
+}
+
+void WriteWav(const std::filesystem::path& path, const MultichannelAudio& audio,
+              const WavWriteOptions& options) {
+  if (audio.channels <= 0 || audio.frames <= 0) {
+    throw InputError(path.string(), 0, "", "cannot write a WAV file without samples");
+  }
+  if (audio.samples.size() != static_cast<std::size_t>(audio.channels * audio.frames)) {
+    throw std::logic_error("WriteWav: buffer size does not match channels x frames");
+  }
+  const int rate = static_cast<int>(audio.sample_rate_hz + 0.5);
+  if (rate <= 0 || std::abs(rate - audio.sample_rate_hz) > 1e-9) {
+    throw InputError(path.string(), 0, "sample_rate_hz",
+                     "a WAV file needs a positive whole sample rate, found " +
+                         std::to_string(audio.sample_rate_hz));
+  }
+  SF_INFO info{};
+  info.samplerate = rate;
+  info.channels = audio.channels;
+  info.format = (options.extensible ? SF_FORMAT_WAVEX : SF_FORMAT_WAV) |
+                (options.format == WavSampleFormat::kPcm16 ? SF_FORMAT_PCM_16 : SF_FORMAT_FLOAT);
+
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::filesystem::path tmp_path = path;
+  tmp_path += ".tmp." + std::to_string(::getpid());
+  {
+    SndfilePtr file(sf_open(tmp_path.c_str(), SFM_WRITE, &info));
+    if (!file) {
+      throw std::runtime_error("cannot write " + tmp_path.string() + ": " + sf_strerror(nullptr));
+    }
+    // without clipping, libsndfile wraps out-of-range floats around in integer formats
+    sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
+    std::vector<float> interleaved(audio.samples.size());
+    for (int c = 0; c < audio.channels; ++c) {
+      const float* channel = audio.Channel(c);
+      for (std::int64_t n = 0; n < audio.frames; ++n) {
+        interleaved[n * audio.channels + c] = channel[n];
+      }
+    }
+    const sf_count_t written = sf_writef_float(file.get(), interleaved.data(), audio.frames);
+    if (written != audio.frames) {
+      std::filesystem::remove(tmp_path);
+      throw std::runtime_error("write failed: " + tmp_path.string());
+    }
+    sf_write_sync(file.get());
+  }
+  std::filesystem::rename(tmp_path, path);
+}
+
+}  // namespace kitchensim::perception

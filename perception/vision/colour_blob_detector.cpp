@@ -1,0 +1,161 @@
+#include "perception/vision/colour_blob_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace kitchensim::perception {
+namespace {
+
+// HSV value of an 8-bit BGR pixel: its largest channel.
+inline int Value(const unsigned char* bgr) { return std::max({bgr[0], bgr[1], bgr[2]}); }
+
+// The value below which `fraction` of the pixels lie, in [0, 1].
+double ValuePercentile(const cv::Mat& bgr, double fraction) {
+  int hist[256] = {0};
+  for (int r = 0; r < bgr.rows; ++r) {
+    const unsigned char* row = bgr.ptr<unsigned char>(r);
+    for (int c = 0; c < bgr.cols; ++c) ++hist[Value(row + 3 * c)];
+  }
+  const double target = fraction * static_cast<double>(bgr.total());
+  double count = 0.0;
+  for (int i = 0; i < 256; ++i) {
+    count += hist[i];
+    if (count >= target) return i / 255.0;
+  }
+  return 1.0;
+}
+
+}  // namespace
+
+cv::Mat ColourBlobDetector::Mask(const cv::Mat& bgr, const ColourRange& range) const {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    throw std::invalid_argument("ColourBlobDetector: expected an 8-bit 3-channel image");
+  }
+  double v_lo = range.value_min, v_hi = range.value_max;
+  if (range.value_relative) {
+    const double reference = std::max(ValuePercentile(bgr, 0.99), 1.0 / 255.0);
+    v_lo *= reference;
+    // a value_max of 1 means "up to the brightest", not "up to the reference"
+    v_hi = v_hi >= 1.0 ? 1.0 : std::min(1.0, v_hi * reference);
+  }
+  // one pass over the 8-bit pixels with hue in degrees at full precision: OpenCV's 8-bit HSV
+  // quantises hue to 2 deg, and a float HSV image costs two large temporaries per frame
+  const bool any_hue = range.AnyHue();
+  const bool wraps = range.hue_lo_deg > range.hue_hi_deg;
+  const float h_lo = static_cast<float>(range.hue_lo_deg);
+  const float h_hi = static_cast<float>(range.hue_hi_deg);
+  const float s_lo = static_cast<float>(range.saturation_min) - 1e-6f;
+  const float s_hi = static_cast<float>(range.saturation_max) + 1e-6f;
+  const float value_lo = static_cast<float>(v_lo * 255.0) - 1e-3f;
+  const float value_hi = static_cast<float>(v_hi * 255.0) + 1e-3f;
+  cv::Mat mask(bgr.size(), CV_8U);
+  for (int r = 0; r < bgr.rows; ++r) {
+    const unsigned char* in = bgr.ptr<unsigned char>(r);
+    unsigned char* out = mask.ptr<unsigned char>(r);
+    for (int c = 0; c < bgr.cols; ++c, in += 3) {
+      const int b = in[0], g = in[1], red = in[2];
+      const int max = std::max({b, g, red});
+      const int min = std::min({b, g, red});
+      bool keep = max >= value_lo && max <= value_hi && max > 0;
+      if (keep) {
+        const float delta = static_cast<float>(max - min);
+        const float saturation = delta / static_cast<float>(max);
+        keep = saturation >= s_lo && saturation <= s_hi;
+        if (keep && !any_hue) {
+          float hue = 0.0f;
+          if (delta > 0.0f) {
+            if (max == red) {
+              hue = 60.0f * static_cast<float>(g - b) / delta;
+              if (hue < 0.0f) hue += 360.0f;
+            } else if (max == g) {
+              hue = 60.0f * static_cast<float>(b - red) / delta + 120.0f;
+            } else {
+              hue = 60.0f * static_cast<float>(red - g) / delta + 240.0f;
+            }
+          }
+          keep = wraps ? (hue >= h_lo || hue <= h_hi) : (hue >= h_lo && hue <= h_hi);
+        }
+      }
+      out[c] = keep ? 255 : 0;
+    }
+  }
+  if (options_.open_radius_px > 0) {
+    const int size = 2 * options_.open_radius_px + 1;
+    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size));
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
+  }
+  return mask;
+}
+
+std::vector<Blob> ColourBlobDetector::Detect(const cv::Mat& bgr, const ColourRange& range) const {
+  const cv::Mat mask = Mask(bgr, range);
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const double max_area = options_.max_area_fraction * static_cast<double>(mask.total());
+
+  std::vector<Blob> blobs;
+  for (int label = 1; label < count; ++label) {
+    const double area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area < options_.min_area_px || area > max_area) continue;
+    const cv::Rect bbox(
+        stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+        stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+    const cv::Mat region = (labels(bbox) == label);
+
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(region, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, bbox.tl());
+    if (contours.empty()) continue;
+    const auto& contour =
+        *std::max_element(contours.begin(), contours.end(),
+                          [](const auto& a, const auto& b) { return a.size() < b.size(); });
+    std::vector<cv::Point> hull;
+    cv::convexHull(contour, hull);
+    // contour areas run through pixel centres; half a pixel of rim keeps small blobs comparable
+    const double hull_area = cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true) + 1.0;
+    const cv::RotatedRect box = cv::minAreaRect(contour);
+    const double short_side =
+        std::max(1.0, static_cast<double>(std::min(box.size.width, box.size.height)) + 1.0);
+    const double long_side = static_cast<double>(std::max(box.size.width, box.size.height)) + 1.0;
+
+    Blob blob;
+    const cv::Moments moments = cv::moments(region, true);
+    blob.centroid_px = {bbox.x + moments.m10 / moments.m00, bbox.y + moments.m01 / moments.m00};
+    // a pixel is a unit square, not a point: its own variance 1/12 is not the region's spread
+    blob.half_extent_px = {2.0 * std::sqrt(std::max(0.0, moments.mu20 / moments.m00 - 1.0 / 12.0)),
+                           2.0 * std::sqrt(std::max(0.0, moments.mu02 / moments.m00 - 1.0 / 12.0))};
+    blob.bbox = bbox;
+    blob.area_px = area;
+    blob.solidity = std::min(1.0, area / hull_area);
+    blob.aspect = long_side / short_side;
+    blob.touches_border =
+        bbox.x == 0 || bbox.y == 0 || bbox.br().x == mask.cols || bbox.br().y == mask.rows;
+    if (blob.solidity < options_.min_solidity || blob.aspect > options_.max_aspect) continue;
+    cv::Mat hsv_value;
+    {
+      // HSV value is max(R, G, B)
+      std::vector<cv::Mat> channels;
+      cv::split(bgr(bbox), channels);
+      hsv_value = cv::max(cv::max(channels[0], channels[1]), channels[2]);
+    }
+    blob.mean_brightness = cv::mean(hsv_value, region)[0] / 255.0;
+    blob.contour = contour;
+    blobs.push_back(std::move(blob));
+  }
+  std::sort(blobs.begin(), blobs.end(),
+            [](const Blob& a, const Blob& b) { return a.area_px > b.area_px; });
+  return blobs;
+}
+
+double MeanBrightness(const cv::Mat& bgr, const cv::Rect& roi) {
+  if (bgr.empty()) return 0.0;
+  const cv::Rect clipped =
+      roi.empty() ? cv::Rect(0, 0, bgr.cols, bgr.rows) : (roi & cv::Rect(0, 0, bgr.cols, bgr.rows));
+  if (clipped.empty()) return 0.0;
+  const cv::Scalar mean = cv::mean(bgr(clipped));
+  // ITU-R BT.601 luma, the weights of cv::COLOR_BGR2GRAY
+  return (0.114 * mean[0] + 0.587 * mean[1] + 0.299 * mean[2]) / 255.0;
+}
+
+}  // namespace kitchensim::perception

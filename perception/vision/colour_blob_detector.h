@@ -1,0 +1,56 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "perception/vision/object_appearance.h"
+
+namespace kitchensim::perception {
+
+/// One connected region of object-coloured pixels. Pixel coordinates as in CameraModel.
+struct Blob {
+  cv::Point2d centroid_px;  ///< centroid of the region's pixels [px]
+  /// Half the horizontal and vertical extent of the ellipse with the region's second moments
+  /// (2 sqrt(mu20 / m00), 2 sqrt(mu02 / m00)) [px]: sub-pixel, unlike the bounding box.
+  cv::Point2d half_extent_px;
+  cv::Rect bbox;                   ///< bounding box [px]
+  double area_px = 0.0;            ///< pixel count
+  double mean_brightness = 0;      ///< mean HSV value of the region's pixels, [0, 1]
+  double solidity = 0.0;           ///< area / convex hull area, (0, 1]
+  double aspect = 0.0;             ///< long / short side of the minimum-area rectangle, >= 1
+  bool touches_border = false;     ///< the region reaches the image edge (it may be cut off)
+  std::vector<cv::Point> contour;  ///< outer contour [px]
+};
+
+/// Shape checks that reject speckle, reflections and colour-alike clutter.
+struct DetectorOptions {
+  double min_area_px = 25.0;       ///< smaller regions are noise
+  double max_area_fraction = 0.6;  ///< of the image; larger regions are walls, not props
+  double min_solidity = 0.8;       ///< the target props are convex; occlusion makes them less so
+  double max_aspect = 3.0;         ///< a cup, bowl, can or box seen from any side
+  int open_radius_px = 1;          ///< morphological opening that removes single-pixel noise
+};
+
+/// Finds object-coloured regions by thresholding hue and saturation, which a change of light
+/// level leaves nearly unchanged, then checks each region's shape.
+class ColourBlobDetector {
+ public:
+  explicit ColourBlobDetector(DetectorOptions options = {}) : options_(options) {}
+
+  /// @param bgr 8-bit, 3-channel image (OpenCV's BGR order), any size.
+  /// @return regions that pass the shape checks, largest first.
+  std::vector<Blob> Detect(const cv::Mat& bgr, const ColourRange& range) const;
+  /// The binary mask (CV_8U, 255 = in range) before the shape checks.
+  cv::Mat Mask(const cv::Mat& bgr, const ColourRange& range) const;
+
+  const DetectorOptions& options() const { return options_; }
+
+ private:
+  DetectorOptions options_;
+};
+
+/// Mean brightness of a region of an 8-bit BGR image in [0, 1] (mean of the grey image / 255);
+/// an empty roi means the whole image.
+double MeanBrightness(const cv::Mat& bgr, const cv::Rect& roi = cv::Rect());
+
+}  // namespace kitchensim::perception

@@ -1,0 +1,96 @@
+#include "perception/vision/palm_camera_localizer.h"
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "perception/vision/calibration_file.h"
+
+namespace kitchensim::perception {
+
+PalmCameraLocalizer::PalmCameraLocalizer(CameraModel model, PalmCameraLocalizerOptions options)
+    : model_(std::move(model)), options_(options), detector_(options.detector) {
+  ValidateCameraModel(model_, "<camera calibration>");
+}
+
+VisualEstimate PalmCameraLocalizer::Locate(const cv::Mat& image, const ColourRange& colour,
+                                           double size_m, double time_s) const {
+  if (image.type() != CV_8UC3 || image.size() != model_.size()) {
+    throw std::invalid_argument(
+        "PalmCameraLocalizer: expected an 8-bit BGR image of the calibrated size");
+  }
+  if (!(size_m > 0.0)) throw std::invalid_argument("PalmCameraLocalizer: size_m must be positive");
+  VisualEstimate estimate;
+  estimate.time_s = time_s;
+  estimate.camera = "palm";
+  estimate.features.illumination_image = MeanBrightness(image);
+  estimate.features.illumination = estimate.features.illumination_image;
+
+  const std::vector<Blob> blobs = detector_.Detect(image, colour);
+  const Blob* blob = nullptr;
+  for (const Blob& candidate : blobs) {
+    if (!candidate.touches_border) {
+      blob = &candidate;
+      break;
+    }
+  }
+  if (blob == nullptr) return estimate;
+
+  // undistort the contour: area and centroid in normalised coordinates (focal length 1)
+  std::vector<cv::Point2f> contour_px(blob->contour.begin(), blob->contour.end());
+  std::vector<cv::Point2f> contour_n;
+  cv::undistortPoints(contour_px, contour_n, model_.K, model_.dist, cv::noArray(), cv::noArray(),
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 1e-9));
+  const cv::Moments moments_n = cv::moments(contour_n);
+  const double contour_area_px = cv::contourArea(blob->contour);
+  if (moments_n.m00 <= 0.0 || contour_area_px <= 0.0) return estimate;
+  // the contour runs through the rim pixels' centres and so encloses less than the pixel count;
+  // scale the undistorted area by the same ratio
+  const double area_n = moments_n.m00 * blob->area_px / contour_area_px;
+  const double diameter_n = 2.0 * std::sqrt(area_n / std::numbers::pi);
+  const double x_n = moments_n.m10 / moments_n.m00;
+  const double y_n = moments_n.m01 / moments_n.m00;
+  const double f = std::sqrt(model_.fx() * model_.fy());
+
+  Eigen::Vector3d p_CO;
+  if (options_.silhouette == SilhouetteModel::kDisc) {
+    const double z = size_m / diameter_n;
+    p_CO = Eigen::Vector3d(x_n * z, y_n * z, z);
+  } else {
+    const double alpha = std::atan(0.5 * diameter_n);
+    const double distance = 0.5 * size_m / std::sin(alpha);
+    p_CO = distance * Eigen::Vector3d(x_n, y_n, 1.0).normalized();
+  }
+
+  // covariance: depth from the relative diameter and size errors, lateral from the centroid
+  const double z = p_CO.z();
+  const double diameter_px = diameter_n * f;
+  const double rel_z =
+      std::hypot(options_.diameter_sigma_px / diameter_px, options_.size_relative_sigma);
+  const double sigma_n = options_.centroid_sigma_px / f;
+  const Eigen::Vector3d ray(x_n, y_n, 1.0);
+  Eigen::Matrix3d covariance = (rel_z * z) * (rel_z * z) * ray * ray.transpose();
+  covariance(0, 0) += z * z * sigma_n * sigma_n;
+  covariance(1, 1) += z * z * sigma_n * sigma_n;
+
+  estimate.detected = true;
+  estimate.p_CO = p_CO;
+  estimate.covariance = covariance;
+  estimate.pixel_px = model_.Project(cv::Vec3d(p_CO.x(), p_CO.y(), p_CO.z()));
+  estimate.apparent_diameter_px = diameter_px;
+
+  QualityFeatures& q = estimate.features;
+  const cv::Rect& box = blob->bbox;
+  q.illumination = MeanBrightness(image, cv::Rect(box.x - box.width / 2, box.y - box.height / 2,
+                                                  2 * box.width, 2 * box.height));
+  q.range_m = p_CO.norm();
+  q.range_normalized = options_.good_range.Normalized(q.range_m);
+  q.noise_m = std::sqrt(covariance.trace());
+  q.fresh = true;
+  q.availability = 1.0;
+  return estimate;
+}
+
+}  // namespace kitchensim::perception

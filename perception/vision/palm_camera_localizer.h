@@ -1,0 +1,55 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "perception/vision/camera_model.h"
+#include "perception/vision/colour_blob_detector.h"
+#include "perception/vision/visual_estimate.h"
+
+namespace kitchensim::perception {
+
+/// How the object's silhouette relates to its size, for ranging from apparent size.
+enum class SilhouetteModel {
+  /// A disc facing the camera (a mug, bowl or plate seen from above by the palm camera): its
+  /// undistorted image is a circle of diameter f D / z wherever it is in view, so z = f D / d.
+  kDisc,
+  /// A ball of diameter D: the silhouette's angular radius alpha gives the centre distance
+  /// D / (2 sin alpha); exact on the optical axis, slightly short far off it.
+  kSphere,
+};
+
+struct PalmCameraLocalizerOptions {
+  double centroid_sigma_px = 0.5;     ///< 1-sigma centroid noise [px]
+  double diameter_sigma_px = 0.7;     ///< 1-sigma noise of the apparent diameter [px]
+  double size_relative_sigma = 0.02;  ///< 1-sigma relative uncertainty of the object's size
+  SilhouetteModel silhouette = SilhouetteModel::kDisc;
+  WorkingRange good_range{0.1, 0.4};  ///< the palm camera approaching a grasp
+  DetectorOptions detector;
+};
+
+/// Monocular localisation with a known object size: the bearing from the undistorted
+/// silhouette's centroid, the range from its apparent size. The silhouette's contour is
+/// undistorted point by point, so wide-angle distortion does not bias the range.
+///
+/// A silhouette cut by the image border gives no estimate: its size would be wrong.
+/// p_CO and the covariance are in the camera frame C (OpenCV optical); camera name "palm".
+class PalmCameraLocalizer {
+ public:
+  /// @throws InputError (source "<camera calibration>") for an invalid model.
+  explicit PalmCameraLocalizer(CameraModel model, PalmCameraLocalizerOptions options = {});
+
+  /// @param image 8-bit BGR of the calibration's size. @param size_m the object's
+  ///        characteristic diameter (ObjectAppearance::size_m), > 0.
+  /// @throws std::invalid_argument on a wrong image size or type or a non-positive size.
+  VisualEstimate Locate(const cv::Mat& image, const ColourRange& colour, double size_m,
+                        double time_s = 0.0) const;
+
+  const CameraModel& model() const { return model_; }
+
+ private:
+  CameraModel model_;
+  PalmCameraLocalizerOptions options_;
+  ColourBlobDetector detector_;
+};
+
+}  // namespace kitchensim::perception

@@ -1,0 +1,155 @@
+#include "perception/vision/stereo_localizer.h"
+
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "common/input_error.h"
+
+namespace kitchensim::perception {
+namespace internal {
+
+double BisectorCoordinate(double centre_px, double half_extent_px, double f, double c) {
+  const double lo = std::atan((centre_px - half_extent_px - c) / f);
+  const double hi = std::atan((centre_px + half_extent_px - c) / f);
+  return c + f * std::tan(0.5 * (lo + hi));
+}
+
+cv::Point2d SilhouetteCentrePixel(const Blob& blob, double f, double cx, double cy) {
+  return {BisectorCoordinate(blob.centroid_px.x, blob.half_extent_px.x, f, cx),
+          BisectorCoordinate(blob.centroid_px.y, blob.half_extent_px.y, f, cy)};
+}
+
+}  // namespace internal
+
+StereoLocalizer::StereoLocalizer(StereoCameraModel model, StereoLocalizerOptions options)
+    : model_(std::move(model)), options_(options), detector_(options.detector) {
+  if (model_.left.size() != model_.right.size()) {
+    throw InputError("<stereo calibration>", 0, "image_width",
+                     "left and right images must have the same size");
+  }
+  cv::Mat R1, R2, P1, P2, Q;
+  cv::stereoRectify(model_.left.K, model_.left.dist, model_.right.K, model_.right.dist,
+                    model_.left.size(), model_.R, model_.T, R1, R2, P1, P2, Q,
+                    cv::CALIB_ZERO_DISPARITY, -1.0);
+  R1_ = cv::Matx33d(R1);
+  P1_ = cv::Matx34d(P1);
+  P2_ = cv::Matx34d(P2);
+  // horizontal pair: P2 = [f 0 cx -f*b; ...] with the right camera to the right of the left one
+  baseline_m_ = -P2_(0, 3) / P2_(0, 0);
+  if (!(baseline_m_ > 0.0) || std::abs(P2_(1, 3)) > 1e-9 * std::abs(P2_(0, 3))) {
+    throw InputError("<stereo calibration>", 0, "T",
+                     "expected a horizontal stereo pair with the right camera to the right of "
+                     "the left one (T[0] < 0)");
+  }
+  cv::initUndistortRectifyMap(model_.left.K, model_.left.dist, R1, P1, model_.left.size(), CV_32FC1,
+                              map_left_x_, map_left_y_);
+  cv::initUndistortRectifyMap(model_.right.K, model_.right.dist, R2, P2, model_.right.size(),
+                              CV_32FC1, map_right_x_, map_right_y_);
+}
+
+cv::Mat StereoLocalizer::Rectify(const cv::Mat& image, int camera) const {
+  cv::Mat rectified;
+  if (camera == 0) {
+    cv::remap(image, rectified, map_left_x_, map_left_y_, cv::INTER_LINEAR);
+  } else {
+    cv::remap(image, rectified, map_right_x_, map_right_y_, cv::INTER_LINEAR);
+  }
+  return rectified;
+}
+
+VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right,
+                                       const ColourRange& colour, double time_s) const {
+  for (const cv::Mat* image : {&left, &right}) {
+    if (image->type() != CV_8UC3 || image->size() != model_.left.size()) {
+      throw std::invalid_argument(
+          "StereoLocalizer: expected 8-bit BGR images of the calibrated size");
+    }
+  }
+  VisualEstimate estimate;
+  estimate.time_s = time_s;
+  estimate.camera = "head_stereo";
+  estimate.features.illumination_image = MeanBrightness(left);
+  estimate.features.illumination = estimate.features.illumination_image;
+
+  const cv::Mat left_rect = Rectify(left, 0);
+  const cv::Mat right_rect = Rectify(right, 1);
+  const std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
+  const std::vector<Blob> right_blobs = detector_.Detect(right_rect, colour);
+
+  // match: the largest left blob with a partner on its row, of similar area, at positive
+  // disparity; among partners the one closest in row and area
+  const Blob* best_left = nullptr;
+  const Blob* best_right = nullptr;
+  for (const Blob& l : left_blobs) {
+    double best_score = 1e300;
+    for (const Blob& r : right_blobs) {
+      const double row = std::abs(l.centroid_px.y - r.centroid_px.y);
+      const double disparity = l.centroid_px.x - r.centroid_px.x;
+      const double area_ratio = std::max(l.area_px, r.area_px) / std::min(l.area_px, r.area_px);
+      if (row > options_.max_row_difference_px || disparity < options_.min_disparity_px ||
+          area_ratio > options_.max_area_ratio) {
+        continue;
+      }
+      const double score = row / options_.max_row_difference_px + std::log(area_ratio);
+      if (score < best_score) {
+        best_score = score;
+        best_right = &r;
+      }
+    }
+    if (best_right != nullptr) {
+      best_left = &l;
+      break;
+    }
+  }
+  if (best_left == nullptr) return estimate;
+
+  // triangulate in the rectified left frame: z = f b / d
+  const double f = P1_(0, 0), cx = P1_(0, 2), cy = P1_(1, 2), b = baseline_m_;
+  const cv::Point2d centre_l = internal::SilhouetteCentrePixel(*best_left, f, cx, cy);
+  const cv::Point2d centre_r = internal::SilhouetteCentrePixel(*best_right, f, cx, cy);
+  const double u_l = centre_l.x, u_r = centre_r.x;
+  const double v = 0.5 * (centre_l.y + centre_r.y);
+  const double d = u_l - u_r;
+  const cv::Vec3d p_rect((u_l - cx) * b / d, (v - cy) * b / d, f * b / d);
+
+  // first-order propagation of independent centroid noise sigma_p = sigma_d / sqrt(2) in u_L,
+  // u_R and the two rows (their mean has variance sigma_p^2 / 2)
+  const double raw_f = std::sqrt(model_.left.fx() * model_.left.fy());
+  const double sigma_d = options_.disparity_sigma_px * f / raw_f;
+  const double sigma_p2 = 0.5 * sigma_d * sigma_d;
+  const cv::Vec3d J_ul(b / d - (u_l - cx) * b / (d * d), -(v - cy) * b / (d * d), -f * b / (d * d));
+  const cv::Vec3d J_ur((u_l - cx) * b / (d * d), (v - cy) * b / (d * d), f * b / (d * d));
+  const cv::Vec3d J_v(0.0, b / d, 0.0);
+  const cv::Matx33d cov_rect =
+      sigma_p2 * (J_ul * J_ul.t() + J_ur * J_ur.t()) + 0.5 * sigma_p2 * (J_v * J_v.t());
+  const cv::Vec3d p_C = R1_.t() * p_rect;
+  const cv::Matx33d cov_C = R1_.t() * cov_rect * R1_;
+
+  estimate.detected = true;
+  for (int i = 0; i < 3; ++i) {
+    estimate.p_CO[i] = p_C[i];
+    for (int j = 0; j < 3; ++j) estimate.covariance(i, j) = cov_C(i, j);
+  }
+  // the raw-image pixel of the object: project back through the left camera
+  estimate.pixel_px = model_.left.Project(p_C);
+  estimate.disparity_px = d;
+  estimate.row_residual_px = best_left->centroid_px.y - best_right->centroid_px.y;
+
+  QualityFeatures& q = estimate.features;
+  const cv::Rect& box = best_left->bbox;
+  const cv::Rect around(box.x - box.width / 2, box.y - box.height / 2, 2 * box.width,
+                        2 * box.height);
+  q.illumination = MeanBrightness(left_rect, around);
+  q.range_m = cv::norm(p_C);
+  q.range_normalized = options_.good_range.Normalized(q.range_m);
+  // a row residual beyond the centroid noise is evidence of a mismatch or a drifted calibration
+  const double row_error_m = estimate.row_residual_px * p_rect[2] / f;
+  q.noise_m = std::sqrt(cv::trace(cov_C) + row_error_m * row_error_m);
+  q.fresh = true;
+  q.availability = 1.0;
+  return estimate;
+}
+
+}  // namespace kitchensim::perception

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "perception/vision/camera_model.h"
+#include "perception/vision/colour_blob_detector.h"
+#include "perception/vision/visual_estimate.h"
+
+namespace kitchensim::perception {
+
+struct StereoLocalizerOptions {
+  /// 1-sigma noise of the disparity u_L - u_R in raw image pixels [px]; the covariance follows
+  /// from it (sigma_z = z^2 sigma_d / (f b)), each image's centroid carrying sigma_d / sqrt(2).
+  /// Rectification rescales the image; the noise is rescaled with it.
+  double disparity_sigma_px = 0.5;
+  double max_row_difference_px = 4.0;  ///< epipolar constraint after rectification
+  double max_area_ratio = 2.0;         ///< matched blobs have similar areas (larger / smaller)
+  double min_disparity_px = 1.0;       ///< farther than f b / 1 px is no measurement
+  WorkingRange good_range{0.4, 1.5};   ///< head stereo: the table from the head
+  DetectorOptions detector;
+};
+
+/// Localises an object in a calibrated stereo pair: rectify both images (maps computed once per
+/// calibration, in the constructor), detect the object's colour in both, pair the detections
+/// that lie on the same rectified row with similar areas, and triangulate the centroids.
+///
+/// Each silhouette is triangulated along the ray that bisects the planes tangent to it at its
+/// left and right (top and bottom) extremes, rather than through its centroid: for a ball or an
+/// upright cylinder that ray passes through the object's centre, while perspective pushes the
+/// centroid outwards by up to 2 px at 0.4 m (a bias of 4 mm in depth).
+///
+/// The estimate's p_CO and covariance are in the left camera's frame C (OpenCV optical, before
+/// rectification), camera name "head_stereo" unless set otherwise by the caller.
+class StereoLocalizer {
+ public:
+  /// @throws InputError (source "<stereo calibration>") when the model cannot be rectified.
+  explicit StereoLocalizer(StereoCameraModel model, StereoLocalizerOptions options = {});
+
+  /// @param left, right 8-bit BGR images of the calibration's size.
+  /// @throws std::invalid_argument when an image's size or type does not match the calibration.
+  VisualEstimate Locate(const cv::Mat& left, const cv::Mat& right, const ColourRange& colour,
+                        double time_s = 0.0) const;
+
+  /// The rectified image of the left (0) or right (1) camera.
+  cv::Mat Rectify(const cv::Mat& image, int camera) const;
+
+  const StereoCameraModel& model() const { return model_; }
+  /// Rectified focal length [px] and baseline [m].
+  double rectified_focal_px() const { return P1_(0, 0); }
+  double baseline_m() const { return baseline_m_; }
+
+ private:
+  StereoCameraModel model_;
+  StereoLocalizerOptions options_;
+  ColourBlobDetector detector_;
+  cv::Matx33d R1_;  // left camera frame -> rectified left frame
+  cv::Matx34d P1_, P2_;
+  double baseline_m_ = 0.0;
+  cv::Mat map_left_x_, map_left_y_, map_right_x_, map_right_y_;
+};
+
+namespace internal {
+/// The pixel of the bisector ray of a blob's silhouette in a pinhole image with focal length f
+/// and principal point (cx, cy) [px].
+cv::Point2d SilhouetteCentrePixel(const Blob& blob, double f, double cx, double cy);
+}  // namespace internal
+
+}  // namespace kitchensim::perception

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/random.h"
+#include "perception/audio/microphone_array.h"
+#include "perception/audio/multichannel_audio.h"
+#include "perception/audio/sound_classifier.h"
+#include "perception/audio/sound_event_detector.h"
+#include "sim/acoustics/acoustic_scene.h"
+
+namespace kitchensim::sim {
+
+/// Labelled recordings of single random sound events in a kitchen, heard by a robot's head
+/// array: the synthetic data the sound classifier is fitted on and localisation and
+/// classification are measured with. Everything is drawn from the RandomStream passed in.
+///
+/// Scene: the room of the config; the robot stands at (2, 2) facing +x (yaw drawn in +-30 deg),
+/// the array 1.35 m high and pitched 15 deg down towards the workspace.
+/// - impact_<material>: a prop of that material (mass and drop height drawn for the kind of
+///   object) falls on the floor (stone), the counter (stone, 0.9 m) or the table (wood, 0.75 m),
+///   0.5-3 m from the array, within +-120 deg of the robot's heading.
+/// - alarm: a beeper (1.5-4 kHz, beeps of 0.1-0.4 s, gaps of 0.1-0.4 s, 3-6 beeps) on the
+///   counter, 1-3 m away.
+/// - clatter, speech: from outside the workspace, 2.5-4 m away, 0.8-1.8 m high.
+struct LabelledRecording {
+  std::string component;  ///< "impact_wood", ..., "alarm", "clatter", "speech"
+  perception::SoundClass sound_class = perception::SoundClass::kImpact;
+  perception::MultichannelAudio audio;  ///< [Pa], from time 0
+  SoundSourceRecord truth;
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d u_M = Eigen::Vector3d::UnitX();  ///< true direction of the source in M
+  double arrival_time_s = 0.0;  ///< when the direct sound reaches the nearest microphone
+  double snr_db = 0.0;          ///< the SNR of the localisation window as rendered (see below)
+};
+
+/// The component names, in training order.
+std::vector<std::string> SoundEventComponents();
+
+/// Renders one random event of `component` (from SoundEventComponents()).
+/// With `snr_db`, the event is rendered without noise and the scene's background and self-noise
+/// are added scaled so that the mean power over the array of the clean signal in the 32 ms from
+/// 4 ms before the direct sound's arrival, over the noise power, is snr_db; without it, noise is
+/// at the config's levels and snr_db reports the resulting ratio.
+/// @throws std::invalid_argument for an unknown component.
+/// The recording ends `max_event_s` after the event's start plus 0.45 s (the detector's hangover).
+LabelledRecording RenderRandomSoundEvent(const std::string& component,
+                                         const perception::MicrophoneArray& array,
+                                         const AcousticSceneConfig& config,
+                                         std::optional<double> snr_db, RandomStream& random,
+                                         double max_event_s = 1.6);
+
+/// A kitchen drawn for training and evaluation: wall absorption 0.05-0.4, background noise
+/// 30-50 dB SPL with coherence 0.3-0.9, the rest as `base`.
+AcousticSceneConfig RandomKitchenConfig(const AcousticSceneConfig& base, RandomStream& random);
+
+/// The detected event of a recording: the one whose onset is within 50 ms of the direct sound's
+/// arrival, or nothing when the detector missed it.
+std::optional<perception::SoundEvent> MatchEvent(const LabelledRecording& recording,
+                                                 const std::vector<perception::SoundEvent>& events);
+
+/// The synthetic training set of the sound classifier: `per_component` recordings of every
+/// component, each in a RandomKitchenConfig() at its natural noise, run through the detector;
+/// the features of each matched event. Recording k of component c draws from the stream
+/// DeriveSeed(DeriveSeed(seed, c), k), so the set does not depend on the order of generation.
+std::vector<perception::LabelledFeatures> GenerateClassifierTrainingSet(
+    const perception::MicrophoneArray& array, int per_component, std::uint64_t seed);
+
+}  // namespace kitchensim::sim

@@ -1,0 +1,94 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <deque>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/vision/camera_model.h"
+#include "sim/disturbances/sensor_faults.h"
+#include "sim/render/camera_rays.h"
+#include "sim/render/renderer.h"
+
+namespace kitchensim::sim {
+
+/// A camera as a scenario configures it (model).
+struct CameraSpec {
+  std::string name;   ///< sensor name, as SensorFaults and the trace know it
+  std::string mount;  ///< scene node whose frame is the camera's optical frame C
+  perception::CameraModel model;
+  double rate_hz = 15.0;    ///< frames are taken at t = k / rate_hz, k = 0, 1, ...
+  double exposure = 1.5;    ///< digital numbers per unit radiance, as a fraction of full scale
+  double read_noise = 1.0;  ///< read noise, standard deviation [DN] (8-bit digital numbers)
+  double shot_noise = 0.3;  ///< shot noise gain: variance [DN^2] = shot_noise * signal [DN]
+  double latency_s = 0.0;   ///< a frame taken at t is delivered at t + latency_s
+  double good_range_near_m = 0.3;  ///< working range where the camera localises well [m]
+  double good_range_far_m = 2.0;
+};
+
+/// One frame as a camera delivers it.
+struct CameraFrame {
+  std::string camera;
+  std::uint64_t index = 0;  ///< frame number k (taken at k / rate_hz)
+  double time_s = 0.0;      ///< when the frame was taken
+  double delivery_time_s = 0.0;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< the camera's pose when taken
+  cv::Mat bgr;      ///< CV_8UC3 in OpenCV's B, G, R order, after exposure, noise, quantisation
+  cv::Mat depth_C;  ///< CV_32F ground-truth depth along z_C [m], 0 where nothing is hit
+  cv::Mat ids;      ///< CV_32S ground-truth node index per pixel, -1 for nothing
+};
+
+/// The sensor model applied to a rendered view: signal = 255 * exposure * radiance [DN], plus
+/// Gaussian noise of variance shot_noise * signal + read_noise^2 (Poisson shot noise in its
+/// Gaussian approximation), clipped and rounded to 8 bits. The noise is drawn from `seed` only.
+cv::Mat ExposeImage(const cv::Mat& radiance_rgb, const CameraSpec& spec, std::uint64_t seed);
+
+/// The noise seed of frame `index` of a camera: a function of the episode seed, the camera's
+/// name and the frame number only, so that `kitchensim render` reproduces an episode's frame.
+std::uint64_t CameraFrameSeed(std::uint64_t episode_seed, const std::string& camera,
+                              std::uint64_t index);
+
+/// One camera of one episode (state): when it is due, what it took, what is in flight.
+///
+/// A frame is taken at every t_k = k / rate_hz. It is lost when the link is down at t_k or at
+/// its delivery, or when SensorFaults drops sample k; otherwise it is delivered at
+/// t_k + latency_s. A frame's noise depends only on the episode seed, the camera's name and k.
+class CameraSensor {
+ public:
+  /// @throws InputError (source "<camera NAME>") for a non-positive rate or a bad model.
+  CameraSensor(CameraSpec spec, std::uint64_t episode_seed);
+
+  const CameraSpec& spec() const { return spec_; }
+  const CameraRays& rays() const { return rays_; }
+  /// Time of the next frame to take [s].
+  double next_time_s() const;
+  /// True when the next frame is due at or before t_s.
+  bool IsDue(double t_s) const { return next_time_s() <= t_s + 1e-9; }
+
+  /// Takes the next frame (the renderer must hold the poses of its time): renders it unless the
+  /// link is down or the sample is dropped, and queues it for delivery. Advances to the next
+  /// frame either way. Returns true when a frame was queued.
+  bool Capture(const Renderer& renderer, const Eigen::Isometry3d& X_WC, double light_level,
+               const SensorFaults& faults);
+  /// Frames whose delivery time is at or before t_s, oldest first (frames whose link is down
+  /// at delivery are discarded).
+  std::vector<CameraFrame> Deliver(double t_s, const SensorFaults& faults);
+
+  std::uint64_t frames_attempted() const { return next_index_; }
+  std::uint64_t frames_lost_link() const { return lost_link_; }
+  std::uint64_t frames_dropped() const { return dropped_; }
+
+ private:
+  CameraSpec spec_;
+  CameraRays rays_;
+  std::uint64_t episode_seed_;
+  std::uint64_t next_index_ = 0;
+  std::uint64_t lost_link_ = 0, dropped_ = 0;
+  std::deque<CameraFrame> in_flight_;
+  RenderedView view_;  // reused between frames
+};
+
+}  // namespace kitchensim::sim

@@ -1,0 +1,327 @@
+#include "sim/render/renderer.h"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+
+namespace kitchensim::sim {
+namespace {
+
+void AbortOnEmbreeError(void* /*user*/, RTCError code, const char* message) {
+  // Embree fails only on broken invariants (bad buffers, out of memory): abort loudly
+  std::fprintf(stderr, "embree error %d: %s\n", static_cast<int>(code), message ? message : "");
+  std::abort();
+}
+
+// The geometry of one shaped node in its own frame.
+struct NodeGeometry {
+  int node = -1;
+  RTCScene scene = nullptr;
+  bool sphere = false;
+  std::vector<Eigen::Vector3f> n_N;  // triangle normals in the node frame (meshes)
+  Eigen::Vector3f albedo = Eigen::Vector3f::Constant(0.7f);
+};
+
+RTCScene BuildNodeScene(RTCDevice device, const Shape& shape, NodeGeometry* out) {
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geometry;
+  if (shape.kind == Shape::Kind::kSphere) {
+    geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+    v[0] = v[1] = v[2] = 0.0f;
+    v[3] = static_cast<float>(shape.radius);
+    out->sphere = true;
+  } else {
+    const TriangleMesh mesh = shape.Tessellate();
+    geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                          mesh.vertices.size()));
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+      for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices[i][k]);
+    }
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), mesh.triangles.size()));
+    out->n_N.reserve(mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      const Eigen::Vector3i& t = mesh.triangles[i];
+      for (int k = 0; k < 3; ++k) idx[3 * i + k] = static_cast<unsigned>(t[k]);
+      const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                    .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+      out->n_N.push_back(n.normalized().cast<float>());
+    }
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene);
+  return scene;
+}
+
+void ToEmbreeTransform(const Eigen::Isometry3d& X, float m[12]) {
+  // RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR: the three axes, then the translation
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 3; ++r) m[3 * c + r] = static_cast<float>(X.matrix()(r, c));
+  }
+}
+
+}  // namespace
+
+struct RenderGeometry::Impl {
+  RTCDevice device = nullptr;
+  int node_count = 0;
+  std::vector<NodeGeometry> shaped;               // one per node with a shape
+  std::vector<std::pair<int, LightSpec>> lights;  // light nodes
+
+  ~Impl() {
+    for (NodeGeometry& g : shaped) {
+      if (g.scene) rtcReleaseScene(g.scene);
+    }
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+RenderGeometry::RenderGeometry(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  // one build thread: an episode runs on one core, and builds stay reproducible
+  impl_->device = rtcNewDevice("threads=1");
+  if (!impl_->device) throw std::runtime_error("cannot create an Embree device");
+  rtcSetDeviceErrorFunction(impl_->device, AbortOnEmbreeError, nullptr);
+  impl_->node_count = static_cast<int>(scene.nodes().size());
+  for (int i = 0; i < impl_->node_count; ++i) {
+    const SceneNode& n = scene.node(i);
+    if (n.light) impl_->lights.emplace_back(i, *n.light);
+    if (!n.shape) continue;
+    NodeGeometry g;
+    g.node = i;
+    g.albedo = n.look.rgb.cast<float>();
+    g.scene = BuildNodeScene(impl_->device, *n.shape, &g);
+    impl_->shaped.push_back(std::move(g));
+  }
+}
+
+RenderGeometry::~RenderGeometry() = default;
+
+int RenderGeometry::node_count() const { return impl_->node_count; }
+
+// A light with its pose applied.
+struct WorldLight {
+  bool directional = false;
+  Eigen::Vector3f p_WL;   // point: position; directional: a point on the light's plane
+  Eigen::Vector3f l_W;    // directional: unit vector towards the light
+  Eigen::Vector3f power;  // rgb * intensity
+};
+
+struct Renderer::State {
+  RTCScene top = nullptr;
+  std::vector<RTCGeometry> instances;  // parallel to geometry.shaped
+  std::vector<char> visible;           // per shaped geometry
+  std::vector<char> enabled;           // as last committed
+  std::vector<int> shaped_of_node;     // node -> index into shaped, -1 without a shape
+  std::vector<Eigen::Matrix3f> R_WN;   // per shaped geometry
+  std::vector<Eigen::Vector3f> p_WN;
+  std::vector<WorldLight> lights;
+  bool posed = false;
+
+  ~State() {
+    for (RTCGeometry g : instances) rtcReleaseGeometry(g);
+    if (top) rtcReleaseScene(top);
+  }
+};
+
+Renderer::Renderer(std::shared_ptr<const RenderGeometry> geometry, RenderOptions options)
+    : geometry_(std::move(geometry)), options_(options), state_(std::make_unique<State>()) {
+  if (!geometry_) throw std::invalid_argument("Renderer: null geometry");
+  const RenderGeometry::Impl& g = geometry_->impl();
+  State& s = *state_;
+  s.top = rtcNewScene(g.device);
+  // the top level is rebuilt every frame from a few dozen instances: build fast
+  rtcSetSceneFlags(s.top, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(s.top, RTC_BUILD_QUALITY_LOW);
+  s.shaped_of_node.assign(static_cast<std::size_t>(g.node_count), -1);
+  for (std::size_t k = 0; k < g.shaped.size(); ++k) {
+    RTCGeometry inst = rtcNewGeometry(g.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, g.shaped[k].scene);
+    const float identity[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
+    rtcCommitGeometry(inst);
+    rtcAttachGeometryByID(s.top, inst, static_cast<unsigned>(k));
+    s.instances.push_back(inst);
+    s.shaped_of_node[static_cast<std::size_t>(g.shaped[k].node)] = static_cast<int>(k);
+  }
+  s.visible.assign(g.shaped.size(), 1);
+  s.enabled.assign(g.shaped.size(), 1);
+  s.R_WN.assign(g.shaped.size(), Eigen::Matrix3f::Identity());
+  s.p_WN.assign(g.shaped.size(), Eigen::Vector3f::Zero());
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::SetVisible(int node, bool visible) {
+  const int k = state_->shaped_of_node.at(static_cast<std::size_t>(node));
+  if (k >= 0) state_->visible[static_cast<std::size_t>(k)] = visible ? 1 : 0;
+}
+
+void Renderer::SetPoses(const std::vector<Eigen::Isometry3d>& X_WN) {
+  const RenderGeometry::Impl& g = geometry_->impl();
+  State& s = *state_;
+  if (static_cast<int>(X_WN.size()) != g.node_count) {
+    throw std::invalid_argument("Renderer::SetPoses: one pose per scene node expected");
+  }
+  for (std::size_t k = 0; k < g.shaped.size(); ++k) {
+    const Eigen::Isometry3d& X = X_WN[static_cast<std::size_t>(g.shaped[k].node)];
+    float m[12];
+    ToEmbreeTransform(X, m);
+    rtcSetGeometryTransform(s.instances[k], 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
+    rtcCommitGeometry(s.instances[k]);
+    if (s.visible[k] != s.enabled[k]) {
+      if (s.visible[k]) {
+        rtcEnableGeometry(s.instances[k]);
+      } else {
+        rtcDisableGeometry(s.instances[k]);
+      }
+      s.enabled[k] = s.visible[k];
+    }
+    s.R_WN[k] = X.linear().cast<float>();
+    s.p_WN[k] = X.translation().cast<float>();
+  }
+  rtcCommitScene(s.top);
+  s.lights.clear();
+  for (const auto& [node, spec] : g.lights) {
+    const Eigen::Isometry3d& X = X_WN[static_cast<std::size_t>(node)];
+    WorldLight l;
+    l.directional = spec.type == LightSpec::Type::kDirectional;
+    l.p_WL = X.translation().cast<float>();
+    l.l_W = X.linear().col(2).cast<float>();  // shines along -z: towards the light is +z
+    l.power = (spec.rgb * spec.intensity).cast<float>();
+    s.lights.push_back(l);
+  }
+  s.posed = true;
+}
+
+namespace {
+
+void InitRay(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar, RTCRay* ray) {
+  ray->org_x = o.x();
+  ray->org_y = o.y();
+  ray->org_z = o.z();
+  ray->dir_x = d.x();
+  ray->dir_y = d.y();
+  ray->dir_z = d.z();
+  ray->tnear = 0.0f;
+  ray->tfar = tfar;
+  ray->time = 0.0f;
+  ray->mask = 0xFFFFFFFFu;
+  ray->id = 0;
+  ray->flags = 0;
+}
+
+}  // namespace
+
+int Renderer::CastRay(const Eigen::Vector3d& p_W, const Eigen::Vector3d& d_W, double* t) const {
+  const RenderGeometry::Impl& g = geometry_->impl();
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  InitRay(p_W.cast<float>(), d_W.cast<float>(), std::numeric_limits<float>::infinity(), &rh.ray);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(state_->top, &context, &rh);
+  if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) return -1;
+  if (t) *t = rh.ray.tfar;
+  return g.shaped[rh.hit.instID[0]].node;
+}
+
+void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, double light_level,
+                      RenderedView* out) const {
+  const RenderGeometry::Impl& g = geometry_->impl();
+  const State& s = *state_;
+  if (!s.posed) throw std::logic_error("Renderer::Render before SetPoses");
+  const int w = rays.width_px(), h = rays.height_px();
+  out->radiance_rgb.create(h, w, CV_32FC3);
+  out->depth_C.create(h, w, CV_32F);
+  out->ids.create(h, w, CV_32S);
+
+  const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
+  const Eigen::Vector3f p_WC = X_WC.translation().cast<float>();
+  const float level = static_cast<float>(light_level);
+  const float ambient = static_cast<float>(options_.ambient) * level;
+  const float offset = static_cast<float>(options_.shadow_offset_m);
+  const float inf = std::numeric_limits<float>::infinity();
+
+  RTCIntersectContext primary_context;
+  rtcInitIntersectContext(&primary_context);
+  primary_context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  RTCIntersectContext shadow_context;
+  rtcInitIntersectContext(&shadow_context);
+
+  for (int v = 0; v < h; ++v) {
+    auto* radiance = out->radiance_rgb.ptr<cv::Vec3f>(v);
+    auto* depth = out->depth_C.ptr<float>(v);
+    auto* ids = out->ids.ptr<int>(v);
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector3f d_W = R_WC * rays.d_C(u, v);
+      RTCRayHit rh;
+      InitRay(p_WC, d_W, inf, &rh.ray);
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(s.top, &primary_context, &rh);
+      if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
+        radiance[u] = cv::Vec3f(0, 0, 0);
+        depth[u] = 0.0f;
+        ids[u] = -1;
+        continue;
+      }
+      const std::size_t k = rh.hit.instID[0];
+      const NodeGeometry& node = g.shaped[k];
+      const float t = rh.ray.tfar;
+      depth[u] = t;  // d_C has z = 1: the ray parameter is the depth along the optical axis
+      ids[u] = node.node;
+
+      // the surface normal in W, turned towards the camera
+      const Eigen::Vector3f p_W = p_WC + t * d_W;
+      Eigen::Vector3f n_W = node.sphere ? Eigen::Vector3f((p_W - s.p_WN[k]).normalized())
+                                        : Eigen::Vector3f(s.R_WN[k] * node.n_N[rh.hit.primID]);
+      if (n_W.dot(d_W) > 0.0f) n_W = -n_W;
+
+      // ambient plus Lambert from each light that the surface faces and sees
+      Eigen::Vector3f light = Eigen::Vector3f::Constant(ambient);
+      const Eigen::Vector3f p_shadow = p_W + offset * n_W;
+      for (const WorldLight& l : s.lights) {
+        Eigen::Vector3f to_light;
+        float tfar;
+        float falloff = 1.0f;
+        if (l.directional) {
+          to_light = l.l_W;
+          tfar = std::max(0.0f, (l.p_WL - p_shadow).dot(l.l_W));
+        } else {
+          to_light = l.p_WL - p_shadow;
+          const float d2 = to_light.squaredNorm();
+          const float d = std::sqrt(d2);
+          to_light /= d;
+          tfar = d;
+          falloff = 1.0f / d2;
+        }
+        const float cosine = n_W.dot(to_light);
+        if (cosine <= 0.0f) continue;
+        if (tfar > 0.0f) {
+          RTCRay shadow;
+          InitRay(p_shadow, to_light, tfar, &shadow);
+          rtcOccluded1(s.top, &shadow_context, &shadow);
+          if (shadow.tfar < 0.0f) continue;  // Embree marks an occluded ray with tfar = -inf
+        }
+        light += (level * cosine * falloff) * l.power;
+      }
+      const Eigen::Vector3f rgb = light.cwiseProduct(node.albedo);
+      radiance[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+    }
+  }
+}
+
+}  // namespace kitchensim::sim

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/robot_description.h"
+#include "sim/physics/physics_world.h"
+
+namespace kitchensim::sim {
+
+/// How a robot's multibody is built and driven.
+struct ArticulationConfig {
+  std::string prefix;  ///< node name prefix of the robot's links (see AddRobotNodes)
+  /// Position-servo gain of Bullet's joint motors (per step; 1 = reach the target in one step
+  /// if the effort limit allows). Chosen with the velocity gain for a critically damped, stable
+  /// servo at 240 Hz on the default robot's link inertias.
+  double position_gain = 0.3;
+  double velocity_gain = 1.0;
+  /// Effort used for joints whose URDF gives none (0 or missing) [N m or N].
+  double default_effort = 50.0;
+  /// Links that are tactile pads, and the two prismatic finger joints of the gripper (their
+  /// positions add up to the opening width).
+  std::vector<std::string> pad_links = {"left_pad", "right_pad"};
+  std::vector<std::string> finger_joints = {"left_finger_joint", "right_finger_joint"};
+  /// The link whose fixed joint to its parent is the wrist force-torque sensor, and the frame
+  /// the wrench is expressed in.
+  std::string ft_link = "hand";
+  std::string ft_frame = "wrist_ft";
+};
+
+/// A wrench measured by a force-torque sensor, in the sensor frame S, acting on the tool.
+struct Wrench {
+  Eigen::Vector3d force_S = Eigen::Vector3d::Zero();   ///< [N]
+  Eigen::Vector3d torque_S = Eigen::Vector3d::Zero();  ///< about the sensor origin [N m]
+};
+
+/// What one finger pad feels.
+struct PadReading {
+  double normal_force_N = 0.0;  ///< summed contact normal force on the pad
+  double slip_mps = 0.0;        ///< tangential speed of the touched object relative to the pad
+  std::string touching;         ///< node the pad touches most, empty when none
+};
+
+/// One robot's Featherstone multibody in a PhysicsWorld (per-episode state): links from the
+/// URDF, fixed base at the robot's placement, joint motors with the URDF's effort limits,
+/// joint state, the wrist force-torque sensor and the finger pads.
+///
+/// Links with neither mass nor a moving joint (mount frames such as `palm` or `head_left`)
+/// are not multibody links: their nodes follow their parent link rigidly.
+class RobotArticulation {
+ public:
+  /// @param world must outlive the articulation. `robot_index` selects the scene's placement.
+  RobotArticulation(PhysicsWorld& world, int robot_index,
+                    const RobotDescription& description, ArticulationConfig config = {});
+  ~RobotArticulation();
+  RobotArticulation(const RobotArticulation&) = delete;
+  RobotArticulation& operator=(const RobotArticulation&) = delete;
+
+  /// Names of the moving joints, in URDF document order: the order of q, v and commands.
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  int num_joints() const { return static_cast<int>(joint_names_.size()); }
+  std::optional<int> JointIndex(const std::string& name) const;
+
+  Eigen::VectorXd positions() const;   ///< [rad or m]
+  Eigen::VectorXd velocities() const;  ///< [rad/s or m/s]
+  /// Places the robot in a configuration at rest (no dynamics), e.g. at the start.
+  void ResetPositions(const Eigen::VectorXd& q);
+
+  /// Joint motor targets: positions with feed-forward velocities. The motors apply at most each
+  /// joint's effort limit (scaled by `effort_scale`, for example to grip gently).
+  void CommandPositions(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  /// Velocity control of every joint (position gain 0).
+  void CommandVelocities(const Eigen::VectorXd& v);
+  /// One joint: position target, feed-forward velocity and force limit [N or N m].
+  void CommandJoint(int joint, double q, double v, double max_effort);
+
+  /// Gripper: both fingers to half of `width_m` each, squeezing with at most `max_force_N`.
+  void CommandGripper(double width_m, double max_force_N);
+  double gripper_width() const;
+
+  /// The wrench that the tool (every link beyond the sensor) exerts on the sensor, in the sensor
+  /// frame: contact forces on the distal links over the last step plus their weight. Inertial
+  /// forces of the hand are neglected (the arm moves slowly when it matters). Noise-free; the
+  /// sensor model adds noise.
+  Wrench ForceTorque() const;
+  /// Contact normal force and slip of each pad (config order).
+  std::vector<PadReading> Pads() const;
+
+  /// Nodes of the robot's links, by link name.
+  std::optional<int> LinkNode(const std::string& link) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<std::string> joint_names_;
+};
+
+}  // namespace kitchensim::sim

@@ -1,0 +1,4 @@
+kitchensim_add_test(cli_sweep_test
+  SOURCES statistics_test.cpp sweep_spec_test.cpp sweep_runner_test.cpp
+  LIBS kitchensim_experiment)
+add_dependencies(cli_sweep_test kitchensim)

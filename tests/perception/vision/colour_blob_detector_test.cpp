@@ -1,0 +1,133 @@
+#include "perception/vision/colour_blob_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "common/random.h"
+#include "perception/vision/object_appearance.h"
+#include "tests/perception/vision/synthetic_images.h"
+
+namespace kitchensim::perception {
+namespace {
+
+using testing::SyntheticImage;
+using testing::SyntheticProp;
+
+// A distortion-free camera: a disc facing it images as a circle centred exactly on the
+// projection of the disc's centre, so centroids have exact ground truth.
+CameraModel Pinhole() {
+  CameraModel camera;
+  camera.K = cv::Matx33d(554.0, 0.0, 319.5, 0.0, 554.0, 239.5, 0.0, 0.0, 1.0);
+  camera.width_px = 640;
+  camera.height_px = 480;
+  return camera;
+}
+
+ObjectCatalogue DefaultCatalogue() {
+  return ObjectCatalogue::Load(std::string(KITCHENSIM_SOURCE_DIR) +
+                               "/assets/perception/objects.yaml");
+}
+
+// The five default props side by side at 1 m, facing the camera.
+struct Tabletop {
+  std::vector<SyntheticProp> props;
+  cv::Mat Capture(const CameraModel& camera, double light, std::uint64_t seed) const {
+    RandomStream rng(seed);
+    // a darker counter: the white plate is found as the brightest low-saturation region
+    SyntheticImage image(camera, rng, 0.6);
+    for (const SyntheticProp& prop : props) image.DrawProp(prop);
+    return image.Capture(light, 2.0, rng);
+  }
+};
+
+Tabletop DefaultTabletop(const ObjectCatalogue& catalogue) {
+  Tabletop table;
+  const std::vector<cv::Vec3d> positions = {{-0.35, -0.15, 1.0},
+                                            {0.0, -0.15, 1.0},
+                                            {0.3, -0.15, 1.0},
+                                            {-0.2, 0.18, 1.0},
+                                            {0.22, 0.18, 1.0}};
+  for (std::size_t i = 0; i < catalogue.objects().size(); ++i) {
+    SyntheticProp prop;
+    prop.shape = SyntheticProp::Shape::kDisc;
+    prop.p_CO = positions[i];
+    prop.diameter_m = catalogue.objects()[i].size_m;
+    prop.rgb = catalogue.objects()[i].rgb;
+    table.props.push_back(prop);
+  }
+  return table;
+}
+
+TEST(ColourBlobDetectorTest, FindsEachDefaultPropAndOnlyIt) {
+  const ObjectCatalogue catalogue = DefaultCatalogue();
+  ASSERT_EQ(catalogue.objects().size(), 5u);
+  const CameraModel camera = Pinhole();
+  const Tabletop table = DefaultTabletop(catalogue);
+  const ColourBlobDetector detector;
+  for (double light : {1.0, 0.3}) {
+    const cv::Mat image = table.Capture(camera, light, 1);
+    for (std::size_t i = 0; i < catalogue.objects().size(); ++i) {
+      const ObjectAppearance& object = catalogue.objects()[i];
+      const std::vector<Blob> blobs = detector.Detect(image, object.colour);
+      ASSERT_EQ(blobs.size(), 1u) << object.name << " at light " << light;
+      const cv::Point2d expected = camera.Project(table.props[i].p_CO);
+      // anti-aliased drawing at 1/4-pixel supersampling: the centroid is sub-pixel accurate
+      EXPECT_LT(cv::norm(blobs[0].centroid_px - expected), 0.25) << object.name;
+      const double radius_px = 554.0 * 0.5 * object.size_m / 1.0;
+      EXPECT_NEAR(blobs[0].area_px, M_PI * radius_px * radius_px,
+                  0.04 * M_PI * radius_px * radius_px)
+          << object.name;
+      // an ellipse's x extent is 2 sqrt(mu20 / m00): the circle's radius
+      EXPECT_NEAR(blobs[0].half_extent_px.x, radius_px, 0.5) << object.name;
+      EXPECT_GT(blobs[0].solidity, 0.95);
+      EXPECT_LT(blobs[0].aspect, 1.1);
+    }
+  }
+}
+
+TEST(ColourBlobDetectorTest, MeanBrightnessFallsWithTheLight) {
+  const ObjectCatalogue catalogue = DefaultCatalogue();
+  const Tabletop table = DefaultTabletop(catalogue);
+  const ColourBlobDetector detector;
+  double previous_image = 2.0, previous_blob = 2.0;
+  for (double light : {1.0, 0.7, 0.5, 0.3, 0.2}) {
+    const cv::Mat image = table.Capture(Pinhole(), light, 2);
+    const double image_brightness = MeanBrightness(image);
+    const std::vector<Blob> blobs = detector.Detect(image, catalogue.Find("red_cup").colour);
+    ASSERT_EQ(blobs.size(), 1u) << light;
+    EXPECT_LT(image_brightness, previous_image);
+    EXPECT_LT(blobs[0].mean_brightness, previous_blob);
+    // brightness is linear in the light level (no clipping here): 0.6 * ~0.5 counter at full light
+    EXPECT_NEAR(image_brightness / light, MeanBrightness(table.Capture(Pinhole(), 1.0, 2)), 0.02);
+    previous_image = image_brightness;
+    previous_blob = blobs[0].mean_brightness;
+  }
+}
+
+TEST(ColourBlobDetectorTest, ShapeChecksRejectThinAndSmallRegions) {
+  RandomStream rng(3);
+  SyntheticImage image(Pinhole(), rng);
+  cv::Mat bgr = image.Capture(1.0, 0.0, rng);
+  const cv::Scalar red(30, 30, 200);
+  cv::rectangle(bgr, cv::Rect(50, 50, 200, 6), red, cv::FILLED);  // a thin stripe: aspect 33
+  cv::rectangle(bgr, cv::Rect(400, 300, 4, 4), red, cv::FILLED);  // 16 px: noise
+  // an L shape: solidity about 0.55
+  cv::rectangle(bgr, cv::Rect(300, 100, 60, 15), red, cv::FILLED);
+  cv::rectangle(bgr, cv::Rect(300, 100, 15, 60), red, cv::FILLED);
+  cv::circle(bgr, cv::Point(500, 400), 20, red, cv::FILLED);  // the one real prop
+  const std::vector<Blob> blobs =
+      ColourBlobDetector().Detect(bgr, ColourRangeFromRgb({200, 30, 30}));
+  ASSERT_EQ(blobs.size(), 1u);
+  EXPECT_NEAR(blobs[0].centroid_px.x, 500.0, 0.1);
+  EXPECT_NEAR(blobs[0].centroid_px.y, 400.0, 0.1);
+}
+
+TEST(ColourBlobDetectorTest, RejectsImagesThatAreNotBgr) {
+  const cv::Mat grey(10, 10, CV_8U, cv::Scalar(0));
+  EXPECT_THROW(ColourBlobDetector().Detect(grey, ColourRange()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace kitchensim::perception

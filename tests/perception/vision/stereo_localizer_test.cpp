@@ -1,0 +1,234 @@
+#include "perception/vision/stereo_localizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/random.h"
+#include "perception/vision/object_appearance.h"
+#include "perception/vision/quality_monitor.h"
+#include "tests/perception/vision/synthetic_images.h"
+
+namespace kitchensim::perception {
+namespace {
+
+using testing::SyntheticImage;
+using testing::SyntheticProp;
+
+constexpr double kDisparitySigmaPx = 0.5;
+const cv::Vec3b kRed{200, 30, 30};  // the red_cup colour of assets/perception/objects.yaml
+
+// A stereo pair of one ball at p_LO (left camera frame). Disparity noise is injected as an
+// independent sub-pixel jitter of the drawn silhouette in each image, N(0, 0.5/sqrt(2)) px in u
+// and v, so that u_L - u_R carries N(0, 0.5 px); drawing at 1/4-pixel supersampling with
+// anti-aliased edges keeps the centroids sub-pixel accurate.
+struct StereoScene {
+  StereoScene(const StereoCameraModel& m, const SyntheticImage& l, const SyntheticImage& r)
+      : model(m), left_background(l), right_background(r) {}
+
+  const StereoCameraModel& model;
+  const SyntheticImage& left_background;
+  const SyntheticImage& right_background;
+  // buffers reused from frame to frame: a returned pair is valid until the next Capture()
+  mutable SyntheticImage left{left_background}, right{right_background};
+  mutable cv::Mat left_frame, right_frame;
+
+  std::pair<cv::Mat, cv::Mat> Capture(const cv::Vec3d& p_LO, RandomStream& rng, double light = 1.0,
+                                      bool occluded = false) const {
+    left = left_background;
+    right = right_background;
+    const double jitter = kDisparitySigmaPx / std::sqrt(2.0);
+    SyntheticProp prop;
+    prop.rgb = kRed;
+    prop.p_CO = p_LO;
+    prop.jitter_px = {rng.Normal(0.0, jitter), rng.Normal(0.0, jitter)};
+    left.DrawProp(prop);
+    if (occluded) left.DrawOccluder(Box(left.Silhouette(prop), 6.0));
+    prop.p_CO = model.R * p_LO + model.T;
+    prop.jitter_px = {rng.Normal(0.0, jitter), rng.Normal(0.0, jitter)};
+    right.DrawProp(prop);
+    if (occluded) right.DrawOccluder(Box(right.Silhouette(prop), 6.0));
+    left.Capture(light, 2.0, rng, left_frame);
+    right.Capture(light, 2.0, rng, right_frame);
+    return {left_frame, right_frame};
+  }
+
+  static cv::Rect2d Box(const std::vector<cv::Point2d>& outline, double margin) {
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (const cv::Point2d& p : outline) {
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+    return {x0 - margin, y0 - margin, x1 - x0 + 2 * margin, y1 - y0 + 2 * margin};
+  }
+};
+
+// A placement whose ball lies fully inside both images with a margin.
+cv::Vec3d RandomPlacement(const StereoCameraModel& model, RandomStream& rng, double z_lo,
+                          double z_hi) {
+  for (;;) {
+    const double z = rng.Uniform(z_lo, z_hi);
+    const cv::Vec3d p(0.06 + z * rng.Uniform(-0.35, 0.35), z * rng.Uniform(-0.28, 0.28), z);
+    const double radius_px = model.left.fx() * 0.04 / z;
+    auto inside = [&](const CameraModel& camera, const cv::Vec3d& p_C) {
+      const cv::Point2d px = camera.Project(p_C);
+      const double m = radius_px + 8.0;
+      return px.x > m && px.y > m && px.x < camera.width_px - m && px.y < camera.height_px - m;
+    };
+    if (inside(model.left, p) && inside(model.right, model.R * p + model.T)) return p;
+  }
+}
+
+class StereoLocalizerTest : public ::testing::Test {
+ protected:
+  StereoLocalizerTest()
+      : model_(testing::HeadStereoModel()),
+        texture_rng_(11),
+        left_background_(model_.left, texture_rng_),
+        right_background_(model_.right, texture_rng_),
+        scene_(model_, left_background_, right_background_),
+        localizer_(model_, Options()),
+        red_(ColourRangeFromRgb(kRed)) {}
+
+  static StereoLocalizerOptions Options() {
+    StereoLocalizerOptions options;
+    options.disparity_sigma_px = kDisparitySigmaPx;
+    return options;
+  }
+
+  StereoCameraModel model_;
+  RandomStream texture_rng_;
+  SyntheticImage left_background_, right_background_;
+  StereoScene scene_;
+  StereoLocalizer localizer_;
+  ColourRange red_;
+};
+
+// The acceptance figure: 200 random placements at 0.4-1.5 m, error spread within 1.5x
+// the theoretical sigma_z = z^2 sigma_d / (f b), bias at most 1 cm at 1 m.
+TEST_F(StereoLocalizerTest, DepthErrorMatchesTheDisparityNoiseModelOver200Placements) {
+  RandomStream rng(2026);
+  // the jitter is in raw pixels, so the raw focal length goes with it (rectification rescales
+  // both alike: sigma_d / f is an angle)
+  const double f = model_.left.fx();
+  const double b = localizer_.baseline_m();
+  constexpr int kPlacements = 200;
+  double sum_normalised = 0.0, sum_normalised2 = 0.0, sum_bias_at_1m = 0.0;
+  double sum_lateral_normalised2 = 0.0;
+  int detected = 0;
+  for (int i = 0; i < kPlacements; ++i) {
+    const cv::Vec3d p_LO = RandomPlacement(model_, rng, 0.4, 1.5);
+    const auto [left, right] = scene_.Capture(p_LO, rng);
+    const VisualEstimate e = localizer_.Locate(left, right, red_);
+    if (!e.detected) continue;
+    ++detected;
+    const double z = p_LO[2];
+    const double sigma_z = z * z * kDisparitySigmaPx / (f * b);
+    // the estimate's own covariance carries the same sigma to first order
+    EXPECT_NEAR(std::sqrt(e.covariance(2, 2)), sigma_z, 0.05 * sigma_z);
+    const double error_z = e.p_CO.z() - z;
+    sum_normalised += error_z / sigma_z;
+    sum_normalised2 += (error_z / sigma_z) * (error_z / sigma_z);
+    // a disparity bias gives a depth bias growing as z^2: scale each error to what it is at 1 m
+    sum_bias_at_1m += error_z / (z * z);
+    const double error_x = e.p_CO.x() - p_LO[0];
+    sum_lateral_normalised2 += error_x * error_x / e.covariance(0, 0);
+  }
+  ASSERT_EQ(detected, kPlacements);
+  const double mean = sum_normalised / detected;
+  const double spread = std::sqrt(sum_normalised2 / detected - mean * mean);
+  const double bias_at_1m = sum_bias_at_1m / detected;
+  const double lateral_rms = std::sqrt(sum_lateral_normalised2 / detected);
+  std::printf(
+      "stereo: spread/sigma_z = %.3f, mean/sigma_z = %.3f, bias at 1 m = %.2f mm, "
+      "lateral rms/sigma_x = %.3f\n",
+      spread, mean, 1000.0 * bias_at_1m, lateral_rms);
+  EXPECT_LT(spread, 1.5);
+  // the injected jitter alone gives 1.0; far less would mean the noise was not injected
+  EXPECT_GT(spread, 0.8);
+  EXPECT_LT(std::abs(bias_at_1m), 0.01);
+  EXPECT_LT(lateral_rms, 1.5);
+}
+
+TEST_F(StereoLocalizerTest, QualityFeaturesDescribeTheEstimate) {
+  RandomStream rng(5);
+  const cv::Vec3d p_LO(0.05, 0.02, 1.0);
+  const auto [left, right] = scene_.Capture(p_LO, rng);
+  const VisualEstimate e = localizer_.Locate(left, right, red_, 3.25);
+  ASSERT_TRUE(e.detected);
+  EXPECT_EQ(e.time_s, 3.25);
+  EXPECT_NEAR(e.features.range_m, cv::norm(p_LO), 0.02);
+  // good range 0.4-1.5 m: 1.0 m is (1.0 - 0.4) / 1.1 of the way
+  EXPECT_NEAR(e.features.range_normalized, (cv::norm(p_LO) - 0.4) / 1.1, 0.02);
+  EXPECT_GT(e.features.illumination, 0.2);
+  EXPECT_LT(e.features.illumination, 0.8);
+  EXPECT_GT(e.features.noise_m, 0.0);
+  EXPECT_LT(e.features.noise_m, 0.02);
+  EXPECT_NEAR(e.row_residual_px, 0.0, 3.0);
+  EXPECT_EQ(e.features.availability, 1.0);
+  // the reported pixel is where the ball's centre appears in the raw left image
+  const cv::Point2d expected = model_.left.Project(p_LO);
+  EXPECT_LT(cv::norm(e.pixel_px - expected), 2.0);
+}
+
+TEST_F(StereoLocalizerTest, DimmingLowersIlluminationMonotonicallyAndDetectionSurvives30Percent) {
+  const cv::Vec3d p_LO(-0.1, 0.05, 0.9);
+  double previous = 2.0;
+  for (double light : {1.0, 0.8, 0.6, 0.45, 0.3, 0.2}) {
+    RandomStream rng(9);
+    const auto [left, right] = scene_.Capture(p_LO, rng, light);
+    const VisualEstimate e = localizer_.Locate(left, right, red_);
+    EXPECT_LT(e.features.illumination, previous) << "light " << light;
+    EXPECT_LT(e.features.illumination_image, previous) << "light " << light;
+    previous = e.features.illumination;
+    if (light >= 0.3) {
+      ASSERT_TRUE(e.detected) << "light " << light;
+      // a hue-saturation detector keeps the same pixels, so the position stays put: within
+      // 3 sigma_z of the truth (sigma_z = 0.81^2 * 0.5 / (f b) = 5 mm)
+      EXPECT_NEAR(e.p_CO.z(), p_LO[2], 0.02) << "light " << light;
+    }
+  }
+}
+
+TEST_F(StereoLocalizerTest, OccludedObjectIsNotDetectedAndAvailabilityDropsWithinOneFrame) {
+  VisualQualityMonitor monitor;
+  const cv::Vec3d p_LO(0.0, 0.0, 0.8);
+  RandomStream rng(21);
+  std::vector<double> availability;
+  for (int frame = 0; frame < 6; ++frame) {
+    const bool occluded = frame >= 3;
+    const auto [left, right] = scene_.Capture(p_LO, rng, 1.0, occluded);
+    VisualEstimate e = localizer_.Locate(left, right, red_, frame / 15.0);
+    EXPECT_EQ(e.detected, !occluded) << "frame " << frame;
+    monitor.Update(e, true);
+    availability.push_back(e.features.availability);
+  }
+  EXPECT_EQ(availability, (std::vector<double>{1, 1, 1, 0, 0, 0}));
+}
+
+TEST_F(StereoLocalizerTest, ImagesOfTheWrongSizeAreRejected) {
+  const cv::Mat small(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
+  EXPECT_THROW(localizer_.Locate(small, small, red_), std::invalid_argument);
+}
+
+TEST_F(StereoLocalizerTest, AnotherColourInViewIsIgnored) {
+  RandomStream rng(8);
+  SyntheticImage left(left_background_), right(right_background_);
+  const cv::Vec3d p_red(0.1, 0.0, 1.1), p_blue(-0.15, 0.05, 0.7);
+  for (const auto& [p, rgb] : {std::pair{p_red, kRed}, std::pair{p_blue, cv::Vec3b(30, 60, 200)}}) {
+    SyntheticProp prop;
+    prop.rgb = rgb;
+    prop.p_CO = p;
+    left.DrawProp(prop);
+    prop.p_CO = model_.R * p + model_.T;
+    right.DrawProp(prop);
+  }
+  const VisualEstimate e =
+      localizer_.Locate(left.Capture(1.0, 2.0, rng), right.Capture(1.0, 2.0, rng), red_);
+  ASSERT_TRUE(e.detected);
+  EXPECT_NEAR(e.p_CO.z(), 1.1, 0.02);
+  EXPECT_NEAR(e.p_CO.x(), 0.1, 0.01);
+}
+
+}  // namespace
+}  // namespace kitchensim::perception

@@ -1,0 +1,113 @@
+#include "sim/robot/robot_articulation.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/random.h"
+#include "control/arm/kinematic_model.h"
+#include "sim/scene/scene_loader.h"
+
+namespace kitchensim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRobot = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/robots/kitchen_robot.urdf";
+const fs::path kIiwa = fs::path(KITCHENSIM_SHARED_DIR) / "data/robots/kuka_iiwa/model.urdf";
+
+Scene RobotScene(const fs::path& urdf, const std::string& extra_nodes = "") {
+  MeshCache meshes;
+  return LoadSceneFromString(R"(
+nodes:
+  - name: floor
+    pose: {xyz: [0, 0, -0.05]}
+    shape: {box: [4, 4, 0.1]}
+)" + extra_nodes + R"(
+robots:
+  - name: robot
+    urdf: )" + urdf.string() + R"(
+    pose: {xyz: [0.1, -0.2, 0.0], rpy_deg: [0, 0, 30]}
+)",
+                             (fs::temp_directory_path() / "robot_scene.yaml").string(), meshes);
+}
+
+// Bullet's link poses after ResetPositions must equal the control model's forward kinematics:
+// two independent implementations of the same URDF (1e-6 m, 1e-6 rad as the issue asks).
+void ExpectForwardKinematicsAgree(const fs::path& urdf) {
+  const Scene scene = RobotScene(urdf);
+  PhysicsWorld world(scene, PhysicsConfig{});
+  const auto& placement = scene.robots().front();
+  RobotArticulation robot(world, 0, *placement.description);
+  const control::KinematicModel model = control::KinematicModel::FromUrdfFile(urdf);
+  ASSERT_EQ(robot.num_joints(), model.num_positions());
+  RandomStream random(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(model.num_positions());
+    for (int i = 0; i < q.size(); ++i) {
+      const double lo = std::max(model.lower_limits()[i], -3.0);
+      const double hi = std::min(model.upper_limits()[i], 3.0);
+      q[i] = random.Uniform(lo, hi);
+    }
+    // the articulation orders joints by URDF document order; the model by its own: map by name
+    Eigen::VectorXd q_sim(robot.num_joints());
+    for (int i = 0; i < model.num_positions(); ++i) {
+      q_sim[*robot.JointIndex(model.position_names()[i])] = q[i];
+    }
+    robot.ResetPositions(q_sim);
+    const auto X_BL = model.ForwardKinematics(q);
+    for (std::size_t l = 0; l < model.links().size(); ++l) {
+      const auto node = robot.LinkNode(model.links()[l].name);
+      ASSERT_TRUE(node) << model.links()[l].name;
+      const Eigen::Isometry3d X_WL_model = placement.X_WB * X_BL[l];
+      const Eigen::Isometry3d& X_WL_sim = world.world_pose(*node);
+      EXPECT_LT((X_WL_model.translation() - X_WL_sim.translation()).norm(), 1e-6)
+          << model.links()[l].name << " trial " << trial;
+      const Eigen::AngleAxisd err(X_WL_model.linear().transpose() * X_WL_sim.linear());
+      EXPECT_LT(std::abs(err.angle()), 1e-6) << model.links()[l].name << " trial " << trial;
+    }
+  }
+}
+
+TEST(RobotArticulationTest, ForwardKinematicsMatchesTheControlModelDefaultRobot) {
+  ExpectForwardKinematicsAgree(kRobot);
+}
+
+TEST(RobotArticulationTest, ForwardKinematicsMatchesTheControlModelIiwa) {
+  ExpectForwardKinematicsAgree(kIiwa);
+}
+
+TEST(RobotArticulationTest, MotorsHoldAPostureAgainstGravity) {
+  const Scene scene = RobotScene(kRobot);
+  PhysicsWorld world(scene, PhysicsConfig{});
+  RobotArticulation robot(world, 0, *scene.robots().front().description);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_joints());
+  q[*robot.JointIndex("arm_joint2")] = 0.6;
+  q[*robot.JointIndex("arm_joint4")] = -1.2;
+  robot.ResetPositions(q);
+  for (int i = 0; i < 480; ++i) world.Step();
+  // position servo with the URDF's effort limits: steady-state error under gravity below 1 mrad
+  EXPECT_LT((robot.positions() - q).cwiseAbs().maxCoeff(), 1e-3) << robot.positions().transpose();
+}
+
+TEST(RobotArticulationTest, ForceTorqueSensorWeighsTheHand) {
+  const Scene scene = RobotScene(kRobot);
+  PhysicsWorld world(scene, PhysicsConfig{});
+  const auto& description = *scene.robots().front().description;
+  RobotArticulation robot(world, 0, description);
+  robot.ResetPositions(Eigen::VectorXd::Zero(robot.num_joints()));
+  for (int i = 0; i < 240; ++i) world.Step();
+  // hanging free, the tool beyond the sensor weighs m g: hand, fingers, pads
+  double m = 0.0;
+  for (const auto& l : description.links) {
+    if (l.inertial && (l.name == "hand" || l.name.find("finger") != std::string::npos ||
+                       l.name.find("pad") != std::string::npos)) {
+      m += l.inertial->mass;
+    }
+  }
+  EXPECT_NEAR(robot.ForceTorque().force_S.norm(), m * 9.81, 1e-6 * m * 9.81 + 1e-9);
+}
+
+}  // namespace
+}  // namespace kitchensim::sim
