@@ -3,9 +3,13 @@
 add_library(kitchensim_experiment
   app.cpp
   episode.cpp
+  episode_audio.cpp
   event_log.cpp
   run_manifest.cpp
   scenario.cpp
+  scenario_audio.cpp
+  task_config.cpp
+  task_runner.cpp
   trace_recorder.cpp
   commands/commands.cpp
   commands/export_command.cpp
@@ -17,6 +21,7 @@ add_library(kitchensim_experiment
   commands/robot_command.cpp
   commands/render_command.cpp
   commands/localize_command.cpp
+  commands/listen_command.cpp
   commands/sweep_command.cpp
   commands/merge_command.cpp
   commands/replay_command.cpp

@@ -3,10 +3,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "cli/episode_audio.h"
 #include "cli/event_log.h"
 #include "cli/run_manifest.h"
+#include "cli/task_runner.h"
 #include "cli/trace_recorder.h"
 #include "common/atomic_file.h"
+#include "common/input_error.h"
 #include "common/random.h"
 #include "sim/physics/physics_world.h"
 #include "sim/robot/robot_articulation.h"
@@ -83,7 +86,9 @@ void RecordPose(const Eigen::Isometry3d& X, int first_column, TraceRecorder& tra
 }  // namespace
 
 const std::vector<std::string>& KnownPolicies() {
-  static const std::vector<std::string> kPolicies = {"none"};
+  // none: the scenario's own policy (its task's, or no controller at all)
+  static const std::vector<std::string> kPolicies = {"none",      "global",    "local",
+                                                     "head-only", "hand-only", "random"};
   return kPolicies;
 }
 
@@ -121,7 +126,25 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     robot_columns.push_back(DeclareRobotColumns(scene, static_cast<int>(r), *robots[r], trace));
   }
   EventLog events;
+  // the case study's task on the first robot, when the scenario has one
+  std::unique_ptr<TaskRunner> task;
+  if (scenario.task && !robots.empty()) {
+    const std::string policy = overrides.policy == "none" || overrides.policy.empty()
+                                   ? scenario.task->policy
+                                   : overrides.policy;
+    task = std::make_unique<TaskRunner>(*scenario.task, scenario.cameras, world, *robots.front(),
+                                        summary.seed, *control::TaskPolicyFromName(policy));
+    task->Begin();
+    task->DeclareColumns(trace);
+  }
+  // the microphone array's pipeline, when the scene has one
+  const std::unique_ptr<EpisodeAudio> audio =
+      EpisodeAudio::Create(scenario, summary.seed, !outputs.wav.empty());
+  if (!outputs.wav.empty() && !audio) {
+    throw InputError(scenario.file.string(), 0, "audio", "no microphone array to record");
+  }
 
+  std::optional<double> task_done_s;
   const double control_dt = 1.0 / scenario.control_rate_hz;
   const long n_ticks = std::lround(duration * scenario.control_rate_hz);
   summary.outcome = "completed";
@@ -151,13 +174,32 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
         events.Add({impact.time_s, "impact", "contact", impact.node_a, impact.node_b,
                     impact.impulse_Ns, impact.p_W, detail.str()});
         ++summary.impacts;
+        if (audio) audio->AddImpact(impact);
       }
     }
     ++summary.control_ticks;
 
+    // the microphones hear up to this tick; the sound events that ended in it
+    std::vector<SoundEventRecord> sound_events;
+    if (audio) sound_events = audio->Advance(t_tick, world.world_pose(audio->array_node()));
+    for (const auto& e : sound_events) events.Add(SoundEventRow(e, audio->array_node_name()));
+
     // one trace row per control tick
     trace.BeginRow();
     trace.Set(time_column, t_tick);
+    if (task) {
+      std::vector<control::HeardSound> heard;
+      for (const SoundEventRecord& e : sound_events) {
+        heard.push_back(
+            {e.event.time_s,
+             std::string(perception::SoundClassName(e.event.classification.sound_class)),
+             e.event.classification.confidence, e.world.u_W, e.X_WM.translation(), e.event.snr_db,
+             e.event.peak_sharpness});
+      }
+      task->Tick(t_tick, control_dt, disturbances, heard, trace, events);
+      // the episode ends half a second after the task's goal (the object settles)
+      if (task->done() && !task_done_s) task_done_s = t_tick;
+    }
     trace.Set(light_column, disturbances.LightLevel(t_tick));
     for (const PoseColumns& pc : pose_columns) {
       const Eigen::Isometry3d& X_WN = world.world_pose(pc.node);
@@ -180,6 +222,30 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
       }
     }
     if (summary.outcome == "failed") break;
+    if (task_done_s && t_tick >= *task_done_s + 0.5) break;
+  }
+  if (task) {
+    const TaskCounts& c = task->counts();
+    summary.switches = c.switches;
+    summary.corrections = c.corrections;
+    summary.transitions = c.transitions;
+    summary.place_error_m = c.placed_error_m;
+    summary.task_time_s = task_done_s.value_or(std::nan(""));
+    // success: the goal reached with the object standing within 3 cm of B
+    if (summary.outcome == "completed") {
+      if (!task_done_s) {
+        summary.outcome = "failed";
+        summary.failure_reason = "time limit in " + task->executive().main_skill();
+      } else if (c.placed_error_m > 0.03) {
+        summary.outcome = "failed";
+        summary.failure_reason = "object not at B";
+      }
+    }
+  }
+  if (audio) {
+    for (const auto& e : audio->Finish()) events.Add(SoundEventRow(e, audio->array_node_name()));
+    if (!outputs.wav.empty())
+      WriteRecordingWav(outputs.wav, audio->Recording(), outputs.wav_format);
   }
   summary.sim_time_s = world.time();
   summary.physics_steps = world.step_count();

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cli/scenario.h"
+#include "perception/audio/wav_file.h"
 
 namespace kitchensim::cli {
 
@@ -19,6 +21,10 @@ struct EpisodeOutputs {
   bool trace = true;          ///< trace.csv
   bool events = true;         ///< events.csv
   bool run_json = true;       ///< run.json
+  /// What the microphone array heard, as a WAV file (empty: none; EpisodeAudio). Written even
+  /// without `dir`; a scenario without an array is then an InputError.
+  std::filesystem::path wav;
+  perception::WavSampleFormat wav_format = perception::WavSampleFormat::kFloat32;
 };
 
 /// The decision policies an episode can run under (today only `none`: the case study adds its
@@ -46,6 +52,12 @@ struct EpisodeSummary {
   long control_ticks = 0;
   std::size_t impacts = 0;
   std::size_t disturbances = 0;
+  // the task's figures (scenarios with a `task:`)
+  int switches = 0;                     ///< approach switches between the cameras
+  int corrections = 0;                  ///< corrective vertical and lateral moves
+  int transitions = 0;                  ///< Petri-net transitions fired
+  double place_error_m = std::nan("");  ///< the object's horizontal distance from B at the end
+  double task_time_s = std::nan("");    ///< when the task's goal was reached
   std::vector<std::pair<std::string, double>> sampled;  ///< every random draw of the scenario
 };
 

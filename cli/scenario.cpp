@@ -31,7 +31,7 @@ Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenar
   const std::filesystem::path path = root.file();
   if (!root.IsMap()) root.Fail("expected a scenario map with at least 'scene'");
   root.ExpectKeys({"name", "description", "scene", "seed", "duration_s", "physics", "control",
-                   "disturbances", "cameras"});
+                   "disturbances", "cameras", "audio", "task"});
   Scenario s;
   s.file = path;
   s.name = root.GetString("name", path.stem().string());
@@ -82,6 +82,9 @@ Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenar
   }
   const std::optional<YamlNode> cameras = root.Find("cameras");
   s.cameras = sim::ReadCameraSpecs(cameras ? &*cameras : nullptr, *s.scene);
+  if (const auto task = root.Find("task")) s.task = ReadTaskConfig(*task, *s.scene);
+  const std::optional<YamlNode> audio = root.Find("audio");
+  s.audio = ReadScenarioAudio(audio ? &*audio : nullptr, *s.scene, base ? &base->audio : nullptr);
   return s;
 }
 

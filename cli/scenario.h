@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/scenario_audio.h"
+#include "cli/task_config.h"
 #include "common/yaml_node.h"
 #include "sim/disturbances/disturbance_schedule.h"
 #include "sim/physics/physics_config.h"
@@ -30,6 +32,8 @@ const std::vector<std::string>& KnownSensorNames();
 ///   disturbances: [ ... ]              see sim::DisturbanceSpecs
 ///   cameras: {head_left: {...}, ...}   see sim::ReadCameraSpecs; head_left, head_right and palm
 ///                                      exist with defaults wherever the scene has such a node
+///   audio: {...}                       the microphone array and scheduled sounds; see
+///                                      ScenarioAudio (cli/scenario_audio.h)
 struct Scenario {
   std::filesystem::path file;
   std::string name;
@@ -41,6 +45,8 @@ struct Scenario {
   double control_rate_hz = 100.0;
   sim::DisturbanceSpecs disturbances;
   std::vector<sim::CameraSpec> cameras;     ///< in name order
+  ScenarioAudio audio;                      ///< the microphone array and scheduled sounds
+  std::optional<TaskConfig> task;           ///< the case study's task (`task:`), if any
   std::shared_ptr<const sim::Scene> scene;  ///< loaded with the scenario, shared read-only
 };
 

@@ -3,9 +3,12 @@
 # the arm controllers. No Bullet, no Embree: it runs on recorded data exactly as on simulated data.
 add_library(kitchensim_control)
 kitchensim_target_defaults(kitchensim_control)
-target_link_libraries(kitchensim_control PUBLIC kitchensim_common PkgConfig::FUZZYLITE Eigen3::Eigen)
+# perception's measurement types (estimates with their quality features) are control's inputs
+target_link_libraries(kitchensim_control PUBLIC kitchensim_common kitchensim_perception
+                      PkgConfig::FUZZYLITE Eigen3::Eigen)
 add_subdirectory(fuzzy)
 add_subdirectory(skills)
 add_subdirectory(petri)
 add_subdirectory(decision)
 add_subdirectory(arm)
+add_subdirectory(task)

@@ -16,7 +16,7 @@ nodes:
         shape: {box: [0.016, 0.012, 0.06]}
         look: {rgb: [0.8, 0.1, 0.08]}
   - name: white_mug
-    pose: {xyz: [0.78, 0.05, 0.9]}
+    pose: {xyz: [0.98, 0.08, 0.9]}
     shape: {mesh: {file: ../meshes/mug_body.obj}}
     body: {type: dynamic, mass: 0.30, friction: 0.8, restitution: 0.15, rolling_friction: 0.001}
     look: {rgb: [0.92, 0.92, 0.9]}
@@ -93,7 +93,7 @@ nodes:
     tags: [graspable, board]
   # a glass on the shelf
   - name: drinking_glass
-    pose: {xyz: [-0.9, 1.82, 0.966]}
+    pose: {xyz: [-0.9, 1.82, 0.965]}
     shape: {cylinder: {radius: 0.035, length: 0.11}}
     body: {type: dynamic, mass: 0.25, friction: 0.5, restitution: 0.1, rolling_friction: 0.001}
     look: {rgb: [0.8, 0.9, 0.95]}

@@ -17,7 +17,7 @@ hybrid_motion:
   control_frame: W
   target: object_estimate
   set_points: {standoff_m: 0.02, approach_direction: [0.0, 0.0, -1.0]}
-  gains: {position_gain: 1.5, max_speed_mps: 0.15}
+  gains: {position_gain: 1.5, max_speed_mps: 0.25}
 leave_condition: {condition: target_reached, parameters: {tolerance_m: 0.01}}
 commands:
   - {command: activate, resource: head_stereo_camera}

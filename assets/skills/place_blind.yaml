@@ -13,7 +13,7 @@ hybrid_motion:
   controller: guarded_move
   control_frame: E
   target: stored_place_point
-  set_points: {contact_force_n: 3.0, approach_speed_mps: 0.01}
+  set_points: {contact_force_n: 3.0, approach_speed_mps: 0.03}
   gains: {force_gain: 0.002}
 leave_condition: {condition: contact_established, parameters: {force_n: 3.0}}
 commands:

@@ -17,6 +17,7 @@ places:
   - {name: transport, skill: transport}
   - {name: place_seen, skill: place_with_contact}
   - {name: place_felt, skill: place_blind}
+  - {name: retreat, skill: retreat}
   - placed
   # listening process: TA / TB / TC after a sound, T1 to T4 after the search
   - {name: listening, skill: listen, tokens: 1, process: listener}
@@ -24,6 +25,7 @@ places:
   - {name: search, skill: search_fallen_object, process: listener}
   - {name: widen_search, skill: search_wide, process: listener}
   - {name: alarm, skill: report_alarm, process: listener}
+  - {name: unreachable, skill: report_unreachable, process: listener}
   - {name: recover_head, skill: approach_head_stereo, process: listener}
   - {name: recover_hand, skill: approach_palm_camera, process: listener}
   - {name: recover_grasp, skill: grasp_tactile, process: listener}
@@ -43,9 +45,10 @@ transitions:
   - {name: grasped, from: [grasp], to: [transport], guard: leave}
   - {name: at_place_seen, from: [transport], to: [place_seen], guard: leave}
   - {name: at_place_felt, from: [transport], to: [place_felt], guard: leave}
-  - {name: put_down_seen, from: [place_seen], to: [placed], guard: leave}
-  - {name: put_down_felt, from: [place_felt], to: [placed], guard: leave}
-  - {name: sound_heard, from: [listening], to: [classify_sound], guard: {event: impact_sound},
+  - {name: put_down_seen, from: [place_seen], to: [retreat], guard: leave}
+  - {name: put_down_felt, from: [place_felt], to: [retreat], guard: leave}
+  - {name: retreated, from: [retreat], to: [placed], guard: leave}
+  - {name: sound_heard, from: [listening], to: [classify_sound], guard: {event: sound},
      preempts: main}
   - {name: TA_object_fell, from: [classify_sound], to: [search], guard: {condition: object_fell}}
   - {name: TB_unknown_sound, from: [classify_sound], to: [listening],
@@ -66,5 +69,9 @@ transitions:
   - {name: T3_nothing_found, from: [search], to: [widen_search],
      guard: {condition: nothing_found}}
   - {name: widened, from: [widen_search], to: [search], guard: leave}
-  - {name: T4_unreachable, from: [search], to: [listening],
-     guard: {condition: object_unreachable}, resumes: main}
+  - {name: T3_search_exhausted, from: [search], to: [listening],
+     guard: {condition: search_exhausted}, resumes: main}
+  - {name: T4_unreachable, from: [search], to: [unreachable],
+     guard: {condition: object_unreachable}}
+  - {name: unreachable_reported, from: [unreachable], to: [listening], guard: leave,
+     resumes: main}

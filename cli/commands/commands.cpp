@@ -2,6 +2,7 @@
 
 #include "cli/commands/export_command.h"
 #include "cli/commands/fuzzy_command.h"
+#include "cli/commands/listen_command.h"
 #include "cli/commands/localize_command.h"
 #include "cli/commands/locate_command.h"
 #include "cli/commands/merge_command.h"
@@ -25,6 +26,7 @@ void AddAllCommands(CLI::App& app, CommandContext& context) {
   AddRobotCommand(app, context);
   AddRenderCommand(app, context);
   AddLocalizeCommand(app, context);
+  AddListenCommand(app, context);
   AddSweepCommand(app, context);
   AddMergeCommand(app, context);
   AddReplayCommand(app, context);

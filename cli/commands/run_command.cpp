@@ -15,6 +15,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
   std::string out = "out/run";
+  std::string policy = "none";
 };
 
 }  // namespace
@@ -29,6 +30,11 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", options->out, "Output folder for trace.csv, events.csv, run.json")
       ->capture_default_str();
+  cmd->add_option("--policy", options->policy,
+                  "Decision policy of the task: global, local, head-only, hand-only, random "
+                  "(none: the scenario's)")
+      ->check(CLI::IsMember(KnownPolicies()))
+      ->capture_default_str();
   cmd->callback([options, &context] {
     const std::filesystem::path path = options->scenario.empty()
                                            ? DefaultScenarioPath()
@@ -38,7 +44,11 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
     EpisodeOutputs outputs;
     outputs.dir = options->out;
     const auto start = std::chrono::steady_clock::now();
-    const EpisodeSummary s = RunEpisode(scenario, {options->seed, options->duration_s}, outputs);
+    EpisodeOverrides overrides;
+    overrides.seed = options->seed;
+    overrides.duration_s = options->duration_s;
+    overrides.policy = options->policy;
+    const EpisodeSummary s = RunEpisode(scenario, overrides, outputs);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -51,6 +61,13 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
                 << (s.failure_reason.empty() ? "" : " (" + s.failure_reason + ")") << "\n";
     context.out << "  physics steps: " << s.physics_steps << ", control ticks: " << s.control_ticks
                 << ", impacts: " << s.impacts << ", disturbances: " << s.disturbances << "\n";
+    if (scenario.task) {
+      std::snprintf(line, sizeof(line),
+                    "  task: %d transitions, %d camera switches, %d corrections, object %.3f m "
+                    "from B\n",
+                    s.transitions, s.switches, s.corrections, s.place_error_m);
+      context.out << line;
+    }
     for (const auto& [name, value] : s.sampled) {
       std::snprintf(line, sizeof(line), "  sampled %s = %.4g\n", name.c_str(), value);
       context.out << line;

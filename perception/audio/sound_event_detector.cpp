@@ -22,6 +22,13 @@ WorldDirection ToWorld(const DirectionEstimate& direction, const Eigen::Isometry
   return world;
 }
 
+namespace {
+// the noise spectrum is updated every 4th quiet frame with the weight of 4 frames of a 0.1
+// exponential average: 1 - 0.9^4
+constexpr int kNoiseUpdateFrames = 4;
+constexpr double kNoiseUpdateWeight = 0.3439;
+}  // namespace
+
 struct SoundEventDetector::State {
   State(const MicrophoneArray& a, double rate_hz, SoundClassifier c, Options o, double t0)
       : array(a),
@@ -145,7 +152,12 @@ struct SoundEventDetector::State {
 
   void ProcessFrame(std::int64_t from) {
     const double level = Db(Power(from, frame_length));
-    std::vector<double> spectrum = FrameSpectrum(from);
+    // the spectrum (eight DFTs) only where it is used: the first frames, every kNoiseUpdateFrames
+    // quiet frame for the noise spectrum, every frame of an open event
+    std::vector<double> spectrum;
+    const auto compute_spectrum = [&] {
+      if (spectrum.empty()) spectrum = FrameSpectrum(from);
+    };
     ++frame_index;
     if (noise_power < 0) noise_power = std::pow(10.0, level / 10.0);
     const double floor_db = Db(noise_power);
@@ -155,6 +167,7 @@ struct SoundEventDetector::State {
     recent.push_back(level);
     if (recent.size() > 3) recent.erase(recent.begin());
     if (frame_index <= 3) {  // the floors need a few frames of history
+      compute_spectrum();
       const double beta = noise_spectrum.density.empty() ? 1.0 : 0.5;
       noise_spectrum.density.resize(spectrum.size(), 0.0);
       for (std::size_t k = 0; k < spectrum.size(); ++k) {
@@ -170,20 +183,35 @@ struct SoundEventDetector::State {
     const bool rising_edge = candidate && !previous_candidate;
     previous_candidate = candidate;
 
+    const auto begin_event = [&] {
+      open = true;
+      event = {};
+      event.onset_frame = frame_index;
+      event.onset_sample = RefineOnset(from - hop, from + frame_length);
+      event.noise_power = std::pow(10.0, floor_db / 10.0);
+      region_busy = true;
+      region_peak_db = level;
+      region_last_active = frame_index;
+    };
+    // the busy region's reference level follows a ringing sound down (but not an alarm's short
+    // gaps), so that a sound as loud as the first is heard once the first has faded
+    region_peak_db -= options.region_decay_db_per_s * hop / rate;
     if (!open) {
       const bool allowed = !region_busy || level >= region_peak_db + options.retrigger_db;
-      if (rising_edge && allowed) {
-        open = true;
-        event = {};
-        event.onset_frame = frame_index;
-        event.onset_sample = RefineOnset(from - hop, from + frame_length);
-        event.noise_power = std::pow(10.0, floor_db / 10.0);
-        region_busy = true;
-        region_peak_db = level;
-        region_last_active = frame_index;
-      }
+      if (rising_edge && allowed) begin_event();
     } else if (rising_edge) {
-      ++event.onset_count;
+      // a sound retrigger_db louder than all of the open event so far is another sound (a fall
+      // while a glass still rings), not a bounce or a beep of the same one: it ends the open
+      // event and begins its own
+      const double open_peak_db =
+          event.level_db.empty() ? level
+                                 : *std::max_element(event.level_db.begin(), event.level_db.end());
+      if (event.localised && level >= open_peak_db + options.retrigger_db) {
+        Close();
+        begin_event();
+      } else {
+        ++event.onset_count;
+      }
     }
     if (active) {
       region_last_active = frame_index;
@@ -192,9 +220,11 @@ struct SoundEventDetector::State {
     if (region_busy && (frame_index - region_last_active) * hop > options.hangover_s * rate) {
       region_busy = false;
     }
-    if (!open && !active) {
+    if (!open && !active && frame_index % kNoiseUpdateFrames == 0) {
       // the noise spectrum, from frames without sound: an exponential average over ~10 frames
-      const double beta = noise_spectrum.density.empty() ? 1.0 : 0.1;
+      // (80 ms), updated every kNoiseUpdateFrames frames with the weight of as many
+      compute_spectrum();
+      const double beta = noise_spectrum.density.empty() ? 1.0 : kNoiseUpdateWeight;
       noise_spectrum.density.resize(spectrum.size(), 0.0);
       for (std::size_t k = 0; k < spectrum.size(); ++k) {
         noise_spectrum.density[k] +=
@@ -203,6 +233,7 @@ struct SoundEventDetector::State {
     }
     if (!open) return;
 
+    compute_spectrum();
     event.level_db.push_back(level);
     event.spectra.push_back(std::move(spectrum));
     const int offset = frame_index - event.onset_frame;

@@ -52,9 +52,11 @@ WorldDirection ToWorld(const DirectionEstimate& direction, const Eigen::Isometry
 /// least onset_threshold_db over the floor that rose by rise_db within three frames. The event
 /// lasts while the level stays active_threshold_db over the floor (bridging gaps of hangover_s)
 /// and at most max_event_s. While one long sound goes on (an alarm), a new onset must be
-/// retrigger_db louder than the loudest frame so far. Direction: SRP-PHAT on a window of
-/// localisation_window_s from just before the onset (the direct sound precedes its reflections).
-/// Class: the classifier on features of the whole event. An event is delivered when it ends.
+/// retrigger_db louder than the loudest frame so far (fading by region_decay_db_per_s); an onset
+/// that much louder than the whole open event ends it and begins its own (a fall while a glass
+/// still rings). Direction: SRP-PHAT on a window of localisation_window_s from just before the
+/// onset (the direct sound precedes its reflections). Class: the classifier on features of the
+/// whole event. An event is delivered when it ends.
 class SoundEventDetector {
  public:
   struct Options {
@@ -64,6 +66,9 @@ class SoundEventDetector {
     double hangover_s = 0.3;
     double max_event_s = 1.5;
     double retrigger_db = 6.0;
+    /// The loudest frame of a busy region, as the reference of retrigger_db, fades at this rate:
+    /// slower than a beeper's gaps bridge (6 dB over 0.3 s), faster than a struck pot rings.
+    double region_decay_db_per_s = 20.0;
     double noise_floor_rise_db_per_s = 2.0;
     /// The localisation window: short, so that it holds the direct sound and as little as possible
     /// of the reflections that follow it within milliseconds (floor, counter, walls).

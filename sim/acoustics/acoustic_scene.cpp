@@ -13,11 +13,65 @@ namespace {
 // over the array, near enough that the history kept for their delay stays short (0.15 s)
 constexpr double kBackgroundDistance = 50.0;
 // impacts are dropped once their envelope at 1 m is this far below the noise at a microphone
-constexpr double kFloorFraction = 0.03;
+// (-20 dB: inaudible under the noise, and nothing the detector could see)
+constexpr double kFloorFraction = 0.1;
 
 double Sinc(double x) { return std::abs(x) < 1e-12 ? 1.0 : std::sin(M_PI * x) / (M_PI * x); }
 
+// fractional delays are tabulated in steps of 1/256 sample (0.08 mm of path at 16 kHz): the
+// filters cost no trigonometry per path and block
+constexpr int kFilterSteps = 256;
+
 }  // namespace
+
+// A fractional-delay FIR filter tabulated over the fraction: for delay whole + frac, output n is
+// sum_k s[n - whole - k] h_k(frac) over k in [-half + 1, half].
+struct AcousticScene::DelayFilter {
+  int taps = 2;
+  int half = 1;
+  std::vector<double> table;  ///< (kFilterSteps + 1) x taps, row i for frac = i / kFilterSteps
+  template <typename Coefficient>
+  DelayFilter(int filter_taps, Coefficient h) : taps(filter_taps), half(filter_taps / 2) {
+    table.resize(static_cast<std::size_t>((kFilterSteps + 1) * taps));
+    for (int i = 0; i <= kFilterSteps; ++i) {
+      for (int k = -half + 1; k <= half; ++k) {
+        table[i * taps + k + half - 1] = h(k, static_cast<double>(i) / kFilterSteps);
+      }
+    }
+  }
+  const double* Row(double frac) const {
+    return table.data() + std::lround(frac * kFilterSteps) * taps;
+  }
+};
+
+struct AcousticScene::DelayFilters {
+  /// The direct sound: a Blackman-windowed sinc of the config's length, exact to well under a
+  /// hundredth of a sample, since localisation lives on the direct sound's delays.
+  DelayFilter direct;
+  /// Reflections: cubic Lagrange interpolation (4 taps), within 0.1 dB up to 2 kHz and 1.1 dB
+  /// at 4 kHz (16 kHz rate, worst fraction): reflections shape the sound's colour and energy,
+  /// not the direction the array hears, and cost a quarter of the direct path.
+  DelayFilter reflection;
+  /// Background waves: linear interpolation, enough for noise low-passed at 1 kHz.
+  DelayFilter background;
+  explicit DelayFilters(int taps)
+      : direct(taps,
+               [taps](int k, double frac) {
+                 const double x = k - frac;
+                 const double window = 0.42 + 0.5 * std::cos(2.0 * M_PI * x / taps) +
+                                       0.08 * std::cos(4.0 * M_PI * x / taps);
+                 return Sinc(x) * window;
+               }),
+        reflection(4,
+                   [](int k, double frac) {
+                     double h = 1.0;
+                     for (int j = -1; j <= 2; ++j) {
+                       if (j != k) h *= (frac - j) / (k - j);
+                     }
+                     return h;
+                   }),
+        background(2, [](int k, double frac) { return k == 0 ? 1.0 - frac : frac; }) {}
+};
 
 struct AcousticScene::Voice {
   std::int64_t first_sample = 0;  ///< global index of signal[0]
@@ -49,8 +103,9 @@ double PascalFromDbSpl(double level_db_spl) {
 AcousticScene::AcousticScene(AcousticSceneConfig config, std::uint64_t episode_seed)
     : config_(std::move(config)),
       random_(RandomStream(episode_seed).Derive("acoustics")),
-      self_noise_random_(random_.Derive("self_noise")),
-      incoherent_random_(random_.Derive("background_incoherent")) {
+      self_noise_(random_.Derive("self_noise")),
+      incoherent_random_(random_.Derive("background_incoherent")),
+      filters_(std::make_unique<DelayFilters>(config_.fractional_delay_taps)) {
   if (config_.sample_rate_hz <= 0 || config_.speed_of_sound_mps <= 0 ||
       config_.reflection_order < 0 || config_.fractional_delay_taps < 4 ||
       config_.fractional_delay_taps > 64 || config_.fractional_delay_taps % 2 != 0 ||
@@ -97,6 +152,8 @@ void AcousticScene::AddVoice(std::int64_t first_sample, std::vector<float> signa
   voice->first_sample = first_sample;
   voice->signal = std::move(signal);
   voice->images = ImageSources(config_.room, p_W, reflections ? config_.reflection_order : 0);
+  // an open side of the room (absorption 1) sends nothing back: no need to render its images
+  std::erase_if(voice->images, [](const ImageSource& image) { return image.gain <= 0.0; });
   voices_.push_back(std::move(voice));
 }
 
@@ -141,46 +198,44 @@ void AcousticScene::AddUnknown(const UnknownSource& source) {
 void AcousticScene::RenderVoice(Voice& voice, std::int64_t n0, int n_samples,
                                 const std::vector<Eigen::Vector3d>& p_WMic,
                                 perception::MultichannelAudio& out) {
-  const int taps = config_.fractional_delay_taps;
-  const int half = taps / 2;
   const double samples_per_m = config_.sample_rate_hz / config_.speed_of_sound_mps;
-  std::vector<double> h(taps);
+  std::vector<float> h(static_cast<std::size_t>(filters_->direct.taps));
   const std::int64_t signal_end = voice.end_sample();
   for (const ImageSource& image : voice.images) {
+    const DelayFilter& filter = voice.noise        ? filters_->background
+                                : image.order == 0 ? filters_->direct
+                                                   : filters_->reflection;
+    const int taps = filter.taps;
+    const int half = filter.half;
     for (std::size_t m = 0; m < p_WMic.size(); ++m) {
       const double r = std::max((image.p_W - p_WMic[m]).norm(), 0.05);
       const double delay = r * samples_per_m;
       const auto whole = static_cast<std::int64_t>(std::floor(delay));
-      const double frac = delay - whole;
       // source samples this path needs: n0 - whole - k for k in [-half + 1, half], n in block
       const std::int64_t lo = n0 - whole - half;
       const std::int64_t hi = n0 + n_samples - whole + half;
       if (hi < voice.first_sample || lo >= signal_end) continue;
-      // windowed sinc: s(n - whole - frac) = sum_k s[n - whole - k] sinc(k - frac) w(k - frac)
       const double gain = image.gain / r;
-      for (int k = -half + 1; k <= half; ++k) {
-        const double x = k - frac;
-        const double window =
-            0.42 + 0.5 * std::cos(2.0 * M_PI * x / taps) + 0.08 * std::cos(4.0 * M_PI * x / taps);
-        h[k + half - 1] = gain * Sinc(x) * window;
-      }
+      const double* row = filter.Row(delay - static_cast<double>(whole));
+      for (int j = 0; j < taps; ++j) h[j] = static_cast<float>(gain * row[j]);
       float* y = out.Channel(static_cast<int>(m));
       const float* s = voice.signal.data();
-      const bool inside = lo >= voice.first_sample && hi < signal_end;
-      for (int n = 0; n < n_samples; ++n) {
-        const std::int64_t base = n0 + n - whole - voice.first_sample;  // index of k = 0
-        double acc = 0.0;
-        if (inside) {
-          for (int k = -half + 1; k <= half; ++k) acc += h[k + half - 1] * s[base - k];
-        } else {
-          for (int k = -half + 1; k <= half; ++k) {
-            const std::int64_t i = base - k;
-            if (i >= 0 && i < static_cast<std::int64_t>(voice.signal.size())) {
-              acc += h[k + half - 1] * s[i];
-            }
-          }
+      const auto size = static_cast<std::int64_t>(voice.signal.size());
+      // tap j reads s[base + n - j]: output n at delay whole + k, k = j - half + 1
+      const std::int64_t base = n0 - whole - voice.first_sample + half - 1;
+      if (lo >= voice.first_sample && hi < signal_end) {
+        // the whole block reads inside the signal: one multiply-add sweep per tap, in Eigen's
+        // SIMD (a per-sample dot product over the taps does not vectorise)
+        Eigen::Map<Eigen::ArrayXf> out_block(y, n_samples);
+        for (int j = 0; j < taps; ++j) {
+          out_block += h[j] * Eigen::Map<const Eigen::ArrayXf>(s + (base - j), n_samples);
         }
-        y[n] += static_cast<float>(acc);
+      } else {
+        for (int j = 0; j < taps; ++j) {
+          const std::int64_t n_first = std::max<std::int64_t>(0, j - base);
+          const std::int64_t n_end = std::min<std::int64_t>(n_samples, size - base + j);
+          for (std::int64_t n = n_first; n < n_end; ++n) y[n] += h[j] * s[base + n - j];
+        }
       }
     }
   }
@@ -261,7 +316,7 @@ perception::MultichannelAudio AcousticScene::Render(double t_start, int n_sample
     for (int m = 0; m < mics; ++m) {
       float* y = out.Channel(m);
       for (int n = 0; n < n_samples; ++n) {
-        y[n] += static_cast<float>(self_noise_random_.Normal(0.0, self_rms));
+        y[n] += static_cast<float>(self_rms * self_noise_.Next());
       }
     }
   }

@@ -32,7 +32,8 @@ struct AcousticSceneConfig {
   /// Self-noise of each microphone [dB SPL, rms], white (MEMS microphones: about 30 dB(A)).
   double self_noise_db_spl = 30.0;
   double max_impact_duration_s = 4.0;
-  /// Taps of the windowed-sinc fractional-delay filter (Blackman window, even, 4..64).
+  /// Taps of the direct sound's windowed-sinc fractional-delay filter (Blackman window, even,
+  /// 4..64). Reflections use cubic Lagrange interpolation (4 taps), background waves linear.
   int fractional_delay_taps = 16;
 };
 
@@ -51,7 +52,8 @@ std::string SoundKindName(SoundSourceRecord::Kind kind);
 /// What the microphones hear, block by block: the sources of an episode propagated to each
 /// microphone over the direct path and the room's image sources, plus background and self-noise.
 ///
-/// Propagation: delay r / c rendered with a windowed-sinc fractional delay, 1/r spreading
+/// Propagation: delay r / c rendered with a fractional delay (windowed sinc for the direct sound,
+/// shorter interpolators for reflections and background; AcousticSceneConfig), 1/r spreading
 /// (source signals are pressures at 1 m), image-source reflections (room.h), omnidirectional
 /// sources and microphones. Geometry is evaluated once per block (a head moving 1 m/s moves a
 /// microphone 1 cm in a 10 ms block: 0.5 sample of delay change at 16 kHz).
@@ -90,6 +92,8 @@ class AcousticScene {
 
  private:
   struct Voice;
+  struct DelayFilter;
+  struct DelayFilters;
   void AddVoice(std::int64_t first_sample, std::vector<float> signal, const Eigen::Vector3d& p_W,
                 bool reflections);
   void RenderVoice(Voice& voice, std::int64_t n0, int n_samples,
@@ -102,10 +106,11 @@ class AcousticScene {
   std::int64_t next_sample_ = std::numeric_limits<std::int64_t>::min();
   std::vector<std::unique_ptr<Voice>> voices_;
   std::vector<std::unique_ptr<Voice>> background_;
-  RandomStream self_noise_random_;
+  NoiseSampler self_noise_;
   RandomStream incoherent_random_;
   std::vector<ColouredNoise> incoherent_;  ///< per microphone
   std::vector<SoundSourceRecord> sources_;
+  std::unique_ptr<DelayFilters> filters_;
 };
 
 /// Pressure [Pa rms] of a level in dB SPL re 20 uPa.

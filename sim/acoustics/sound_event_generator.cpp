@@ -89,7 +89,31 @@ LabelledRecording RenderRandomSoundEvent(const std::string& component,
     impact.p_W =
         DrawAround(out.X_WM, heading, 120.0 * kDegToRad, 0.5, 3.0, height, config.room, random);
     scene.AddImpact(impact);
-    length_s = std::min(scene.sources().back().end_time_s - start, max_event_s);
+    // Most falls go on: the prop bounces (restitution 0.1-0.45 against stone or wood; each
+    // bounce returns at e times the speed after a flight of 2 v / g, irregular by +-30 % as the
+    // prop tumbles) and may tip over onto its side or handle later. Trained on single impacts
+    // only, the classifier took every fall with a bounce for a beeping alarm.
+    if (random.Uniform(0.0, 1.0) < 0.7) {
+      const double restitution = random.Uniform(0.1, 0.45);
+      ImpactEvent bounce = impact;
+      for (int b = 0; b < 4; ++b) {
+        bounce.normal_speed_mps *= restitution;
+        if (bounce.normal_speed_mps < 0.3) break;
+        bounce.time_s += 2.0 * bounce.normal_speed_mps / 9.81 * random.Uniform(0.7, 1.3);
+        bounce.impulse_Ns = impact.mass_a_kg * bounce.normal_speed_mps * (1.0 + restitution);
+        scene.AddImpact(bounce);
+      }
+    }
+    if (random.Uniform(0.0, 1.0) < 0.4) {
+      ImpactEvent tip = impact;
+      tip.time_s = start + random.Uniform(0.1, 0.4);
+      tip.impulse_Ns = impact.impulse_Ns * random.Uniform(0.1, 0.5);
+      tip.normal_speed_mps = impact.normal_speed_mps * random.Uniform(0.1, 0.4);
+      scene.AddImpact(tip);
+    }
+    double end_s = start;
+    for (const SoundSourceRecord& s : scene.sources()) end_s = std::max(end_s, s.end_time_s);
+    length_s = std::min(end_s - start, max_event_s);
   } else if (component == "alarm") {
     out.sound_class = perception::SoundClass::kAlarm;
     AlarmSource alarm;
@@ -118,7 +142,7 @@ LabelledRecording RenderRandomSoundEvent(const std::string& component,
   } else {
     throw std::invalid_argument("RenderRandomSoundEvent: unknown component " + component);
   }
-  out.truth = scene.sources().back();
+  out.truth = scene.sources().front();  // an impact's first hit; its bounces follow
   const Eigen::Vector3d p_MS = out.X_WM.inverse() * out.truth.p_W;
   out.u_M = p_MS.normalized();
 

@@ -22,7 +22,9 @@ namespace kitchensim::sim {
 /// the array 1.35 m high and pitched 15 deg down towards the workspace.
 /// - impact_<material>: a prop of that material (mass and drop height drawn for the kind of
 ///   object) falls on the floor (stone), the counter (stone, 0.9 m) or the table (wood, 0.75 m),
-///   0.5-3 m from the array, within +-120 deg of the robot's heading.
+///   0.5-3 m from the array, within +-120 deg of the robot's heading; 70 % of the falls bounce
+///   (a train of ever smaller hits) and 40 % tip over once more 0.1-0.4 s later. The truth is
+///   the first hit.
 /// - alarm: a beeper (1.5-4 kHz, beeps of 0.1-0.4 s, gaps of 0.1-0.4 s, 3-6 beeps) on the
 ///   counter, 1-3 m away.
 /// - clatter, speech: from outside the workspace, 2.5-4 m away, 0.8-1.8 m high.

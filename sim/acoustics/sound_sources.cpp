@@ -101,15 +101,28 @@ SourceSignal SynthesizeUnknown(const UnknownSource& source, double rate, RandomS
   return signal;
 }
 
+NoiseSampler::NoiseSampler(RandomStream random) : random_(std::move(random)) {}
+
+void NoiseSampler::Refill() {
+  // four samples per draw, each a 16-bit quarter uniform on {0, ..., 65535}: mean 32767.5,
+  // standard deviation sqrt((65536^2 - 1) / 12)
+  const std::uint64_t bits = random_.engine()();
+  const double scale = 1.0 / std::sqrt((65536.0 * 65536.0 - 1.0) / 12.0);
+  for (int k = 0; k < 4; ++k) {
+    spare_[k] = (static_cast<double>((bits >> (16 * k)) & 0xffff) - 32767.5) * scale;
+  }
+  spare_count_ = 4;
+}
+
 ColouredNoise::ColouredNoise(double corner_hz, double rate, RandomStream random)
-    : a_(std::exp(-2.0 * M_PI * corner_hz / rate)), random_(std::move(random)) {
+    : a_(std::exp(-2.0 * M_PI * corner_hz / rate)), noise_(std::move(random)) {
   // y = a y + (1 - a) x has variance (1 - a) / (1 + a) for unit white x
   scale_ = std::sqrt((1.0 + a_) / (1.0 - a_));
 }
 
 void ColouredNoise::Generate(float* out, std::int64_t count, double rms) {
   for (std::int64_t n = 0; n < count; ++n) {
-    state_ = a_ * state_ + (1.0 - a_) * random_.Normal(0.0, 1.0);
+    state_ = a_ * state_ + (1.0 - a_) * noise_.Next();
     out[n] = static_cast<float>(rms * scale_ * state_);
   }
 }

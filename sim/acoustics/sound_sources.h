@@ -46,6 +46,27 @@ SourceSignal SynthesizeAlarm(const AlarmSource& alarm, double sample_rate_hz);
 SourceSignal SynthesizeUnknown(const UnknownSource& source, double sample_rate_hz,
                                RandomStream& random);
 
+/// White noise of zero mean and unit variance, cheaply: each 64-bit draw of the stream gives four
+/// samples, each uniformly distributed (its 16-bit quarters), a tenth of the cost of a
+/// Box-Muller normal. For the noise a scene renders, millions of samples per episode: low-passed
+/// (the background) it is Gaussian by the central limit theorem, and what a microphone hears sums
+/// it over many sources (background waves, incoherent background, self-noise). Every other draw
+/// uses RandomStream::Normal.
+class NoiseSampler {
+ public:
+  explicit NoiseSampler(RandomStream random);
+  double Next() {
+    if (spare_count_ == 0) Refill();
+    return spare_[--spare_count_];
+  }
+
+ private:
+  void Refill();
+  RandomStream random_;
+  double spare_[4] = {0.0, 0.0, 0.0, 0.0};
+  int spare_count_ = 0;
+};
+
 /// Low-passed Gaussian noise of unit variance, block by block: the diffuse background's
 /// spectrum falls off above `corner_hz` as kitchen noise (fridge, ventilation) does.
 class ColouredNoise {
@@ -57,7 +78,7 @@ class ColouredNoise {
   double a_;
   double scale_;
   double state_ = 0.0;
-  RandomStream random_;
+  NoiseSampler noise_;
 };
 
 }  // namespace kitchensim::sim

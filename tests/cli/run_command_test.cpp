@@ -33,8 +33,11 @@ class RunCommandTest : public ::testing::Test {
 
 TEST_F(RunCommandTest, DefaultScenarioWritesItsOutputs) {
   std::string out;
-  ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", (dir_ / "default").string()}, &out), 0)
+  // one second is too short for the case study: the task is reported unfinished (exit 1), and
+  // every output is written all the same
+  ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", (dir_ / "default").string()}, &out), 1)
       << out;
+  EXPECT_NE(out.find("time limit in"), std::string::npos) << out;
   for (const char* f : {"trace.csv", "events.csv", "run.json"}) {
     EXPECT_TRUE(fs::exists(dir_ / "default" / f)) << f;
   }
@@ -50,11 +53,11 @@ TEST_F(RunCommandTest, SameSeedIsByteIdenticalOtherSeedsDiffer) {
   for (const char* run : {"a", "b"}) {
     ASSERT_EQ(RunCli({"run", scenario.string(), "--seed", "7", "--duration", "3", "--out",
                       (dir_ / run).string()}),
-              0);
+              1);
   }
   ASSERT_EQ(RunCli({"run", scenario.string(), "--seed", "8", "--duration", "3", "--out",
                     (dir_ / "c").string()}),
-            0);
+            1);
   for (const char* f : {"trace.csv", "events.csv", "run.json"}) {
     EXPECT_EQ(ReadFile(dir_ / "a" / f), ReadFile(dir_ / "b" / f)) << f;
   }

@@ -67,9 +67,9 @@ TEST_F(SweepSpecTest, NegativeEpisodeCountIsAnInputErrorWithFileAndLine) {
 
 TEST_F(SweepSpecTest, UnknownPolicyAndUnknownKeyAreInputErrors) {
   std::string err;
-  EXPECT_EQ(RunSpec("scenario: scenario.yaml\nepisodes: 2\npolicies: [none, global]\n", &err), 2);
+  EXPECT_EQ(RunSpec("scenario: scenario.yaml\nepisodes: 2\npolicies: [none, greedy]\n", &err), 2);
   EXPECT_NE(err.find("sweep.yaml:3:"), std::string::npos) << err;
-  EXPECT_NE(err.find("unknown policy 'global'"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown policy 'greedy'"), std::string::npos) << err;
   EXPECT_EQ(RunSpec("scenario: scenario.yaml\nepisodes: 2\nepisode: 3\n", &err), 2);
   EXPECT_NE(err.find("sweep.yaml:3:"), std::string::npos) << err;
 }

@@ -68,11 +68,11 @@ Eigen::Isometry3d IiwaLink7ByHand(const Eigen::VectorXd& q) {
 }
 
 // The default robot's arm from scripts/make-kitchen-robot: base -> torso 0.10 up, arm mount
-// (0.20, 0, 0.70), joint 1 0.15 above the mount, then segments 0.19 0.18 0.20 0.18 0.18 0.05 0.03
-// with axes z y z y z y z, then the tcp 0.13 beyond the flange.
+// (0.20, -0.18, 0.70), joint 1 0.15 above the mount, then segments 0.19 0.18 0.20 0.18 0.18 0.05
+// 0.03 with axes z y z y z y z, then the tcp 0.13 beyond the flange.
 Eigen::Isometry3d DefaultTcpByHand(const Eigen::VectorXd& q) {
   const double offsets[7] = {0.15, 0.19, 0.18, 0.20, 0.18, 0.18, 0.05};
-  Eigen::Isometry3d X = Origin(0.20, 0, 0.80, 0, 0, 0);
+  Eigen::Isometry3d X = Origin(0.20, -0.18, 0.80, 0, 0, 0);
   for (int i = 0; i < 7; ++i) {
     const Eigen::Vector3d axis = i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
     X = X * Origin(0, 0, offsets[i], 0, 0, 0) * Rotation(axis, q[i]);
@@ -124,14 +124,14 @@ TEST_F(DefaultRobotTest, ZeroConfigurationMatchesTheUrdfOriginsComposedByHand) {
   const auto X_BL = model_->ForwardKinematics(q);
   // straight up: base 0.10 + mount 0.70 + 0.15 + 0.19 + 0.18 + 0.20 + 0.18 + 0.18 + 0.05 + 0.03
   const Eigen::Isometry3d X_Bft = X_BL[model_->LinkIndex("wrist_ft")];
-  EXPECT_TRUE(X_Bft.translation().isApprox(Eigen::Vector3d(0.20, 0, 1.96), 1e-12));
+  EXPECT_TRUE(X_Bft.translation().isApprox(Eigen::Vector3d(0.20, -0.18, 1.96), 1e-12));
   EXPECT_TRUE(X_Bft.linear().isIdentity(1e-12));
   const Eigen::Isometry3d X_BE = X_BL[model_->LinkIndex("tcp")];
-  EXPECT_TRUE(X_BE.translation().isApprox(Eigen::Vector3d(0.20, 0, 2.09), 1e-12));
+  EXPECT_TRUE(X_BE.translation().isApprox(Eigen::Vector3d(0.20, -0.18, 2.09), 1e-12));
   // the palm camera looks along the approach axis (the hand's z, here straight up)
   const Eigen::Isometry3d X_BP = X_BL[model_->LinkIndex("palm")];
   EXPECT_TRUE(X_BP.linear().col(2).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
-  EXPECT_TRUE(X_BP.translation().isApprox(Eigen::Vector3d(0.23, 0, 2.05), 1e-12));
+  EXPECT_TRUE(X_BP.translation().isApprox(Eigen::Vector3d(0.23, -0.18, 2.05), 1e-12));
   // stereo cameras: optical convention, z forward (base x), x right (-y), y down (-z); 0.1 m apart
   const Eigen::Isometry3d X_BCl = X_BL[model_->LinkIndex("head_left")];
   const Eigen::Isometry3d X_BCr = X_BL[model_->LinkIndex("head_right")];
@@ -140,13 +140,13 @@ TEST_F(DefaultRobotTest, ZeroConfigurationMatchesTheUrdfOriginsComposedByHand) {
   R_BC.col(1) = -Eigen::Vector3d::UnitZ();
   R_BC.col(2) = Eigen::Vector3d::UnitX();
   EXPECT_TRUE(X_BCl.linear().isApprox(R_BC, 1e-9));
-  EXPECT_TRUE(X_BCl.translation().isApprox(Eigen::Vector3d(0.085, 0.05, 1.34), 1e-12));
+  EXPECT_TRUE(X_BCl.translation().isApprox(Eigen::Vector3d(0.085, 0.05, 1.54), 1e-12));
   EXPECT_NEAR((X_BCl.translation() - X_BCr.translation()).norm(), 0.1, 1e-12);
   // the right camera sits at +x of the left camera's image (a standard stereo pair)
   EXPECT_NEAR((X_BCl.inverse() * X_BCr).translation().x(), 0.1, 1e-12);
   const Eigen::Isometry3d X_BM = X_BL[model_->LinkIndex("head_mics")];
   EXPECT_TRUE(X_BM.linear().isIdentity(1e-12));
-  EXPECT_TRUE(X_BM.translation().isApprox(Eigen::Vector3d(0.02, 0, 1.395), 1e-12));
+  EXPECT_TRUE(X_BM.translation().isApprox(Eigen::Vector3d(0.02, 0, 1.595), 1e-12));
   // pads face each other across the closed gripper: their z axes (inward normals) are opposed
   const Eigen::Isometry3d X_Bl = X_BL[model_->LinkIndex("left_pad")];
   const Eigen::Isometry3d X_Br = X_BL[model_->LinkIndex("right_pad")];
@@ -156,12 +156,12 @@ TEST_F(DefaultRobotTest, ZeroConfigurationMatchesTheUrdfOriginsComposedByHand) {
 
 TEST_F(DefaultRobotTest, ShoulderAtRightAnglesStretchesTheArmSideways) {
   // joint 1 turns the arm to face +y, joint 2 (about y) tips it over to horizontal: the tcp lies
-  // 0.95 m (shoulder to tcp) from the shoulder (0.20, 0, 1.14) along +y
+  // 0.95 m (shoulder to tcp) from the shoulder (0.20, -0.18, 1.14) along +y
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model_->num_positions());
   q[0] = kPi / 2;
   q[1] = kPi / 2;
   const Eigen::Vector3d p_BE = model_->FramePose(q, model_->LinkIndex("tcp")).translation();
-  EXPECT_TRUE(p_BE.isApprox(Eigen::Vector3d(0.20, 0.95, 1.14), 1e-12)) << p_BE.transpose();
+  EXPECT_TRUE(p_BE.isApprox(Eigen::Vector3d(0.20, 0.77, 1.14), 1e-12)) << p_BE.transpose();
 }
 
 TEST_F(DefaultRobotTest, RandomConfigurationsMatchTheArmComposedByHand) {

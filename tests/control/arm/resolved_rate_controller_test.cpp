@@ -44,7 +44,8 @@ class ResolvedRateTest : public ::testing::Test {
 // a quintic timing law, integrating the commanded joint velocities at 100 Hz as ideal velocity
 // servos would. The issue bounds the deviation from the line at 5 mm.
 TEST_F(ResolvedRateTest, DrivesTheTcpAlongAStraightLine) {
-  const Eigen::Vector3d p_start(0.55, -0.15, 1.00);
+  // 0.35 m in front of the shoulder (0.20, -0.18) and 0.15 m to its right
+  const Eigen::Vector3d p_start(0.55, -0.33, 1.00);
   const Eigen::Vector3d p_end = p_start + 0.3 * Eigen::Vector3d(0.3, 1.0, 0.2).normalized();
   const Eigen::Isometry3d X_start = DownwardPose(p_start);
   Eigen::VectorXd q = Configuration(X_start);
@@ -99,7 +100,7 @@ TEST_F(ResolvedRateTest, DrivesTheTcpAlongAStraightLine) {
 // stretched-out singularity. The variable damping must keep joint speeds within their limits and
 // finite, and the arm must still get as close as it can.
 TEST_F(ResolvedRateTest, StaysBoundedAtTheStretchedOutSingularity) {
-  const Eigen::Vector3d p_shoulder(0.20, 0.0, 1.14);
+  const Eigen::Vector3d p_shoulder(0.20, -0.18, 1.14);
   const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 0.3, -0.2).normalized();
   Eigen::Isometry3d X_BD = Eigen::Isometry3d::Identity();
   // the tool along the stretched arm: hand z along the direction

@@ -192,7 +192,7 @@ TEST(PreemptionTest, TheMainStepFiresBeforeTheListenerTakesThePermit) {
   // in the same tick the localisation finishes and an impact is heard
   NetSignals signals;
   signals.left_skills = {"localise_stereo"};
-  signals.events = {"impact_sound"};
+  signals.events = {"sound"};
   std::vector<PlaceScore> scores(net.places().size());
   scores[net.PlaceIndex("approach_head")] = {1.0, 0.8};
   scores[net.PlaceIndex("approach_hand")] = {0.5, 1.0};

@@ -49,10 +49,10 @@ TEST(CameraQualityTest, InputsOutsideTheRangeAreClamped) {
 
 TEST(ShippedRuleBasesTest, MicrophoneAndForceTorqueRuleBasesGiveTheirConstants) {
   const RuleBase mic = RuleBase::LoadFile(kAssets + "microphone_array_quality.fll");
-  EXPECT_NEAR(mic.Evaluate({{"snr", 30.0}, {"peak_sharpness", 0.9}}).at("quality"), 1.0, 1e-12);
-  EXPECT_NEAR(mic.Evaluate({{"snr", 8.0}, {"peak_sharpness", 0.9}}).at("quality"), 0.6, 1e-12);
-  EXPECT_NEAR(mic.Evaluate({{"snr", 30.0}, {"peak_sharpness", 0.1}}).at("quality"), 0.0, 1e-12);
-  EXPECT_NEAR(mic.Evaluate({{"snr", -5.0}, {"peak_sharpness", 0.9}}).at("quality"), 0.0, 1e-12);
+  EXPECT_NEAR(mic.Evaluate({{"snr_db", 30.0}, {"peak_sharpness", 0.9}}).at("quality"), 1.0, 1e-12);
+  EXPECT_NEAR(mic.Evaluate({{"snr_db", 8.0}, {"peak_sharpness", 0.9}}).at("quality"), 0.6, 1e-12);
+  EXPECT_NEAR(mic.Evaluate({{"snr_db", 30.0}, {"peak_sharpness", 0.1}}).at("quality"), 0.0, 1e-12);
+  EXPECT_NEAR(mic.Evaluate({{"snr_db", -5.0}, {"peak_sharpness", 0.9}}).at("quality"), 0.0, 1e-12);
 
   const RuleBase ft = RuleBase::LoadFile(kAssets + "force_torque_quality.fll");
   EXPECT_NEAR(ft.Evaluate({{"snr", 40.0}, {"saturation", 0.2}}).at("quality"), 1.0, 1e-12);

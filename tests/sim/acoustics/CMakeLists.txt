@@ -1,6 +1,6 @@
 kitchensim_add_test(sim_acoustics_test
   SOURCES acoustic_scene_test.cpp classification_test.cpp localization_statistics.cpp
-          localization_test.cpp modal_model_test.cpp propagation_test.cpp
+          localization_test.cpp modal_model_test.cpp propagation_test.cpp scene_room_test.cpp
   LIBS kitchensim_sim)
 
 # long runs: the full localisation statistics, classification over 300 events, and the

@@ -1,0 +1,17 @@
+# Close the gripper on the object; contact is detected by the pads' force or by the fingers
+# stalling short of closed (tactile sensing), the skill ends when the object is held.
+skill: grasp_tactile
+description: close the gripper until the tactile pads hold the object
+goals: [object_grasped]
+affinity: 1.0
+resources:
+  - column: touch
+    cooperative:
+      - {resource: gripper, quality: 1.0}
+hybrid_motion:
+  controller: grasp
+  control_frame: E
+  gains: {grip_force_n: 40.0}
+leave_condition: {condition: holding}
+commands:
+  - {command: close, resource: gripper}

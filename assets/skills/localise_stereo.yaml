@@ -1,0 +1,17 @@
+# Localise the object with the head stereo camera (sec. 5.2): the head turns to where the object
+# is expected and the skill ends once the stereo pair has a fresh estimate of it.
+skill: localise_stereo
+description: look at the expected region and localise the object with the head stereo camera
+goals: [object_localised]
+comparison: {parameter: time, value: 1.0, gain: 1.0}
+resources:
+  - column: localisation
+    cooperative:
+      - {resource: head_stereo_camera, rule_base: ../fuzzy/camera_quality.fll}
+hybrid_motion:
+  controller: look_for_object
+  control_frame: H
+  target: search_region
+leave_condition: {condition: object_localised}
+commands:
+  - {command: activate, resource: head_stereo_camera}

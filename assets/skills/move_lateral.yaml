@@ -1,0 +1,19 @@
+# The corrective lateral move of Fig. 13b: the head's view of the object is blocked (by the arm
+# or an obstacle), so the hand moves 8 cm sideways, across the head's line of sight. Its affinity
+# of 0.5 makes it compete with the palm camera: when the palm camera's E*a beats 0.5 the
+# approach switches to the palm camera instead of correcting (the decision unit's choice).
+skill: move_lateral
+description: move the hand sideways until the head stereo camera sees the object again
+goals: [stereo_view_restored]
+affinity: 0.5
+resources:
+  - column: manipulator
+    cooperative:
+      - {resource: arm, quality: 1.0}
+hybrid_motion:
+  controller: lateral_correction
+  control_frame: W
+  set_points: {distance_m: 0.08}
+leave_condition: {condition: occlusion_cleared}
+commands:
+  - {command: activate, resource: head_stereo_camera}

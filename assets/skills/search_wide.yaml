@@ -1,0 +1,15 @@
+# T3 (sec. 5.2): the first search found nothing near the sound's direction, so the head sweeps
+# a wider sector around it before the audio-visual check is made again.
+skill: search_wide
+description: sweep the head +-25 degrees about the sound direction
+goals: [fallen_object_found]
+comparison: {parameter: time, value: 4.0, gain: 1.0}
+resources:
+  - column: vision
+    cooperative:
+      - {resource: head_stereo_camera, rule_base: ../fuzzy/camera_quality.fll}
+hybrid_motion:
+  controller: head_scan
+  control_frame: H
+  target: sound_direction
+leave_condition: {condition: search_finished, parameters: {timeout_s: 4.0}}

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/vision/visual_estimate.h"
+
+namespace kitchensim::control {
+
+/// One camera's newest estimate of the task object, mapped into the world by the robot's own
+/// kinematics (the camera's pose when the frame was taken).
+struct ObjectSighting {
+  bool link_up = false;  ///< the camera delivers frames
+  /// The camera's newest frame slot: detection, quality features (fresh, availability, noise,
+  /// illumination, range) as perception's quality monitor completed them.
+  perception::VisualEstimate estimate;
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Constant(perception::VisualEstimate::kNaN);  ///< [m]
+  /// Time of the newest frame that detected the object (-inf before any) [s].
+  double last_detection_s = -1e300;
+  /// Frames in a row without a detection while the link was up (occlusion evidence).
+  int missed_frames = 0;
+  /// Once-seen: the camera has detected the object at least once in the current approach.
+  bool seen = false;
+  /// The working-range position of the last detection (QualityFeatures::range_normalized): an
+  /// object lost below the near end (< 0) is too close to see, not occluded.
+  double last_range_normalized = perception::VisualEstimate::kNaN;
+};
+
+/// A sound event as the listening process receives it.
+struct HeardSound {
+  double time_s = 0.0;
+  std::string sound_class;  ///< impact | alarm | unknown
+  double confidence = 0.0;
+  Eigen::Vector3d u_W = Eigen::Vector3d::UnitX();  ///< estimated direction from the array
+  Eigen::Vector3d p_WM = Eigen::Vector3d::Zero();  ///< the array's position then [m]
+  double snr_db = 0.0;
+  double peak_sharpness = 0.0;
+};
+
+/// Everything the task executive knows at one control tick: proprioception, the estimates of
+/// perception and the sounds heard. Plain data, no simulator types: a real robot fills it the
+/// same way.
+struct TaskObservation {
+  double time_s = 0.0;
+  Eigen::VectorXd q;  ///< joint positions in the kinematic model's order [rad or m]
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the robot base in the world
+  ObjectSighting head_stereo;
+  ObjectSighting palm;
+  std::vector<HeardSound> sounds;  ///< completed this tick
+  bool microphones_up = true;
+  double gripper_width_m = 0.0;
+  double pad_force_N = 0.0;                       ///< the smaller of the two pads' normal forces
+  double slip_mps = 0.0;                          ///< the larger of the two pads' slip speeds
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame [N]
+  bool force_torque_up = true;
+};
+
+/// What the executive commands for the next tick, in the kinematic model's joint order.
+struct TaskCommand {
+  Eigen::VectorXd q;  ///< joint position targets [rad or m]
+  Eigen::VectorXd v;  ///< feed-forward joint velocities [rad/s or m/s]
+  double gripper_width_m = 0.08;
+  double gripper_force_N = 40.0;
+  double gripper_speed_mps = 0.05;  ///< how fast the opening may change
+};
+
+}  // namespace kitchensim::control

@@ -1,0 +1,3 @@
+kitchensim_add_test(control_task_test
+  SOURCES task_executive_test.cpp
+  LIBS kitchensim_control)

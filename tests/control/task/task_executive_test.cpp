@@ -1,0 +1,116 @@
+// The task executive on hand-made observations: no simulator, as on a real robot's data.
+
+#include "control/task/task_executive.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/input_error.h"
+#include "control/petri/net_loader.h"
+
+namespace kitchensim::control {
+namespace {
+
+const std::filesystem::path kAssets = std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets";
+
+struct Shipped {
+  petri::PetriNet net = petri::LoadNetFile(kAssets / "tasks/case_study.yaml");
+  SkillLibrary library = SkillLibrary::LoadDirectory(kAssets / "skills");
+  KinematicModel model = KinematicModel::FromUrdfFile(kAssets / "robots/kitchen_robot.urdf");
+};
+
+// A camera's sighting of the object at p_WO with the given range position and noise.
+ObjectSighting Seen(const Eigen::Vector3d& p_WO, double range_normalized, double noise_m) {
+  ObjectSighting s;
+  s.link_up = true;
+  s.seen = true;
+  s.p_WO = p_WO;
+  s.estimate.detected = true;
+  s.estimate.features.fresh = true;
+  s.estimate.features.illumination = 0.6;
+  s.estimate.features.noise_m = noise_m;
+  s.estimate.features.range_normalized = range_normalized;
+  return s;
+}
+
+TEST(TaskPolicyTest, NamesRoundTripAndUnknownNamesAreRejected) {
+  for (const char* name : {"global", "local", "head-only", "hand-only", "random"}) {
+    const auto policy = TaskPolicyFromName(name);
+    ASSERT_TRUE(policy) << name;
+    EXPECT_STREQ(TaskPolicyName(*policy), name);
+  }
+  EXPECT_FALSE(TaskPolicyFromName("greedy"));
+}
+
+TEST(TaskExecutiveTest, EveryShippedSkillHasAController) {
+  const Shipped s;
+  EXPECT_NO_THROW(TaskExecutive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1));
+}
+
+TEST(TaskExecutiveTest, AnUnknownControllerIsAnInputErrorNamingTheSkillFile) {
+  const Shipped s;
+  const SkillLibrary bad = SkillLibrary::LoadStrings(
+      {{"skill: teleport\ngoals: [anywhere]\naffinity: 1\nresources:\n  - {column: arm, "
+        "cooperative: [{resource: arm, quality: 1}]}\nhybrid_motion: {controller: warp, "
+        "control_frame: W}\nleave_condition: {condition: arrived}\n",
+        "teleport.yaml"}});
+  const petri::PetriNet net = petri::LoadNetString(
+      "net: t\nplaces:\n  - {name: a, skill: teleport, tokens: 1}\n  - b\ntransitions:\n"
+      "  - {name: go, from: [a], to: [b], guard: leave}\nprocesses:\n  - {name: main, goal: b}\n",
+      "t.yaml");
+  try {
+    TaskExecutive(net, bad, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "teleport.yaml");
+    EXPECT_EQ(e.key(), "hybrid_motion.controller");
+  }
+}
+
+// The approach of sec. 5.2 on the decision unit's numbers: localised by stereo, the approach
+// starts on the head camera (a = 0.8 beats a palm camera that sees nothing), and switches to
+// the palm camera once that one sees the object well (E*a = 1 > 0.8).
+TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher) {
+  const Shipped s;
+  TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
+  TaskObservation o;
+  o.q = s.model.MidRangePositions();
+  const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
+  o.head_stereo = Seen(p_WO, 0.4, 0.001);
+  o.gripper_width_m = 0.08;
+  const double dt = 0.01;
+  std::vector<std::string> fired;
+  for (int tick = 0; tick < 60; ++tick) {
+    o.time_s = tick * dt;
+    if (tick == 40) o.palm = Seen(p_WO, 0.5, 0.001);
+    const TaskCommand cmd = executive.Tick(o, dt);
+    ASSERT_EQ(cmd.q.size(), o.q.size());
+    ASSERT_TRUE(cmd.q.allFinite());
+    for (const auto& f : executive.fired()) fired.push_back(f.transition);
+  }
+  ASSERT_GE(fired.size(), 2u);
+  EXPECT_EQ(fired[0], "located_head");
+  EXPECT_EQ(fired[1], "head_to_hand");
+  EXPECT_EQ(executive.main_skill(), "approach_palm_camera");
+}
+
+// An object lost below the camera's near range is too close to see, not occluded; lost in the
+// middle of the range, it is occluded.
+TEST(TaskExecutiveTest, OcclusionNeedsTheObjectLostInsideTheWorkingRange) {
+  const Shipped s;
+  for (const double last_range : {-0.3, 0.5}) {
+    TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
+    TaskObservation o;
+    o.q = s.model.MidRangePositions();
+    o.palm.link_up = true;
+    o.palm.seen = true;
+    o.palm.missed_frames = 3;
+    o.palm.last_range_normalized = last_range;
+    executive.Tick(o, 0.01);
+    EXPECT_EQ(executive.camera_occluded("palm_camera"), last_range > 0) << last_range;
+  }
+}
+
+}  // namespace
+}  // namespace kitchensim::control
