@@ -10,7 +10,7 @@ namespace kitchensim::cli {
 TaskConfig ReadTaskConfig(const YamlNode& node, const sim::Scene& scene) {
   if (!node.IsMap()) node.Fail("expected a task map with at least 'object' and 'place'");
   node.ExpectKeys({"net", "skills", "objects", "object", "look", "start", "search", "place",
-                   "surface_z_m", "policy", "robot_start"});
+                   "surface_z_m", "policy", "robot_start", "switch_hysteresis"});
   TaskConfig c;
   auto path = [&](const char* key, const char* fallback) {
     const auto n = node.Find(key);
@@ -63,6 +63,9 @@ TaskConfig ReadTaskConfig(const YamlNode& node, const sim::Scene& scene) {
     if (!control::TaskPolicyFromName(c.policy)) {
       p->Fail("expected global, local, head-only, hand-only or random, found '" + c.policy + "'");
     }
+  }
+  if (const auto h = node.Find("switch_hysteresis")) {
+    c.spec.switch_hysteresis = h->AsDoubleIn(0.0, 1.0);
   }
   if (const auto s = node.Find("robot_start")) c.p_WE_start = sim::ReadPose(*s).translation();
   return c;

@@ -30,6 +30,7 @@ namespace kitchensim::cli {
 ///   surface_z_m: 0.9                   the support's height at A and B
 ///   policy: global                     default decision policy (--policy overrides it)
 ///   robot_start: {xyz: [x, y, z]}      the tcp's start position, pointing down (IK)
+///   switch_hysteresis: 0.0             margin in E*a an approach camera switch must beat
 struct TaskConfig {
   std::shared_ptr<const control::petri::PetriNet> net;
   std::shared_ptr<const control::SkillLibrary> skills;

@@ -85,6 +85,12 @@ TaskRunner::TaskRunner(const TaskConfig& config, const std::vector<sim::CameraSp
     is_finger_.push_back(name.find("finger") != std::string::npos);
   }
   object_node_ = *scene.Find(config.object_node);
+  // a measurement stays fresh for two frame slots: one frame without a detection (noise at the
+  // colour threshold, a finger's edge) does not take the camera away from the decision
+  perception::QualityMonitorOptions quality;
+  quality.fresh_frames = 2;
+  stereo_quality_ = perception::VisualQualityMonitor(quality);
+  palm_quality_ = perception::VisualQualityMonitor(quality);
   (void)prefix;
 }
 
@@ -196,7 +202,7 @@ void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances)
   auto update = [&](control::ObjectSighting& s, perception::VisualEstimate e,
                     perception::VisualQualityMonitor& monitor, bool link_up,
                     const Eigen::Isometry3d& X_WC) {
-    monitor.Update(e, link_up);
+    monitor.Update(e, link_up, X_WC);
     s.link_up = link_up;
     s.estimate = e;
     if (e.detected) {

@@ -1,6 +1,7 @@
 #include "cli/sweep/episode_table.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/csv.h"
 
@@ -13,6 +14,9 @@ std::string NoNewlines(std::string text) {
   return text;
 }
 
+// NaN (not measured) as an empty cell
+std::string FormatOptional(double value) { return std::isnan(value) ? "" : FormatDouble(value); }
+
 }  // namespace
 
 const std::vector<SummaryColumn>& EpisodeSummaryColumns() {
@@ -24,6 +28,12 @@ const std::vector<SummaryColumn>& EpisodeSummaryColumns() {
       {"control_ticks", [](const EpisodeSummary& s) { return std::to_string(s.control_ticks); }},
       {"impacts", [](const EpisodeSummary& s) { return std::to_string(s.impacts); }},
       {"disturbances", [](const EpisodeSummary& s) { return std::to_string(s.disturbances); }},
+      // the task's figures, empty for scenarios without a task
+      {"task_time_s", [](const EpisodeSummary& s) { return FormatOptional(s.task_time_s); }},
+      {"transitions", [](const EpisodeSummary& s) { return std::to_string(s.transitions); }},
+      {"switches", [](const EpisodeSummary& s) { return std::to_string(s.switches); }},
+      {"corrections", [](const EpisodeSummary& s) { return std::to_string(s.corrections); }},
+      {"place_error_m", [](const EpisodeSummary& s) { return FormatOptional(s.place_error_m); }},
       // the scenario's own random draws (name=value;...), one column whatever their number
       {"scenario_draws",
        [](const EpisodeSummary& s) {

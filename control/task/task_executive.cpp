@@ -77,8 +77,9 @@ const char* TaskPolicyName(TaskPolicy policy) {
 }
 
 namespace {
-decision::DecisionOptions DecisionOptionsFor(TaskPolicy policy) {
+decision::DecisionOptions DecisionOptionsFor(TaskPolicy policy, const TaskSpec& spec) {
   decision::DecisionOptions o;
+  o.hysteresis = spec.switch_hysteresis;
   o.policy = policy == TaskPolicy::kGlobal ? decision::DecisionPolicy::kGlobal
                                            : decision::DecisionPolicy::kLocal;
   return o;
@@ -104,7 +105,7 @@ TaskExecutive::TaskExecutive(const petri::PetriNet& net, const SkillLibrary& lib
       random_(seed),
       state_(library),
       skill_of_place_(decision::BindSkills(net, library)),
-      decision_(net, DecisionOptionsFor(policy)),
+      decision_(net, DecisionOptionsFor(policy, spec_)),
       marking_(net.InitialMarking()),
       base_link_(model.LinkIndex(model.links().front().name)),
       tcp_link_(model.LinkIndex("tcp")),

@@ -43,10 +43,13 @@ struct TaskSpec {
   /// tcp above the surface while grasping: 3.5 cm below the object's top, where the pads hold
   /// it and the palm stays clear of its rim
   double grasp_height_m = 0.087;
-  double hover_m = 0.25;          ///< height above the grasp pose where approaches descend from
-                                  ///< (the palm camera's best range above the object)
-  double carry_height_m = 0.2;    ///< tcp above the surface while transporting
-  double reach_m = 0.95;          ///< farthest object distance from the arm's shoulder [m]
+  double hover_m = 0.25;        ///< height above the grasp pose where approaches descend from
+                                ///< (the palm camera's best range above the object)
+  double carry_height_m = 0.2;  ///< tcp above the surface while transporting
+  double reach_m = 0.95;        ///< farthest object distance from the arm's shoulder [m]
+  /// Optional switches between the approach cameras must beat staying by this margin in E*a
+  /// (decision::DecisionOptions::hysteresis); 0, the paper's pure-utility switching, by default.
+  double switch_hysteresis = 0.0;
   double sound_match_deg = 20.0;  ///< a sighting within this angle of a sound's direction
                                   ///< explains the sound (audio-visual consistency)
 };

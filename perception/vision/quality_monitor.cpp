@@ -4,12 +4,13 @@
 
 namespace kitchensim::perception {
 
-void VisualQualityMonitor::Update(VisualEstimate& estimate, bool link_up) {
+void VisualQualityMonitor::Update(VisualEstimate& estimate, bool link_up,
+                                  const Eigen::Isometry3d& X_FC) {
   QualityFeatures& q = estimate.features;
   const bool detected = link_up && estimate.detected;
   if (detected) {
     frames_since_detection_ = 0;
-    recent_.push_back(estimate.p_CO);
+    recent_.push_back(X_FC * estimate.p_CO);
     while (recent_.size() > options_.noise_window) recent_.pop_front();
   } else if (frames_since_detection_ < (1 << 20)) {
     ++frames_since_detection_;

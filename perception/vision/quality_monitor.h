@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <deque>
 
@@ -27,7 +28,12 @@ class VisualQualityMonitor {
   /// Call once per camera frame slot, whether or not a frame arrived: for a frame that did not
   /// arrive, pass an estimate with detected = false. Sets features.link_up, fresh, availability
   /// and, with enough history, noise_m.
-  void Update(VisualEstimate& estimate, bool link_up);
+  /// @param X_FC the camera's pose, when the image was taken, in a frame F that is fixed while
+  ///        the object stands still (the world, for a camera on a moving head or hand): the
+  ///        spread is measured in F, so that the camera's own motion does not count as noise.
+  ///        Identity (the default) measures it in the camera frame, right for a fixed camera.
+  void Update(VisualEstimate& estimate, bool link_up,
+              const Eigen::Isometry3d& X_FC = Eigen::Isometry3d::Identity());
 
   void Reset();
 

@@ -49,19 +49,37 @@ TEST_F(RunCommandTest, DefaultScenarioWritesItsOutputs) {
 }
 
 TEST_F(RunCommandTest, SameSeedIsByteIdenticalOtherSeedsDiffer) {
-  const auto scenario = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios/default.yaml";
+  // the kitchen world without the robot's task: a mug dropped at a random time and place, the
+  // occluder sliding in, the light dimming
+  const auto scenario = Write("world.yaml", "scene: " + Kitchen() + R"(
+duration_s: 3
+disturbances:
+  - drop:
+      node: white_mug
+      time: {uniform: [1.0, 2.0]}
+      pose: {xyz: [{uniform: [0.3, 0.5]}, {uniform: [-0.6, -0.3]}, {uniform: [1.1, 1.4]}]}
+  - move:
+      node: occluder_board
+      waypoints:
+        - {time: 0.5, pose: {xyz: [0.3, -1.6, 1.2]}}
+        - {time: 2.5, pose: {xyz: [0.3, -0.2, 1.2]}}
+  - light:
+      keyframes:
+        - {time: 0.0, level: 1.0}
+        - {time: 3.0, level: 0.3}
+)");
   for (const char* run : {"a", "b"}) {
     ASSERT_EQ(RunCli({"run", scenario.string(), "--seed", "7", "--duration", "3", "--out",
                       (dir_ / run).string()}),
-              1);
+              0);
   }
   ASSERT_EQ(RunCli({"run", scenario.string(), "--seed", "8", "--duration", "3", "--out",
                     (dir_ / "c").string()}),
-            1);
+            0);
   for (const char* f : {"trace.csv", "events.csv", "run.json"}) {
     EXPECT_EQ(ReadFile(dir_ / "a" / f), ReadFile(dir_ / "b" / f)) << f;
   }
-  // the default scenario randomises the drop: another seed drops elsewhere, at another time
+  // the drop is randomised: another seed drops elsewhere, at another time
   EXPECT_NE(ReadFile(dir_ / "a" / "trace.csv"), ReadFile(dir_ / "c" / "trace.csv"));
   EXPECT_NE(ReadFile(dir_ / "a" / "events.csv"), ReadFile(dir_ / "c" / "events.csv"));
 }
