@@ -1,8 +1,8 @@
-// The acoustics' share of an episode: the default scenario (6 s, the mug's fall, the occluder,
-// the dimming light) run with its microphone array and without it, same seed, nothing written.
-// The floor is the episode without audio, measured in the same run; the share is
-// (with - without) / with. BM_EpisodeAudioShare times the audio inside the same loop instead.
-// Issue 5 asks for at most 10 %.
+// The acoustics' share of an episode: the default scenario's world (6 s, the mug's fall,
+// without the robot's task) run with its microphone array and without it, same seed, nothing
+// written. The floor is the episode without audio, measured in the same run; the share is (with -
+// without) / with. BM_EpisodeAudioShare times the audio inside the same loop instead. Issue 5 asks
+// for at most 10 %.
 //
 //   build-*/bench/acoustics/episode_audio_bench [--benchmark_repetitions=N]
 
@@ -26,7 +26,14 @@ namespace {
 
 const cli::Scenario& WithAudio() {
   static sim::MeshCache meshes;
-  static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
+  // the default kitchen's world and fall without the robot's task (whose cameras would dominate
+  // and hide the acoustics' share): 6 s of physics, disturbances and the standing robot
+  static const cli::Scenario scenario = [] {
+    cli::Scenario s = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
+    s.task.reset();
+    s.duration_s = 6.0;
+    return s;
+  }();
   return scenario;
 }
 
