@@ -144,26 +144,24 @@ BENCHMARK(BM_DetectorBlock)->Unit(benchmark::kMicrosecond)->Repetitions(9)->Repo
 }  // namespace kitchensim::bench
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  kitchensim::bench::MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double scene = reporter.Median("BM_SceneBlock");
-  const double fir = reporter.Median("BM_BareFir");
-  const double srp = reporter.Median("BM_SrpPhat");
-  const double dft = reporter.Median("BM_BareDft");
-  const double detector = reporter.Median("BM_DetectorBlock");
-  if (scene > 0 && fir > 0 && srp > 0 && dft > 0) {
-    std::printf("\nacoustics, 8 microphones, 16 kHz (medians of 9, CPU time):\n");
-    std::printf("  synthesis per 10 ms block  %8.1f us  (2 impacts x 25 paths + 12 waves)\n",
-                scene);
-    std::printf("  bare FIR floor             %8.1f us  ratio %.2f\n", fir, scene / fir);
-    std::printf("  synthesis real-time factor %8.1fx  (10 ms of sound per block)\n",
-                10000.0 / scene);
-    std::printf("  SRP-PHAT per event         %8.1f us\n", srp);
-    std::printf("  bare DFT floor             %8.1f us  ratio %.1f\n", dft, srp / dft);
-    std::printf("  detector per 10 ms block   %8.1f us  real-time factor %.0fx\n", detector,
-                10000.0 / detector);
-  }
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv, [](const kitchensim::bench::MedianReporter& reporter) {
+        const double scene = reporter.Median("BM_SceneBlock");
+        const double fir = reporter.Median("BM_BareFir");
+        const double srp = reporter.Median("BM_SrpPhat");
+        const double dft = reporter.Median("BM_BareDft");
+        const double detector = reporter.Median("BM_DetectorBlock");
+        if (scene > 0 && fir > 0 && srp > 0 && dft > 0) {
+          std::printf("\nacoustics, 8 microphones, 16 kHz (medians of 9, CPU time):\n");
+          std::printf("  synthesis per 10 ms block  %8.1f us  (2 impacts x 25 paths + 12 waves)\n",
+                      scene);
+          std::printf("  bare FIR floor             %8.1f us  ratio %.2f\n", fir, scene / fir);
+          std::printf("  synthesis real-time factor %8.1fx  (10 ms of sound per block)\n",
+                      10000.0 / scene);
+          std::printf("  SRP-PHAT per event         %8.1f us\n", srp);
+          std::printf("  bare DFT floor             %8.1f us  ratio %.1f\n", dft, srp / dft);
+          std::printf("  detector per 10 ms block   %8.1f us  real-time factor %.0fx\n", detector,
+                      10000.0 / detector);
+        }
+      });
 }

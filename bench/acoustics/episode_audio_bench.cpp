@@ -129,22 +129,21 @@ BENCHMARK(BM_EpisodeWithoutAudio)
 }  // namespace kitchensim::bench
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  kitchensim::bench::MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double with = reporter.Median("BM_EpisodeWithAudio");
-  const double without = reporter.Median("BM_EpisodeWithoutAudio");
-  if (with > 0 && without > 0) {
-    std::printf("\ndefault episode, 6 s simulated (medians, CPU time):\n");
-    std::printf("  with the microphone array   %8.1f ms\n", with);
-    std::printf("  without (floor)             %8.1f ms\n", without);
-    std::printf("  acoustics' share            %8.1f %%  (synthesis, detection, localisation)\n",
-                100.0 * (with - without) / with);
-    std::printf(
-        "  timed inside the loop       %8.1f ms  share %.1f %% (median of the repetitions)\n",
-        reporter.Counter("BM_EpisodeAudioShare", "audio_ms"),
-        reporter.Counter("BM_EpisodeAudioShare", "share_pct"));
-  }
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv, [](const kitchensim::bench::MedianReporter& reporter) {
+        const double with = reporter.Median("BM_EpisodeWithAudio");
+        const double without = reporter.Median("BM_EpisodeWithoutAudio");
+        if (with > 0 && without > 0) {
+          std::printf("\ndefault episode, 6 s simulated (medians, CPU time):\n");
+          std::printf("  with the microphone array   %8.1f ms\n", with);
+          std::printf("  without (floor)             %8.1f ms\n", without);
+          std::printf(
+              "  acoustics' share            %8.1f %%  (synthesis, detection, localisation)\n",
+              100.0 * (with - without) / with);
+          std::printf(
+              "  timed inside the loop       %8.1f ms  share %.1f %% (median of the repetitions)\n",
+              reporter.Counter("BM_EpisodeAudioShare", "audio_ms"),
+              reporter.Counter("BM_EpisodeAudioShare", "share_pct"));
+        }
+      });
 }

@@ -89,23 +89,17 @@ BENCHMARK(BM_FloorIiwa)->Unit(benchmark::kMicrosecond);
 }  // namespace kitchensim::control
 
 int main(int argc, char** argv) {
-  std::vector<char*> args(argv, argv + argc);
-  std::string repetitions = "--benchmark_repetitions=9";
-  std::string aggregates = "--benchmark_report_aggregates_only=true";
-  args.insert(args.begin() + 1, repetitions.data());
-  args.insert(args.begin() + 2, aggregates.data());
-  int count = static_cast<int>(args.size());
-  benchmark::Initialize(&count, args.data());
-  kitchensim::bench::MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  for (const char* robot : {"DefaultRobot", "Iiwa"}) {
-    const double ik = reporter.Median(std::string("BM_Ik") + robot);
-    const double floor = reporter.Median(std::string("BM_Floor") + robot);
-    if (ik > 0 && floor > 0) {
-      std::printf("%s: IK solve median %.1f us = %.1fx the pose+Jacobian floor (%.2f us)\n", robot,
-                  ik, ik / floor, floor);
-    }
-  }
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv,
+      [](const kitchensim::bench::MedianReporter& reporter) {
+        for (const char* robot : {"DefaultRobot", "Iiwa"}) {
+          const double ik = reporter.Median(std::string("BM_Ik") + robot);
+          const double floor = reporter.Median(std::string("BM_Floor") + robot);
+          if (ik > 0 && floor > 0) {
+            std::printf("%s: IK solve median %.1f us = %.1fx the pose+Jacobian floor (%.2f us)\n",
+                        robot, ik, ik / floor, floor);
+          }
+        }
+      },
+      9);
 }

@@ -4,9 +4,9 @@
 //    number of alternatives because the intelligence sits in every PS. A net with one marked
 //    place and N alternative skills: local and global decisions against the floor of a bare loop
 //    taking the maximum of N utilities. Linear growth shows as a constant time per alternative.
-// 2. A control tick on the case-study net (assets/tasks/case_study.yaml, 19 places, 31
-//    transitions) with every skill's fuzzy evaluations: SkillState::Evaluate + ScorePlaces +
-//    Decide, against the floor of the bare fuzzylite engine runs the tick needs.
+// 2. A control tick on the case-study net (assets/tasks/case_study.yaml, its places and
+//    transitions as printed) with every skill's fuzzy evaluations: SkillState::Evaluate +
+//    ScorePlaces + Decide, against the floor of the bare fuzzylite engine runs the tick needs.
 //
 // Run: build-*/bench/control/control_decision_bench (9 repetitions, medians reported).
 
@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/ratio_reporter.h"
 #include "common/atomic_file.h"
 #include "common/random.h"
 #include "control/decision/decision_unit.h"
@@ -92,57 +93,7 @@ void BM_GlobalDecision(benchmark::State& state) {
   RunDecision(state, decision::DecisionPolicy::kGlobal);
 }
 
-// Medians of CPU time per iteration by "function/args": the machine is shared, so CPU time is
-// the steadier measure of the work done (wall time is reported by the console output).
-class MedianCpuReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
-        std::string key = r.run_name.function_name;
-        if (!r.run_name.args.empty()) key += "/" + r.run_name.args;
-        medians_[key] = r.GetAdjustedCPUTime();
-        counters_[key] = r.counters;
-      }
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  double Median(const std::string& key) const {
-    const auto it = medians_.find(key);
-    return it == medians_.end() ? 0.0 : it->second;
-  }
-  double Counter(const std::string& key, const std::string& counter) const {
-    const auto it = counters_.find(key);
-    if (it == counters_.end()) return 0.0;
-    const auto c = it->second.find(counter);
-    return c == it->second.end() ? 0.0 : static_cast<double>(c->second);
-  }
-
- private:
-  std::map<std::string, double> medians_;
-  std::map<std::string, benchmark::UserCounters> counters_;
-};
-
 const std::vector<std::int64_t> kSizes = {2, 8, 32, 128, 512};
-
-// The case-study skills not yet in assets/skills, with resources like the real ones.
-std::string ExtraSkill(const std::string& name, const std::string& resources) {
-  return "skill: " + name + "\ngoals: [" + name + "_done]\naffinity: 1.0\nresources:\n" +
-         resources +
-         "hybrid_motion: {controller: hold, control_frame: E}\n"
-         "leave_condition: {condition: done}\n";
-}
-
-const std::string kHead =
-    "  - column: vision\n    cooperative: [{resource: head_stereo_camera, rule_base: "
-    "../fuzzy/camera_quality.fll}]\n";
-const std::string kMic =
-    "  - column: hearing\n    cooperative: [{resource: microphone_array, rule_base: "
-    "../fuzzy/microphone_array_quality.fll}]\n";
-const std::string kForce =
-    "  - column: force\n    cooperative: [{resource: wrist_force_torque, rule_base: "
-    "../fuzzy/force_torque_quality.fll}]\n";
-const std::string kArm = "  - column: arm\n    cooperative: [{resource: arm, quality: 1.0}]\n";
 
 struct CaseStudy {
   SkillLibrary library;
@@ -152,22 +103,8 @@ struct CaseStudy {
   petri::Marking marking;
 
   static CaseStudy Make() {
-    std::vector<std::pair<std::string, std::string>> texts;
-    const std::string skills = kSource + "/assets/skills/";
-    for (const char* file : {"approach_head_stereo", "approach_palm_camera", "listen",
-                             "place_blind", "place_with_contact", "search_fallen_object"}) {
-      texts.emplace_back(ReadFile(skills + file + ".yaml"), skills + file + ".yaml");
-    }
-    const std::string name = skills + "bench_inline.yaml";
-    texts.emplace_back(ExtraSkill("localise_stereo", kHead), name);
-    texts.emplace_back(ExtraSkill("move_lateral", kArm), name);
-    texts.emplace_back(ExtraSkill("move_vertical", kArm), name);
-    texts.emplace_back(ExtraSkill("grasp_tactile", kForce + kArm), name);
-    texts.emplace_back(ExtraSkill("transport", kForce + kArm), name);
-    texts.emplace_back(ExtraSkill("classify_sound", kMic), name);
-    texts.emplace_back(ExtraSkill("search_wide", kHead + kMic), name);
-    texts.emplace_back(ExtraSkill("report_alarm", kMic), name);
-    CaseStudy cs{SkillLibrary::LoadStrings(texts),
+    // the shipped skills of the case study, every place of its net
+    CaseStudy cs{SkillLibrary::LoadDirectory(kSource + "/assets/skills"),
                  petri::LoadNetFile(kSource + "/assets/tasks/case_study.yaml"),
                  {},
                  {},
@@ -178,7 +115,7 @@ struct CaseStudy {
     };
     cs.readings = {{"head_stereo_camera", camera(0.006)},
                    {"palm_camera", camera(0.003)},
-                   {"microphone_array", {true, true, {{"snr", 12.0}, {"peak_sharpness", 0.6}}}},
+                   {"microphone_array", {true, true, {{"snr_db", 12.0}, {"peak_sharpness", 0.6}}}},
                    {"wrist_force_torque", {true, true, {{"snr", 30.0}, {"saturation", 0.3}}}},
                    {"arm", {true, true, {}}}};
     // the approach phase: a switch decision between head stereo and palm camera every tick
@@ -201,6 +138,8 @@ void BM_CaseStudyTick(benchmark::State& state) {
     t += 0.01;
   }
   state.counters["skills"] = static_cast<double>(cs.library.skills().size());
+  state.counters["places"] = static_cast<double>(cs.net.places().size());
+  state.counters["transitions"] = static_cast<double>(cs.net.transitions().size());
 }
 
 // The floor: the fuzzylite engine runs one tick needs (one per distinct resource and rule base:
@@ -243,38 +182,36 @@ BENCHMARK(kitchensim::control::BM_CaseStudyTick);
 BENCHMARK(kitchensim::control::BM_Floor_FuzzyliteEngines);
 
 int main(int argc, char** argv) {
-  std::vector<char*> args(argv, argv + argc);
-  std::string repetitions = "--benchmark_repetitions=9";
-  std::string aggregates = "--benchmark_report_aggregates_only=true";
-  args.insert(args.begin() + 1, repetitions.data());
-  args.insert(args.begin() + 2, aggregates.data());
-  int count = static_cast<int>(args.size());
-  benchmark::Initialize(&count, args.data());
-  kitchensim::control::MedianCpuReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-
-  // medians are in the benchmarks' time unit, nanoseconds
-  std::printf("\nDecision cost per alternative (median CPU ns / N; constant = linear growth):\n");
-  std::printf("%6s %12s %12s %12s %12s %12s\n", "N", "floor", "local", "global", "local/floor",
-              "global/floor");
-  for (const std::int64_t n : kSizes) {
-    const std::string arg = "/" + std::to_string(n);
-    const double floor = reporter.Median("kitchensim::control::BM_Floor_MaxOfUtilities" + arg);
-    const double local = reporter.Median("kitchensim::control::BM_LocalDecision" + arg);
-    const double global = reporter.Median("kitchensim::control::BM_GlobalDecision" + arg);
-    std::printf("%6lld %12.2f %12.2f %12.2f %12.1f %12.1f\n", static_cast<long long>(n), floor / n,
-                local / n, global / n, local / floor, global / floor);
-  }
-  const double tick = reporter.Median("kitchensim::control::BM_CaseStudyTick");
-  const double fuzzy = reporter.Median("kitchensim::control::BM_Floor_FuzzyliteEngines");
-  std::printf(
-      "\nCase-study control tick (%.0f skills, 19 places, 31 transitions, global policy):\n",
-      reporter.Counter("kitchensim::control::BM_CaseStudyTick", "skills"));
-  std::printf("  decision + fuzzy evaluations: %.2f us CPU per tick\n", tick / 1000.0);
-  std::printf("  floor, bare fuzzylite engines: %.2f us CPU per tick (ratio %.1f)\n",
-              fuzzy / 1000.0, tick / fuzzy);
-  std::printf("  share of a 10 ms control period (100 Hz) in real time: %.3f %%\n",
-              100.0 * tick / 1e7);
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv,
+      [](const kitchensim::bench::MedianReporter& reporter) {
+        // medians are in the benchmarks' time unit, nanoseconds
+        std::printf(
+            "\nDecision cost per alternative (median CPU ns / N; constant = linear growth):\n");
+        std::printf("%6s %12s %12s %12s %12s %12s\n", "N", "floor", "local", "global",
+                    "local/floor", "global/floor");
+        for (const std::int64_t n : kSizes) {
+          const std::string arg = "/" + std::to_string(n);
+          const double floor =
+              reporter.Median("kitchensim::control::BM_Floor_MaxOfUtilities" + arg);
+          const double local = reporter.Median("kitchensim::control::BM_LocalDecision" + arg);
+          const double global = reporter.Median("kitchensim::control::BM_GlobalDecision" + arg);
+          std::printf("%6lld %12.2f %12.2f %12.2f %12.1f %12.1f\n", static_cast<long long>(n),
+                      floor / n, local / n, global / n, local / floor, global / floor);
+        }
+        const double tick = reporter.Median("kitchensim::control::BM_CaseStudyTick");
+        const double fuzzy = reporter.Median("kitchensim::control::BM_Floor_FuzzyliteEngines");
+        std::printf(
+            "\nCase-study control tick (%.0f skills, %.0f places, %.0f transitions, global "
+            "policy):\n",
+            reporter.Counter("kitchensim::control::BM_CaseStudyTick", "skills"),
+            reporter.Counter("kitchensim::control::BM_CaseStudyTick", "places"),
+            reporter.Counter("kitchensim::control::BM_CaseStudyTick", "transitions"));
+        std::printf("  decision + fuzzy evaluations: %.2f us CPU per tick\n", tick / 1000.0);
+        std::printf("  floor, bare fuzzylite engines: %.2f us CPU per tick (ratio %.1f)\n",
+                    fuzzy / 1000.0, tick / fuzzy);
+        std::printf("  share of a 10 ms control period (100 Hz) in real time: %.3f %%\n",
+                    100.0 * tick / 1e7);
+      },
+      9);
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/ratio_reporter.h"
 #include "common/random.h"
 #include "perception/vision/object_appearance.h"
 #include "perception/vision/stereo_localizer.h"
@@ -67,45 +68,22 @@ void BM_FloorRectifyPair(benchmark::State& state) {
 }
 BENCHMARK(BM_FloorRectifyPair)->Unit(benchmark::kMillisecond);
 
-// Collects the median real time of each benchmark to print the ratio at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
-        medians_[run.run_name.function_name] = run.GetAdjustedRealTime();
-      }
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void PrintRatios() const {
-    const auto locate = medians_.find("BM_StereoLocate");
-    const auto floor = medians_.find("BM_FloorRectifyPair");
-    if (locate == medians_.end() || floor == medians_.end()) return;
-    std::printf(
-        "stereo localisation of a 640x480 pair: median %.3f ms = %.2fx the rectify floor (%.3f "
-        "ms)\n",
-        locate->second, locate->second / floor->second, floor->second);
-  }
-
- private:
-  std::map<std::string, double> medians_;
-};
-
 }  // namespace
 }  // namespace kitchensim::perception
 
 int main(int argc, char** argv) {
-  std::vector<char*> args(argv, argv + argc);
-  std::string repetitions = "--benchmark_repetitions=9";
-  std::string aggregates = "--benchmark_report_aggregates_only=true";
-  args.insert(args.begin() + 1, repetitions.data());
-  args.insert(args.begin() + 2, aggregates.data());
-  int count = static_cast<int>(args.size());
-  benchmark::Initialize(&count, args.data());
-  kitchensim::perception::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.PrintRatios();
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv,
+      [](const kitchensim::bench::MedianReporter& reporter) {
+        const double locate = reporter.RealMedian("BM_StereoLocate");
+        const double floor = reporter.RealMedian("BM_FloorRectifyPair");
+        if (locate > 0 && floor > 0) {
+          std::printf(
+              "stereo localisation of a 640x480 pair: median %.3f ms = %.2fx the rectify floor "
+              "(%.3f "
+              "ms)\n",
+              locate, locate / floor, floor);
+        }
+      },
+      9);
 }

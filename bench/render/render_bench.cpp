@@ -179,26 +179,25 @@ BENCHMARK(BM_PalmCameraFrame)
 }  // namespace kitchensim::bench
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  kitchensim::bench::MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double bare = reporter.Median("BM_BareEmbreePrimaryRays");
-  const double ours = reporter.Median("BM_RenderHeadFrame");
-  const double head = reporter.Median("BM_HeadCameraFrame");
-  const double palm = reporter.Median("BM_PalmCameraFrame");
-  if (bare > 0 && ours > 0) {
-    std::printf("\nrendering, default kitchen, 640x480 head view (medians of 9, one core):\n");
-    std::printf("  bare Embree primary rays   %8.2f ms/frame\n", bare);
-    std::printf("  kitchensim Renderer        %8.2f ms/frame (shading, shadows, depth, ids)\n",
-                ours);
-    std::printf("  throughput ours / bare     %8.3f  (target >= 0.7)\n", bare / ours);
-  }
-  if (head > 0 && palm > 0) {
-    std::printf("  head camera 640x480 frame  %8.2f ms = %.1f fps per camera\n", head,
-                1000.0 / head);
-    std::printf("  palm camera 320x240 frame  %8.2f ms = %.1f fps per camera\n", palm,
-                1000.0 / palm);
-  }
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv, [](const kitchensim::bench::MedianReporter& reporter) {
+        const double bare = reporter.Median("BM_BareEmbreePrimaryRays");
+        const double ours = reporter.Median("BM_RenderHeadFrame");
+        const double head = reporter.Median("BM_HeadCameraFrame");
+        const double palm = reporter.Median("BM_PalmCameraFrame");
+        if (bare > 0 && ours > 0) {
+          std::printf(
+              "\nrendering, default kitchen, 640x480 head view (medians of 9, one core):\n");
+          std::printf("  bare Embree primary rays   %8.2f ms/frame\n", bare);
+          std::printf(
+              "  kitchensim Renderer        %8.2f ms/frame (shading, shadows, depth, ids)\n", ours);
+          std::printf("  throughput ours / bare     %8.3f  (target >= 0.7)\n", bare / ours);
+        }
+        if (head > 0 && palm > 0) {
+          std::printf("  head camera 640x480 frame  %8.2f ms = %.1f fps per camera\n", head,
+                      1000.0 / head);
+          std::printf("  palm camera 320x240 frame  %8.2f ms = %.1f fps per camera\n", palm,
+                      1000.0 / palm);
+        }
+      });
 }

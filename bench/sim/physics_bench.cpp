@@ -136,18 +136,16 @@ BENCHMARK(BM_KitchenWorld)
 }  // namespace kitchensim::bench
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  kitchensim::bench::MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double bare = reporter.Median("BM_BareBullet");
-  const double ours = reporter.Median("BM_KitchenWorld");
-  if (bare > 0 && ours > 0) {
-    std::printf("\nphysics, default kitchen, 1 s simulated at 240 Hz (medians of 9):\n");
-    std::printf("  bare Bullet world   %8.2f ms\n", bare);
-    std::printf("  kitchensim world    %8.2f ms\n", ours);
-    std::printf("  ratio ours / bare   %8.3f  (target <= 1.15)\n", ours / bare);
-    std::printf("  physics-only real-time factor on one core: %.1fx\n", 1000.0 / ours);
-  }
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv, [](const kitchensim::bench::MedianReporter& reporter) {
+        const double bare = reporter.Median("BM_BareBullet");
+        const double ours = reporter.Median("BM_KitchenWorld");
+        if (bare > 0 && ours > 0) {
+          std::printf("\nphysics, default kitchen, 1 s simulated at 240 Hz (medians of 9):\n");
+          std::printf("  bare Bullet world   %8.2f ms\n", bare);
+          std::printf("  kitchensim world    %8.2f ms\n", ours);
+          std::printf("  ratio ours / bare   %8.3f  (target <= 1.15)\n", ours / bare);
+          std::printf("  physics-only real-time factor on one core: %.1fx\n", 1000.0 / ours);
+        }
+      });
 }

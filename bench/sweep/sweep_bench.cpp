@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 
+#include "bench/common/ratio_reporter.h"
 #include "cli/scenario.h"
 #include "cli/sweep/episode_draw.h"
 #include "cli/sweep/sweep_runner.h"
@@ -91,60 +92,28 @@ void BM_LoadScenarioWithScene(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadScenarioWithScene)->Repetitions(3)->Unit(benchmark::kMicrosecond);
 
-// Keeps the median real time and counters of each benchmark to print the ratios at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
-        time_[r.run_name.str()] = r.GetAdjustedRealTime();
-        counters_[r.run_name.str()] = r.counters;
-      }
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  double Time(const std::string& prefix) const { return Find(time_, prefix); }
-  double Counter(const std::string& prefix, const std::string& name) const {
-    for (const auto& [key, counters] : counters_) {
-      if (key.rfind(prefix, 0) == 0 && counters.count(name)) return counters.at(name);
-    }
-    return 0.0;
-  }
-
- private:
-  static double Find(const std::map<std::string, double>& m, const std::string& prefix) {
-    for (const auto& [key, value] : m) {
-      if (key.rfind(prefix, 0) == 0) return value;
-    }
-    return 0.0;
-  }
-  std::map<std::string, double> time_;
-  std::map<std::string, benchmark::UserCounters> counters_;
-};
-
 }  // namespace
 }  // namespace kitchensim::bench
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  kitchensim::bench::RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double rate1 = reporter.Counter("BM_Sweep/1/", "episodes_per_s");
-  const double rate2 = reporter.Counter("BM_Sweep/2/", "episodes_per_s");
-  const double rss1 = reporter.Counter("BM_Sweep/1/", "peak_rss_MiB");
-  const double rss2 = reporter.Counter("BM_Sweep/2/", "peak_rss_MiB");
-  const double instantiate = reporter.Time("BM_InstantiateScenario");
-  const double load = reporter.Time("BM_LoadScenarioWithScene");
-  std::printf(
-      "\nsweep: --jobs 1 %.2f episodes/s, --jobs 2 %.2f episodes/s: speed-up %.2fx "
-      "(target >= 1.85x on 2 idle cores)\n",
-      rate1, rate2, rate1 > 0 ? rate2 / rate1 : 0.0);
-  std::printf("sweep: peak RSS --jobs 1 %.1f MiB, --jobs 2 %.1f MiB: %.1f MiB per extra job\n",
-              rss1, rss2, rss2 - rss1);
-  std::printf(
-      "sweep: per-episode scenario instantiation %.0f us vs full load with scene %.0f us "
-      "(%.2fx)\n",
-      instantiate, load, load > 0 ? instantiate / load : 0.0);
-  benchmark::Shutdown();
-  return 0;
+  return kitchensim::bench::RunAndReport(
+      argc, argv, [](const kitchensim::bench::MedianReporter& reporter) {
+        const double rate1 = reporter.Counter("BM_Sweep/1/", "episodes_per_s");
+        const double rate2 = reporter.Counter("BM_Sweep/2/", "episodes_per_s");
+        const double rss1 = reporter.Counter("BM_Sweep/1/", "peak_rss_MiB");
+        const double rss2 = reporter.Counter("BM_Sweep/2/", "peak_rss_MiB");
+        const double instantiate = reporter.RealMedian("BM_InstantiateScenario");
+        const double load = reporter.RealMedian("BM_LoadScenarioWithScene");
+        std::printf(
+            "\nsweep: --jobs 1 %.2f episodes/s, --jobs 2 %.2f episodes/s: speed-up %.2fx "
+            "(target >= 1.85x on 2 idle cores)\n",
+            rate1, rate2, rate1 > 0 ? rate2 / rate1 : 0.0);
+        std::printf(
+            "sweep: peak RSS --jobs 1 %.1f MiB, --jobs 2 %.1f MiB: %.1f MiB per extra job\n", rss1,
+            rss2, rss2 - rss1);
+        std::printf(
+            "sweep: per-episode scenario instantiation %.0f us vs full load with scene %.0f us "
+            "(%.2fx)\n",
+            instantiate, load, load > 0 ? instantiate / load : 0.0);
+      });
 }

@@ -28,7 +28,8 @@ struct Bin {
   std::vector<std::int64_t> episodes;
 };
 
-double ToDouble(const std::string& text) {
+// A cell as a number; a cell that is not one (empty where an episode measured nothing) is 0.
+double NumberOrZero(const std::string& text) {
   try {
     return std::stod(text);
   } catch (const std::exception&) {
@@ -47,8 +48,8 @@ std::vector<Bin> BinsOf(std::size_t parameter, bool numeric,
   // order by value (numerically where numeric), ties by index: deterministic
   std::sort(by_value.begin(), by_value.end(), [numeric](const auto& a, const auto& b) {
     if (a.first != b.first) {
-      if (numeric && ToDouble(a.first) != ToDouble(b.first)) {
-        return ToDouble(a.first) < ToDouble(b.first);
+      if (numeric && NumberOrZero(a.first) != NumberOrZero(b.first)) {
+        return NumberOrZero(a.first) < NumberOrZero(b.first);
       }
       return a.first < b.first;
     }
@@ -97,7 +98,8 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
     }
     const auto p = static_cast<std::size_t>(
         std::find(spec.policies.begin(), spec.policies.end(), r.policy) - spec.policies.begin());
-    e.by_policy[p] = {true, r.fields[outcome_col] == kSuccessOutcome, ToDouble(r.fields[time_col])};
+    e.by_policy[p] = {true, r.fields[outcome_col] == kSuccessOutcome,
+                      NumberOrZero(r.fields[time_col])};
   }
 
   struct Scope {

@@ -219,11 +219,12 @@ std::optional<perception::SoundEvent> MatchEvent(
 
 std::vector<perception::LabelledFeatures> GenerateClassifierTrainingSet(
     const perception::MicrophoneArray& array, int per_component, std::uint64_t seed) {
-  // features do not depend on the classifier: any valid one will do for detection
-  perception::SoundClassifier placeholder;
+  // features do not depend on the classifier: a valid one with neutral components (zero means,
+  // unit spreads) serves the detection, whose classes are not used here
+  perception::SoundClassifier detection_only;
   for (int c = 0; c < perception::kSoundClassCount; ++c) {
-    placeholder.components.push_back({"placeholder", static_cast<perception::SoundClass>(c),
-                                      std::vector<double>(8, 0.0), std::vector<double>(8, 1.0)});
+    detection_only.components.push_back({"neutral", static_cast<perception::SoundClass>(c),
+                                         std::vector<double>(8, 0.0), std::vector<double>(8, 1.0)});
   }
   std::vector<perception::LabelledFeatures> samples;
   for (const std::string& component : SoundEventComponents()) {
@@ -232,8 +233,8 @@ std::vector<perception::LabelledFeatures> GenerateClassifierTrainingSet(
       const AcousticSceneConfig config = RandomKitchenConfig(AcousticSceneConfig{}, random);
       const LabelledRecording recording =
           RenderRandomSoundEvent(component, array, config, std::nullopt, random);
-      const auto event =
-          MatchEvent(recording, perception::DetectSoundEvents(recording.audio, array, placeholder));
+      const auto event = MatchEvent(
+          recording, perception::DetectSoundEvents(recording.audio, array, detection_only));
       if (event) samples.push_back({component, recording.sound_class, event->features});
     }
   }

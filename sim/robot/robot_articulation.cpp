@@ -17,16 +17,16 @@
 namespace kitchensim::sim {
 namespace {
 
-// Links without mass still need some in Featherstone: a gram-sized placeholder, far below any
+// Links without mass still need some in Featherstone: a gram-sized stand-in, far below any
 // real link, keeps the articulated-body inertia invertible.
-constexpr double kPlaceholderMass = 1e-3;
-constexpr double kPlaceholderInertia = 1e-7;
+constexpr double kMasslessLinkMass = 1e-3;
+constexpr double kMasslessLinkInertia = 1e-7;
 
 // The Bullet frame of a link: centre of mass with principal axes, in the URDF link frame L.
 struct LinkFrame {
   Eigen::Isometry3d X_LK = Eigen::Isometry3d::Identity();
-  double mass = kPlaceholderMass;
-  Eigen::Vector3d inertia = Eigen::Vector3d::Constant(kPlaceholderInertia);
+  double mass = kMasslessLinkMass;
+  Eigen::Vector3d inertia = Eigen::Vector3d::Constant(kMasslessLinkInertia);
 };
 
 LinkFrame PrincipalFrame(const LinkDescription& link) {
@@ -45,7 +45,7 @@ LinkFrame PrincipalFrame(const LinkDescription& link) {
     f.X_LK.linear() = R;
     f.inertia = eig.eigenvalues();
   }
-  f.inertia = f.inertia.cwiseMax(kPlaceholderInertia);
+  f.inertia = f.inertia.cwiseMax(kMasslessLinkInertia);
   return f;
 }
 
@@ -111,8 +111,7 @@ void RobotArticulation::Impl::RefreshTransforms() {
 }
 
 RobotArticulation::RobotArticulation(PhysicsWorld& world, int robot_index,
-                                     const RobotDescription& description,
-                                     ArticulationConfig config)
+                                     const RobotDescription& description, ArticulationConfig config)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.world = &world;
@@ -216,8 +215,7 @@ RobotArticulation::RobotArticulation(PhysicsWorld& world, int robot_index,
   bullet.world().addMultiBody(&mb);
 
   // colliders: every collision geometry of a member link, and of the mount links riding on it
-  std::map<int, std::vector<std::pair<const GeometryDescription*, Eigen::Isometry3d>>>
-      geoms;
+  std::map<int, std::vector<std::pair<const GeometryDescription*, Eigen::Isometry3d>>> geoms;
   for (const std::string& name : order) {
     const int owner =
         included(name) ? m.link_index.at(name) : m.link_index.at(carrier.at(name).first);

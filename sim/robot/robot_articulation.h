@@ -53,8 +53,8 @@ struct PadReading {
 class RobotArticulation {
  public:
   /// @param world must outlive the articulation. `robot_index` selects the scene's placement.
-  RobotArticulation(PhysicsWorld& world, int robot_index,
-                    const RobotDescription& description, ArticulationConfig config = {});
+  RobotArticulation(PhysicsWorld& world, int robot_index, const RobotDescription& description,
+                    ArticulationConfig config = {});
   ~RobotArticulation();
   RobotArticulation(const RobotArticulation&) = delete;
   RobotArticulation& operator=(const RobotArticulation&) = delete;
