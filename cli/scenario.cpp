@@ -9,8 +9,9 @@
 namespace kitchensim::cli {
 
 const std::vector<std::string>& KnownSensorNames() {
-  static const std::vector<std::string> kNames = {
-      "head_left", "head_right", "palm", "head_mics", "wrist_ft", "left_pad", "right_pad"};
+  static const std::vector<std::string> kNames = {"head_left", "head_right", "palm",
+                                                  "head_mics", "wrist_ft",   "left_pad",
+                                                  "right_pad", "gripper"};
   return kNames;
 }
 

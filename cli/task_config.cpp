@@ -10,7 +10,8 @@ namespace kitchensim::cli {
 TaskConfig ReadTaskConfig(const YamlNode& node, const sim::Scene& scene) {
   if (!node.IsMap()) node.Fail("expected a task map with at least 'object' and 'place'");
   node.ExpectKeys({"net", "skills", "objects", "object", "look", "start", "search", "place",
-                   "surface_z_m", "policy", "robot_start", "switch_hysteresis"});
+                   "place_step", "carry_height_m", "surface_z_m", "policy", "robot_start",
+                   "switch_hysteresis"});
   TaskConfig c;
   auto path = [&](const char* key, const char* fallback) {
     const auto n = node.Find(key);
@@ -58,6 +59,11 @@ TaskConfig ReadTaskConfig(const YamlNode& node, const sim::Scene& scene) {
   const YamlNode place = node.Get("place");
   const std::vector<double> xy = place.AsDoubles(2);
   c.spec.p_W_place = {xy[0], xy[1], c.spec.surface_z_m};
+  if (const auto h = node.Find("carry_height_m")) c.spec.carry_height_m = h->AsDoubleIn(0.1, 0.5);
+  if (const auto step = node.Find("place_step")) {
+    const std::vector<double> d = step->AsDoubles(2);
+    c.spec.place_step_W = {d[0], d[1]};
+  }
   if (const auto p = node.Find("policy")) {
     c.policy = p->AsString();
     if (!control::TaskPolicyFromName(c.policy)) {

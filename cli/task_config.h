@@ -27,6 +27,8 @@ namespace kitchensim::cli {
 ///   start: {xyz: [x, y, z]}            optional: the object's pose at t = 0 (a sweep varies it)
 ///   search: [x, y, z]                  where the robot expects the object (default: start)
 ///   place: [x, y]                      B on the support surface [m]
+///   place_step: [dx, dy]               each further object (T2) goes this far from the last [m]
+///   carry_height_m: 0.2                tcp above the surface while carrying (0.1 to 0.5)
 ///   surface_z_m: 0.9                   the support's height at A and B
 ///   policy: global                     default decision policy (--policy overrides it)
 ///   robot_start: {xyz: [x, y, z]}      the tcp's start position, pointing down (IK)

@@ -12,6 +12,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The wrist force-torque sensor's noise, 1 sigma per axis [N] (a six-axis strain-gauge sensor
 // of 200 N range resolves about 0.1 % of it).
 constexpr double kForceNoiseN = 0.2;
+// the default robot's gripper fully open (2 x 0.04 m)
+constexpr double kGripperOpenWidth_m = 0.08;
 
 Eigen::Matrix3d GraspRotation() {
   Eigen::Matrix3d R;
@@ -139,8 +141,8 @@ void TaskRunner::Begin() {
     if (to_sim_[i] >= 0 && !is_finger_[i]) q_sim[to_sim_[i]] = q_start[i];
   }
   robot_.ResetPositions(q_sim);
-  robot_.CommandGripper(0.08, 40.0);
-  gripper_width_cmd_ = 0.08;
+  robot_.CommandGripper(kGripperOpenWidth_m, 40.0);
+  gripper_width_cmd_ = kGripperOpenWidth_m;
   if (config_.X_WO_start) {
     world_.SetBodyState(object_node_, *config_.X_WO_start, Eigen::Vector3d::Zero(),
                         Eigen::Vector3d::Zero());
@@ -197,23 +199,38 @@ void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances)
   }
   const perception::ColourRange& colour = config_.catalogue->Find(config_.spec.object).colour;
   const double size_m = config_.catalogue->Find(config_.spec.object).size_m;
+  // where the executive expects the object it is after (its last tick's view)
+  const control::ExpectedObject expected = executive_.expected_object();
+  const Eigen::Vector3d& p_W_expected = expected.p_W;
 
   // one frame slot of a camera: the estimate (a detection or not) through the quality monitor
   auto update = [&](control::ObjectSighting& s, perception::VisualEstimate e,
                     perception::VisualQualityMonitor& monitor, bool link_up,
-                    const Eigen::Isometry3d& X_WC) {
+                    const Eigen::Isometry3d& X_WC, const perception::CameraModel* model) {
+    // a detection far from where the object should be is another object alike: not a sighting
+    if (e.detected && (X_WC * e.p_CO - expected.p_W).norm() > expected.radius_m) {
+      e.detected = false;
+    }
     monitor.Update(e, link_up, X_WC);
     s.link_up = link_up;
     s.estimate = e;
     if (e.detected) {
       s.p_WO = X_WC * e.p_CO;
+      s.p_WO_last = s.p_WO;
       s.last_detection_s = e.time_s;
       s.last_range_normalized = e.features.range_normalized;
       s.missed_frames = 0;
       s.seen = true;
+      s.expected_in_view = true;
     } else {
       s.p_WO = Eigen::Vector3d::Constant(kNaN);
       if (link_up) ++s.missed_frames;
+      if (model && s.seen) {
+        const Eigen::Vector3d p_CO = X_WC.inverse() * s.p_WO_last;
+        const cv::Point2d px = model->Project(cv::Vec3d(p_CO.x(), p_CO.y(), p_CO.z()));
+        s.expected_in_view = p_CO.z() > 0.05 && px.x >= 0 && px.y >= 0 && px.x < model->width_px &&
+                             px.y < model->height_px;
+      }
     }
   };
   Camera* left = nullptr;
@@ -229,15 +246,16 @@ void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances)
     const bool link_up = !faults.IsDown("head_left", t_s) && !faults.IsDown("head_right", t_s);
     if (left->latest && right->latest && left->latest->index == right->latest->index) {
       perception::VisualEstimate e =
-          stereo_->Locate(left->latest->bgr, right->latest->bgr, colour, left->latest->time_s);
-      update(head_sighting_, e, stereo_quality_, link_up, left->latest->X_WC);
+          stereo_->Locate(left->latest->bgr, right->latest->bgr, colour, left->latest->time_s,
+                          left->latest->X_WC.inverse() * p_W_expected);
+      update(head_sighting_, e, stereo_quality_, link_up, left->latest->X_WC, &left->spec.model);
       left->latest.reset();
       right->latest.reset();
     } else if (slot) {
       perception::VisualEstimate e;
       e.time_s = t_s;
       e.camera = "head_stereo";
-      update(head_sighting_, e, stereo_quality_, link_up, Eigen::Isometry3d::Identity());
+      update(head_sighting_, e, stereo_quality_, link_up, Eigen::Isometry3d::Identity(), nullptr);
     }
   }
   if (palm_ && palm) {
@@ -245,14 +263,15 @@ void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances)
     const bool link_up = !faults.IsDown("palm", t_s);
     if (palm->latest) {
       perception::VisualEstimate e =
-          palm_->Locate(palm->latest->bgr, colour, size_m, palm->latest->time_s);
-      update(palm_sighting_, e, palm_quality_, link_up, palm->latest->X_WC);
+          palm_->Locate(palm->latest->bgr, colour, size_m, palm->latest->time_s,
+                        palm->latest->X_WC.inverse() * p_W_expected);
+      update(palm_sighting_, e, palm_quality_, link_up, palm->latest->X_WC, &palm->spec.model);
       palm->latest.reset();
     } else if (slot) {
       perception::VisualEstimate e;
       e.time_s = t_s;
       e.camera = "palm";
-      update(palm_sighting_, e, palm_quality_, link_up, Eigen::Isometry3d::Identity());
+      update(palm_sighting_, e, palm_quality_, link_up, Eigen::Isometry3d::Identity(), nullptr);
     }
   }
 }
@@ -311,7 +330,15 @@ void TaskRunner::Tick(double t_s, double dt, const sim::DisturbanceSchedule& dis
     gripper_width_cmd_ = width;
   }
   gripper_width_cmd_ += std::clamp(cmd.gripper_width_m - gripper_width_cmd_, -step, step);
-  robot_.CommandGripper(gripper_width_cmd_, cmd.gripper_force_N);
+  // a gripper whose drive faults (sensor_off: gripper) springs open, as a normally-open gripper
+  // does without power, and drops what it holds; the command ramp starts again from where the
+  // fingers are when the fault ends
+  if (faults.IsDown("gripper", t_s)) {
+    gripper_width_cmd_ = kGripperOpenWidth_m;
+    robot_.CommandGripper(kGripperOpenWidth_m, cmd.gripper_force_N);
+  } else {
+    robot_.CommandGripper(gripper_width_cmd_, cmd.gripper_force_N);
+  }
 
   // events: transitions fired, the decisions that fired them, notes
   for (const auto& f : executive_.fired()) {
@@ -375,9 +402,28 @@ void TaskRunner::Tick(double t_s, double dt, const sim::DisturbanceSchedule& dis
   }
   trace.Set(c_gripper_state_, control::GripperStateName(executive_.gripper().state()));
   trace.Set(c_force_, o.f_W.z());
-  counts_.objects_placed = executive_.done() ? 1 : 0;
-  const Eigen::Vector3d p_WO = world_.world_pose(object_node_).translation();
-  counts_.placed_error_m = (p_WO - config_.spec.p_W_place).head<2>().norm();
+  counts_.objects_placed = executive_.objects_placed();
+  counts_.placed_error_m = PlaceError();
+}
+
+double TaskRunner::PlaceError() const {
+  // the task's object at B; each further object (T2) at its place: the nearest body that looks
+  // like the task's object, as a judge who cannot tell two cans apart would take it
+  const std::vector<Eigen::Vector3d>& places = executive_.places();
+  const sim::Scene& scene = world_.scene();
+  const Eigen::Vector3d& rgb = scene.node(object_node_).look.rgb;
+  double worst = (world_.world_pose(object_node_).translation() - places.front()).head<2>().norm();
+  for (std::size_t k = 1; k < places.size(); ++k) {
+    double nearest = 1e300;
+    for (int n = 0; n < static_cast<int>(scene.nodes().size()); ++n) {
+      const sim::SceneNode& node = scene.node(n);
+      if (n == object_node_ || !node.body || node.look.rgb != rgb) continue;
+      const Eigen::Vector3d p = world_.world_pose(n).translation();
+      nearest = std::min(nearest, (p - places[k]).head<2>().norm());
+    }
+    worst = std::max(worst, nearest);
+  }
+  return worst;
 }
 
 }  // namespace kitchensim::cli

@@ -25,7 +25,8 @@ struct TaskCounts {
   int corrections = 0;  ///< corrective vertical and lateral moves
   int transitions = 0;
   int objects_placed = 0;
-  double placed_error_m = -1.0;  ///< horizontal distance of the object from B at the end
+  double placed_error_m = -1.0;  ///< the largest horizontal distance of an object from its place
+                                 ///< (B, or a T2 object's) at the end
 };
 
 /// The case study on the simulated robot, one control tick at a time (DESIGN.md "One control
@@ -56,6 +57,8 @@ class TaskRunner {
  private:
   struct Camera;
   void Sense(double t_s, const sim::DisturbanceSchedule& disturbances);
+  /// The largest horizontal distance of a placed object from its place [m].
+  double PlaceError() const;
 
   const TaskConfig& config_;
   sim::PhysicsWorld& world_;

@@ -48,6 +48,9 @@ transitions:
   - {name: put_down_seen, from: [place_seen], to: [retreat], guard: leave}
   - {name: put_down_felt, from: [place_felt], to: [retreat], guard: leave}
   - {name: retreated, from: [retreat], to: [placed], guard: leave}
+  # after T2 the fallen object is picked too: the primary task starts again from the goal
+  - {name: next_object, from: [placed], to: [localise_object],
+     guard: {condition: object_pending}}
   - {name: sound_heard, from: [listening], to: [classify_sound], guard: {event: sound},
      preempts: main}
   - {name: TA_object_fell, from: [classify_sound], to: [search], guard: {condition: object_fell}}

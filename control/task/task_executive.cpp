@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "common/input_error.h"
@@ -10,6 +11,7 @@ namespace kitchensim::control {
 namespace {
 
 constexpr double kNaN = perception::VisualEstimate::kNaN;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The hybrid-motion controllers the executive knows (assets/skills name them).
 const std::set<std::string>& KnownControllers() {
@@ -113,6 +115,7 @@ TaskExecutive::TaskExecutive(const petri::PetriNet& net, const SkillLibrary& lib
       arm_(model, base_link_, tcp_link_, ArmOptions()),
       head_(model, head_camera_link_),
       entered_s_(net.places().size(), 0.0) {
+  places_.push_back(spec_.p_W_place);
   for (const Skill& skill : library_.skills()) {
     if (!KnownControllers().count(skill.hybrid_motion.controller)) {
       std::string known;
@@ -142,7 +145,19 @@ std::string TaskExecutive::listener_skill() const {
 
 bool TaskExecutive::done() const {
   const int goal = net_.processes().front().goal;
-  return marking_[goal] > 0;
+  return marking_[goal] > 0 && pending_.empty();
+}
+
+ExpectedObject TaskExecutive::expected_object() const {
+  for (const int p : net_.ActiveSkillPlaces(marking_)) {
+    const int s = skill_of_place_[p];
+    if (s < 0 || net_.places()[p].process != 1) continue;
+    const std::string& c = library_.skills()[s].hybrid_motion.controller;
+    // searching after a sound: whatever lies where the head looks
+    if (c == "head_look_at" || c == "head_scan") return {p_W_look_, kInfinity};
+  }
+  if (IsFinite(p_W_target_)) return {p_W_target_, 0.15};
+  return {spec_.p_W_search, 0.3};
 }
 
 bool TaskExecutive::camera_occluded(const std::string& resource) const {
@@ -162,8 +177,8 @@ void TaskExecutive::BuildReadings(const TaskObservation& o) {
     readings_[id] = r;
     // occlusion evidence: the camera works and has seen the object, but not in its last frames
     ResourceReading occluded;
-    occluded.fresh =
-        s.link_up && s.seen && s.missed_frames >= 2 && !(s.last_range_normalized < 0.0);
+    occluded.fresh = s.link_up && s.seen && s.expected_in_view && s.missed_frames >= 2 &&
+                     !(s.last_range_normalized < 0.0);
     readings_[id + "_occluded"] = occluded;
   };
   camera("head_stereo_camera", o.head_stereo);
@@ -196,6 +211,12 @@ const ObjectSighting* TaskExecutive::SightingOf(const Skill& skill,
       if (r.id == "palm_camera") return &o.palm;
       if (r.id == "head_stereo_camera") return &o.head_stereo;
     }
+  }
+  // a skill that does not localise but watches a camera (a corrective move) activates it
+  for (const SkillCommand& command : skill.commands) {
+    if (command.verb != "activate") continue;
+    if (command.resource == "palm_camera") return &o.palm;
+    if (command.resource == "head_stereo_camera") return &o.head_stereo;
   }
   return nullptr;
 }
@@ -230,6 +251,7 @@ bool TaskExecutive::LeaveHolds(int place, const TaskObservation& o) const {
   }
   if (lc.condition == "holding") return gripper_.holding() && held_s > 0.4;
   if (lc.condition == "at_place") {
+    if (!gripper_.holding()) return false;
     const Eigen::Vector3d above(spec_.p_W_place.x(), spec_.p_W_place.y(),
                                 spec_.surface_z_m + spec_.carry_height_m);
     return (p_WE - above).norm() < Param(lc.parameters, "tolerance_m", 0.01);
@@ -247,20 +269,54 @@ bool TaskExecutive::LeaveHolds(int place, const TaskObservation& o) const {
   return false;
 }
 
+double TaskExecutive::MatchToleranceDeg(const HeardSound& sound) const {
+  // a blunt direction peak (low peak sharpness) leaves the direction uncertain: up to twice the
+  // nominal match
+  const double blunt = std::max(0.0, 0.5 - sound.peak_sharpness) / 0.5;
+  return spec_.sound_match_deg * (1.0 + blunt);
+}
+
+void TaskExecutive::RecordHand(const TaskObservation& o) {
+  const std::string skill = main_skill();
+  HandSample h;
+  h.time_s = o.time_s;
+  h.p_WE = (o.X_WB * model_.FramePose(o.q, tcp_link_)).translation();
+  h.touching = skill == "grasp_tactile" || skill == "retreat";
+  hand_history_.push_back(h);
+  // a sound ends at most 1.5 s plus a hangover after its onset
+  while (hand_history_.size() > 1 && hand_history_.front().time_s < o.time_s - 3.0) {
+    hand_history_.pop_front();
+  }
+}
+
+const TaskExecutive::HandSample& TaskExecutive::HandAt(double time_s) const {
+  for (auto it = hand_history_.rbegin(); it != hand_history_.rend(); ++it) {
+    if (it->time_s <= time_s) return *it;
+  }
+  return hand_history_.front();
+}
+
 petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
   petri::NetSignals signals;
   for (const HeardSound& sound : o.sounds) {
     // the robot's own contacts ring too: a sound from the direction of the hand while the hand
-    // grasps or puts down is the robot's own doing (an efference copy), not an event
-    const Eigen::Vector3d p_WE = (o.X_WB * model_.FramePose(o.q, tcp_link_)).translation();
-    const Eigen::Vector3d to_hand = (p_WE - sound.p_WM).normalized();
+    // grasped or put down is the robot's own doing (an efference copy), not an event. A sound is
+    // delivered when it has ended, up to 1.5 s after its onset: the hand is judged as it was at
+    // the onset.
+    const HandSample& then = HandAt(sound.time_s);
+    const Eigen::Vector3d to_hand = (then.p_WE - sound.p_WM).normalized();
     const double angle_deg =
         std::acos(std::clamp(to_hand.dot(sound.u_W), -1.0, 1.0)) * 180.0 / M_PI;
-    const std::string skill = main_skill();
-    const bool touching = skill == "grasp_tactile" || skill == "place_with_contact" ||
-                          skill == "place_blind" || skill == "retreat" ||
-                          o.time_s - last_contact_s_ < 2.0;
-    if (touching && angle_deg < spec_.sound_match_deg) {
+    // ...unless the hand has lost what it carried since: then the sound is likely the object
+    // landing (a fall soon after the grasp rings into the same sound event)
+    const bool dropped = carrying_ && !gripper_.holding();
+    // (a sound whose direction is too blunt to tell is taken for the contact it coincides with)
+    const bool blunt = sound.peak_sharpness < 0.2;
+    // the put-down's contact is detected a little after the object meets the surface
+    const bool put_down =
+        sound.time_s > last_contact_s_ - 0.3 && sound.time_s < last_contact_s_ + 0.5;
+    const bool touching = then.touching || put_down;
+    if (touching && !dropped && (blunt || angle_deg < MatchToleranceDeg(sound))) {
       notes_.push_back("own contact heard (" + sound.sound_class + "), ignored");
       continue;
     }
@@ -284,12 +340,29 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
     const bool sighted = s.estimate.features.fresh && IsFinite(s.p_WO);
     bool consistent = false;
     if (sighted) {
+      // a widened search (T3) accepts twice the angle
+      const double tolerance_deg =
+          MatchToleranceDeg(*last_sound_) * (widened_searches_ > 0 ? 2.0 : 1.0);
       const Eigen::Vector3d d = (s.p_WO - last_sound_->p_WM).normalized();
       const double angle_deg =
           std::acos(std::clamp(d.dot(last_sound_->u_W), -1.0, 1.0)) * 180 / M_PI;
-      consistent = angle_deg < spec_.sound_match_deg;
+      consistent = angle_deg < tolerance_deg;
     }
+    // the task's object still where it was seen last did not fall, nor did an object the robot
+    // put down, nor one it already knows fell
+    auto near = [&](const Eigen::Vector3d& p) { return (s.p_WO - p).norm() < 0.06; };
+    if (sighted && !carrying_ && IsFinite(p_W_target_) && near(p_W_target_)) consistent = false;
+    for (int k = 0; k < objects_placed_ && k < static_cast<int>(places_.size()); ++k) {
+      if (sighted && (s.p_WO - places_[k]).head<2>().norm() < 0.06) consistent = false;
+    }
+    for (const Eigen::Vector3d& p : pending_) {
+      if (sighted && near(p)) consistent = false;
+    }
+    // the object in the hand is seen where the tcp is: while it is held it explains no fall
+    const Eigen::Vector3d p_WE = (o.X_WB * model_.FramePose(o.q, tcp_link_)).translation();
+    if (sighted && gripper_.holding() && (s.p_WO - p_WE).norm() < 0.1) consistent = false;
     if (consistent) {
+      p_W_fallen_ = s.p_WO;
       // the shoulder: the child link of the arm chain's first moving joint
       const int shoulder =
           model_.joints()[model_.PositionJoint(arm_.chain().position_indices.front())].child_link;
@@ -308,6 +381,7 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
       signals.conditions.insert(widened_searches_ > 0 ? "search_exhausted" : "nothing_found");
     }
   }
+  if (!pending_.empty()) signals.conditions.insert("object_pending");
   for (int p = 0; p < static_cast<int>(marking_.size()); ++p) {
     if (marking_[p] > 0 && LeaveHolds(p, o)) signals.left_skills.insert(net_.places()[p].skill);
   }
@@ -370,6 +444,9 @@ void TaskExecutive::OnEnter(int place, const TaskObservation& o) {
     Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(sight).normalized();
     if (side.y() * p_W_entry_.y() < 0) side = -side;
     p_W_correction_ = p_W_entry_ + SetPoint(skill.hybrid_motion, "distance_m", 0.08) * side;
+    // low over the object, a sideways move would sweep the fingers into it: rise clear of it too
+    p_W_correction_.z() =
+        std::max(p_W_correction_.z(), spec_.surface_z_m + spec_.grasp_height_m + 0.1);
   } else if (c == "grasp") {
     gripper_.Close();
     last_contact_s_ = o.time_s;
@@ -377,12 +454,10 @@ void TaskExecutive::OnEnter(int place, const TaskObservation& o) {
     released_ = false;
     contact_force_baseline_N_ = o.f_W.z();
   }
-  if (c == "hold" || c == "head_look_at" || c == "head_scan" || c == "report" || c == "grasp" ||
-      c == "vertical_correction" || c == "lateral_correction") {
-    X_WE_hold_ = X_WE;
-    if (c == "vertical_correction" || c == "lateral_correction") {
-      X_WE_hold_.translation() = p_W_correction_;
-    }
+  // a skill that holds the hand holds it where it is now, not where an earlier skill left it
+  X_WE_hold_ = X_WE;
+  if (c == "vertical_correction" || c == "lateral_correction") {
+    X_WE_hold_.translation() = p_W_correction_;
   }
   for (const SkillCommand& command : skill.commands) {
     if (command.resource == "gripper" && command.verb == "open") gripper_.Open();
@@ -400,6 +475,7 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
     started_ = true;
   }
   BuildReadings(o);
+  RecordHand(o);
   const std::vector<SkillUtility>& utilities = state_.Evaluate(readings_);
   const petri::NetSignals signals = Signals(o);
   const auto scores = PolicyScores(decision::ScorePlaces(skill_of_place_, utilities), o.time_s);
@@ -434,14 +510,24 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
     if (tr.name == "sound_heard") widened_searches_ = 0;
     if (tr.name == "T3_search_exhausted") notes_.push_back("T3: nothing found near the sound");
     if (tr.name.rfind("TC", 0) == 0) notes_.push_back("TC: alarm noted");
+    if (tr.name.rfind("T2", 0) == 0) {
+      pending_.push_back(p_W_fallen_);
+      notes_.push_back("T2: another object fell within reach; it is picked next");
+    }
+    if (tr.name == "retreated") ++objects_placed_;
+    if (tr.name.rfind("T1", 0) == 0) p_W_target_ = p_W_fallen_;  // approach it where it lies
+    if (tr.name == "next_object") {
+      // the primary task again, for the fallen object, put beside the last one
+      spec_.p_W_search = pending_.front();
+      pending_.erase(pending_.begin());
+      spec_.p_W_place.head<2>() += spec_.place_step_W;
+      places_.push_back(spec_.p_W_place);
+      p_W_target_ = Eigen::Vector3d::Constant(kNaN);
+      p_W_look_ = spec_.p_W_search;
+    }
     fired_.push_back(f);
   }
   decision_.OnFired(step.fire, o.time_s);
-  // a placed object with more to do (T2 queued another one) starts the primary task again
-  if (done() && released_) {
-    ++objects_placed_;
-    released_ = false;
-  }
   return Move(o, dt);
 }
 
@@ -467,7 +553,6 @@ TaskCommand TaskExecutive::Move(const TaskObservation& o, double dt) {
   Eigen::Isometry3d X_WD = X_WE_hold_;
   double speed_scale = 1.0;
   std::optional<Eigen::Vector3d> look_at;
-  std::optional<Eigen::Vector3d> look_along;
   if (place >= 0) {
     const Skill& skill = library_.skills()[skill_of_place_[place]];
     const HybridMotion& hm = skill.hybrid_motion;
@@ -490,6 +575,10 @@ TaskCommand TaskExecutive::Move(const TaskObservation& o, double dt) {
         const double e_xy = (p_WE - X_WG.translation()).head<2>().norm();
         X_WD = X_WG;
         X_WD.translation().z() += spec_.hover_m * std::clamp((e_xy - 0.005) / 0.03, 0.0, 1.0);
+        // closed fingers would land on the object's top: descend once the gripper is open
+        if (gripper_.state() != GripperState::kOpen) {
+          X_WD.translation().z() = X_WG.translation().z() + spec_.hover_m;
+        }
         look_at = p_W_target_;
       }
       // careful when E is low (sec. 4.3)
@@ -499,7 +588,14 @@ TaskCommand TaskExecutive::Move(const TaskObservation& o, double dt) {
       if (IsFinite(p_W_target_)) look_at = p_W_target_;
     } else if (c == "grasp") {
       X_WD = X_WE_hold_;
+    } else if (c == "transport" && carrying_ && !gripper_.holding()) {
+      // the object slipped out of the hand: there is nothing to carry, so the hand waits where
+      // it is until the listener has found the object (T1) and grasped it again
+      if (!lost_hold_) X_WE_hold_ = X_WE;
+      lost_hold_ = true;
+      X_WD = X_WE_hold_;
     } else if (c == "transport") {
+      lost_hold_ = false;
       X_WD.linear() = GraspRotation();
       const double carry_z = spec_.surface_z_m + spec_.carry_height_m;
       if (p_WE.z() < carry_z - 0.03 && (p_WE - spec_.p_W_place).head<2>().norm() > 0.05) {
@@ -580,7 +676,6 @@ TaskCommand TaskExecutive::Move(const TaskObservation& o, double dt) {
   cmd.gripper_width_m = gc.target_width;
   cmd.gripper_force_N = gc.max_force;
   cmd.gripper_speed_mps = gc.max_speed;
-  (void)look_along;
   return cmd;
 }
 

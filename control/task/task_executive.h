@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -19,6 +20,12 @@
 #include "control/task/task_observation.h"
 
 namespace kitchensim::control {
+
+/// Where an object should be seen: a detection farther than radius_m from p_W is another object.
+struct ExpectedObject {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< [m, world]
+  double radius_m = 0.0;                          ///< [m]; infinite: anywhere
+};
 
 /// How the executive resolves the approach alternatives (the CLI's --policy).
 enum class TaskPolicy {
@@ -50,6 +57,9 @@ struct TaskSpec {
   /// Optional switches between the approach cameras must beat staying by this margin in E*a
   /// (decision::DecisionOptions::hysteresis); 0, the paper's pure-utility switching, by default.
   double switch_hysteresis = 0.0;
+  /// Another object like the task's that fell within reach (T2) is picked after this one and
+  /// put this far from the previous object's place [m].
+  Eigen::Vector2d place_step_W{0.0, -0.1};
   double sound_match_deg = 20.0;  ///< a sighting within this angle of a sound's direction
                                   ///< explains the sound (audio-visual consistency)
 };
@@ -87,15 +97,30 @@ class TaskExecutive {
   /// The skill of the main process's marked place ("" when the goal is reached).
   std::string main_skill() const;
   std::string listener_skill() const;
-  bool done() const;  ///< every object of the task is placed
+  bool done() const;  ///< every object of the task is placed (the goal, nothing pending)
   int objects_placed() const { return objects_placed_; }
+  /// The place of every object taken on so far: B, then one per object picked after a T2 [m].
+  const std::vector<Eigen::Vector3d>& places() const { return places_; }
   bool camera_occluded(const std::string& resource) const;
+  /// Where the object the executive is after should be, for perception's data association: the
+  /// place the head searches after a sound (any distance), else the approach's target (within
+  /// 0.15 m: it does not move by itself), else the task's search point (within 0.3 m).
+  ExpectedObject expected_object() const;
   /// Notes for events.csv (T4 reports, alarm notes): time, text; cleared every tick.
   const std::vector<std::string>& notes() const { return notes_; }
   const GripperLogic& gripper() const { return gripper_; }
 
  private:
-  struct Motion;  // the running hybrid motion of one process
+  // where the hand was and whether it was touching something, for sounds heard late
+  struct HandSample {
+    double time_s = 0.0;
+    Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();
+    bool touching = false;
+  };
+  void RecordHand(const TaskObservation& o);
+  /// The angle [deg] within which a direction explains this sound.
+  double MatchToleranceDeg(const HeardSound& sound) const;
+  const HandSample& HandAt(double time_s) const;
   void BuildReadings(const TaskObservation& o);
   petri::NetSignals Signals(const TaskObservation& o);
   std::vector<decision::PlaceScore> PolicyScores(const std::vector<decision::PlaceScore>& s,
@@ -137,12 +162,16 @@ class TaskExecutive {
   std::optional<HeardSound> last_sound_;
   double contact_force_baseline_N_ = 0.0;
   int objects_placed_ = 0;
-  int widened_searches_ = 0;  // since the last sound
+  std::vector<Eigen::Vector3d> places_;   // B of each object taken on
+  std::vector<Eigen::Vector3d> pending_;  // fallen objects to pick after this one (T2)
+  Eigen::Vector3d p_W_fallen_ = Eigen::Vector3d::Zero();  // the last consistent sighting
+  int widened_searches_ = 0;                              // since the last sound
   bool started_ = false;
   bool carrying_ = false;           // grasped and not yet put down
   double last_contact_s_ = -1e300;  // the hand's last own contact (grasp, put down)
   bool released_ = false;
-  std::vector<int> previous_active_;
+  bool lost_hold_ = false;               // transport waits: the carried object slipped out
+  std::deque<HandSample> hand_history_;  // the last 3 s
 };
 
 }  // namespace kitchensim::control

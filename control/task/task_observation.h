@@ -18,6 +18,8 @@ struct ObjectSighting {
   /// illumination, range) as perception's quality monitor completed them.
   perception::VisualEstimate estimate;
   Eigen::Vector3d p_WO = Eigen::Vector3d::Constant(perception::VisualEstimate::kNaN);  ///< [m]
+  /// The newest detected position, kept while the camera does not see the object [m].
+  Eigen::Vector3d p_WO_last = Eigen::Vector3d::Constant(perception::VisualEstimate::kNaN);
   /// Time of the newest frame that detected the object (-inf before any) [s].
   double last_detection_s = -1e300;
   /// Frames in a row without a detection while the link was up (occlusion evidence).
@@ -27,6 +29,10 @@ struct ObjectSighting {
   /// The working-range position of the last detection (QualityFeatures::range_normalized): an
   /// object lost below the near end (< 0) is too close to see, not occluded.
   double last_range_normalized = perception::VisualEstimate::kNaN;
+  /// The last detected position projects into the newest frame's image, in front of the camera:
+  /// the camera points where the object was. A camera that looks elsewhere (the head turned to
+  /// a sound) has not lost the object to an occluder.
+  bool expected_in_view = false;
 };
 
 /// A sound event as the listening process receives it.

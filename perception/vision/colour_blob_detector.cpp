@@ -148,6 +148,12 @@ std::vector<Blob> ColourBlobDetector::Detect(const cv::Mat& bgr, const ColourRan
   return blobs;
 }
 
+void OrderByDistanceTo(std::vector<Blob>& blobs, const cv::Point2d& expected_px) {
+  std::stable_sort(blobs.begin(), blobs.end(), [&](const Blob& a, const Blob& b) {
+    return cv::norm(a.centroid_px - expected_px) < cv::norm(b.centroid_px - expected_px);
+  });
+}
+
 double MeanBrightness(const cv::Mat& bgr, const cv::Rect& roi) {
   if (bgr.empty()) return 0.0;
   const cv::Rect clipped =

@@ -53,4 +53,8 @@ class ColourBlobDetector {
 /// an empty roi means the whole image.
 double MeanBrightness(const cv::Mat& bgr, const cv::Rect& roi = cv::Rect());
 
+/// Reorders regions nearest first to the pixel where the object is expected (data association:
+/// with several objects alike in view, the one the robot is after). Stable among equals.
+void OrderByDistanceTo(std::vector<Blob>& blobs, const cv::Point2d& expected_px);
+
 }  // namespace kitchensim::perception

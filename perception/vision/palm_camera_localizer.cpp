@@ -15,8 +15,9 @@ PalmCameraLocalizer::PalmCameraLocalizer(CameraModel model, PalmCameraLocalizerO
   ValidateCameraModel(model_, "<camera calibration>");
 }
 
-VisualEstimate PalmCameraLocalizer::Locate(const cv::Mat& image, const ColourRange& colour,
-                                           double size_m, double time_s) const {
+VisualEstimate PalmCameraLocalizer::Locate(
+    const cv::Mat& image, const ColourRange& colour, double size_m, double time_s,
+    const std::optional<Eigen::Vector3d>& p_C_expected) const {
   if (image.type() != CV_8UC3 || image.size() != model_.size()) {
     throw std::invalid_argument(
         "PalmCameraLocalizer: expected an 8-bit BGR image of the calibrated size");
@@ -28,7 +29,11 @@ VisualEstimate PalmCameraLocalizer::Locate(const cv::Mat& image, const ColourRan
   estimate.features.illumination_image = MeanBrightness(image);
   estimate.features.illumination = estimate.features.illumination_image;
 
-  const std::vector<Blob> blobs = detector_.Detect(image, colour);
+  std::vector<Blob> blobs = detector_.Detect(image, colour);
+  if (p_C_expected && p_C_expected->z() > 0.0) {
+    OrderByDistanceTo(
+        blobs, model_.Project(cv::Vec3d(p_C_expected->x(), p_C_expected->y(), p_C_expected->z())));
+  }
   const Blob* blob = nullptr;
   for (const Blob& candidate : blobs) {
     if (!candidate.touches_border) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "perception/vision/camera_model.h"
 #include "perception/vision/colour_blob_detector.h"
@@ -40,9 +41,12 @@ class PalmCameraLocalizer {
 
   /// @param image 8-bit BGR of the calibration's size. @param size_m the object's
   ///        characteristic diameter (ObjectAppearance::size_m), > 0.
+  /// @param p_C_expected where the object is expected, in the camera frame C [m]: among several
+  ///        detections the one nearest its image is taken (default: the largest).
   /// @throws std::invalid_argument on a wrong image size or type or a non-positive size.
   VisualEstimate Locate(const cv::Mat& image, const ColourRange& colour, double size_m,
-                        double time_s = 0.0) const;
+                        double time_s = 0.0,
+                        const std::optional<Eigen::Vector3d>& p_C_expected = std::nullopt) const;
 
   const CameraModel& model() const { return model_; }
 

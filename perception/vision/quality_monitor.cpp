@@ -29,6 +29,14 @@ void VisualQualityMonitor::Update(VisualEstimate& estimate, bool link_up,
     for (const Eigen::Vector3d& p : recent_) sum += (p - mean).squaredNorm();
     q.noise_m = std::sqrt(sum / static_cast<double>(recent_.size() - 1));
   }
+  if (detected) {
+    last_detected_ = q;
+  } else if (q.fresh) {
+    q.noise_m = last_detected_.noise_m;
+    q.range_m = last_detected_.range_m;
+    q.range_normalized = last_detected_.range_normalized;
+    q.illumination = last_detected_.illumination;
+  }
 }
 
 void VisualQualityMonitor::Reset() {

@@ -27,7 +27,9 @@ class VisualQualityMonitor {
 
   /// Call once per camera frame slot, whether or not a frame arrived: for a frame that did not
   /// arrive, pass an estimate with detected = false. Sets features.link_up, fresh, availability
-  /// and, with enough history, noise_m.
+  /// and, with enough history, noise_m. A slot without a detection that is still fresh carries
+  /// the last detection's noise, range and object illumination: the measurement the decision
+  /// still relies on.
   /// @param X_FC the camera's pose, when the image was taken, in a frame F that is fixed while
   ///        the object stands still (the world, for a camera on a moving head or hand): the
   ///        spread is measured in F, so that the camera's own motion does not count as noise.
@@ -41,6 +43,7 @@ class VisualQualityMonitor {
   QualityMonitorOptions options_;
   int frames_since_detection_ = 1 << 20;
   std::deque<Eigen::Vector3d> recent_;
+  QualityFeatures last_detected_;  // the features of the newest detection
 };
 
 }  // namespace kitchensim::perception

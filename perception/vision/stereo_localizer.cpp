@@ -60,7 +60,8 @@ cv::Mat StereoLocalizer::Rectify(const cv::Mat& image, int camera) const {
 }
 
 VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right,
-                                       const ColourRange& colour, double time_s) const {
+                                       const ColourRange& colour, double time_s,
+                                       const std::optional<Eigen::Vector3d>& p_C_expected) const {
   for (const cv::Mat* image : {&left, &right}) {
     if (image->type() != CV_8UC3 || image->size() != model_.left.size()) {
       throw std::invalid_argument(
@@ -75,11 +76,18 @@ VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right
 
   const cv::Mat left_rect = Rectify(left, 0);
   const cv::Mat right_rect = Rectify(right, 1);
-  const std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
+  std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
+  if (p_C_expected) {
+    const cv::Vec3d p_R = R1_ * cv::Vec3d(p_C_expected->x(), p_C_expected->y(), p_C_expected->z());
+    if (p_R[2] > 0.0) {
+      OrderByDistanceTo(left_blobs, {P1_(0, 0) * p_R[0] / p_R[2] + P1_(0, 2),
+                                     P1_(1, 1) * p_R[1] / p_R[2] + P1_(1, 2)});
+    }
+  }
   const std::vector<Blob> right_blobs = detector_.Detect(right_rect, colour);
 
-  // match: the largest left blob with a partner on its row, of similar area, at positive
-  // disparity; among partners the one closest in row and area
+  // match: the first left blob (the largest, or the nearest the expected) with a partner on its
+  // row, of similar area, at positive disparity; among partners the one closest in row and area
   const Blob* best_left = nullptr;
   const Blob* best_right = nullptr;
   for (const Blob& l : left_blobs) {

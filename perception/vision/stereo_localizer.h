@@ -1,6 +1,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "perception/vision/camera_model.h"
 #include "perception/vision/colour_blob_detector.h"
@@ -37,9 +38,12 @@ class StereoLocalizer {
   explicit StereoLocalizer(StereoCameraModel model, StereoLocalizerOptions options = {});
 
   /// @param left, right 8-bit BGR images of the calibration's size.
+  /// @param p_C_expected where the object is expected, in the left camera's frame C [m]: among
+  ///        several matched detections the one nearest its image is taken (default: the largest).
   /// @throws std::invalid_argument when an image's size or type does not match the calibration.
   VisualEstimate Locate(const cv::Mat& left, const cv::Mat& right, const ColourRange& colour,
-                        double time_s = 0.0) const;
+                        double time_s = 0.0,
+                        const std::optional<Eigen::Vector3d>& p_C_expected = std::nullopt) const;
 
   /// The rectified image of the left (0) or right (1) camera.
   cv::Mat Rectify(const cv::Mat& image, int camera) const;

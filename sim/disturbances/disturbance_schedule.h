@@ -23,6 +23,7 @@ class PhysicsWorld;
 ///             a kinematic node follows timed waypoints (linear in position, slerp in rotation)
 ///   - light:  {keyframes: [{time: T, level: L}, ...]}   light level, 1 = nominal, linear between
 ///   - sensor_off:  {sensor: S, from: T1, to: T2}        the sensor's link is down in [T1, T2)
+///                  (S = gripper: the gripper's drive faults and springs open)
 ///   - sensor_drop: {sensor: S, probability: p, from: T1, to: T2}   each sample lost with p
 /// Every number may be random (see RandomScalar), drawn once per episode.
 struct DisturbanceSpecs {

@@ -207,14 +207,19 @@ void Renderer::SetPoses(const std::vector<Eigen::Isometry3d>& X_WN) {
 
 namespace {
 
-void InitRay(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar, RTCRay* ray) {
+// A lens sits on its housing: a camera mounted flush with a surface (the palm camera on the
+// palm) must not see that surface from behind, so camera rays start this far out [m].
+constexpr float kCameraNearClip_m = 1e-3f;
+
+void InitRay(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar,
+             RTCRay* ray) {
   ray->org_x = o.x();
   ray->org_y = o.y();
   ray->org_z = o.z();
   ray->dir_x = d.x();
   ray->dir_y = d.y();
   ray->dir_z = d.z();
-  ray->tnear = 0.0f;
+  ray->tnear = tnear;
   ray->tfar = tfar;
   ray->time = 0.0f;
   ray->mask = 0xFFFFFFFFu;
@@ -229,7 +234,8 @@ int Renderer::CastRay(const Eigen::Vector3d& p_W, const Eigen::Vector3d& d_W, do
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
-  InitRay(p_W.cast<float>(), d_W.cast<float>(), std::numeric_limits<float>::infinity(), &rh.ray);
+  InitRay(p_W.cast<float>(), d_W.cast<float>(), 0.0f, std::numeric_limits<float>::infinity(),
+          &rh.ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(state_->top, &context, &rh);
@@ -268,7 +274,7 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector3f d_W = R_WC * rays.d_C(u, v);
       RTCRayHit rh;
-      InitRay(p_WC, d_W, inf, &rh.ray);
+      InitRay(p_WC, d_W, kCameraNearClip_m, inf, &rh.ray);
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
       rtcIntersect1(s.top, &primary_context, &rh);
@@ -312,7 +318,7 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
         if (cosine <= 0.0f) continue;
         if (tfar > 0.0f) {
           RTCRay shadow;
-          InitRay(p_shadow, to_light, tfar, &shadow);
+          InitRay(p_shadow, to_light, 0.0f, tfar, &shadow);
           rtcOccluded1(s.top, &shadow_context, &shadow);
           if (shadow.tfar < 0.0f) continue;  // Embree marks an occluded ray with tfar = -inf
         }

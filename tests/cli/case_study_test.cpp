@@ -54,7 +54,10 @@ TEST(CaseStudyTest, BadPolicyAndBadTaskKeysAreInputErrors) {
            {"  object: green_can\n  place: [0.7, -0.2]\n  speed: 3\n", "speed"},
            {"  object: no_such_node\n  place: [0.7, -0.2]\n", "no scene node"},
            {"  object: green_can\n  place: [0.7]\n", "place"},
-           {"  object: green_can\n  place: [0.7, -0.2]\n  policy: greedy\n", "greedy"}}) {
+           {"  object: green_can\n  place: [0.7, -0.2]\n  policy: greedy\n", "greedy"},
+           {"  object: green_can\n  place: [0.7, -0.2]\n  place_step: [0.1]\n", "place_step"},
+           {"  object: green_can\n  place: [0.7, -0.2]\n  carry_height_m: 2\n",
+            "carry_height_m"}}) {
     std::ofstream(dir / "bad.yaml") << "scene: " << kitchen << "\ntask:\n" << task;
     err.clear();
     EXPECT_EQ(

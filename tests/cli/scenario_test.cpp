@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,6 +90,105 @@ TEST(ScenarioTest, ApproachSwitchesStereoPalmStereo) {
   EXPECT_EQ(approach[1], "palm");
   EXPECT_EQ(approach[approach.size() - 2], "stereo");
   EXPECT_EQ(approach.back(), "reached_head");
+}
+
+// Runs a numbered scenario; its transitions in firing order.
+std::vector<std::string> RunScenario(const std::string& file, std::string* out) {
+  const fs::path dir = TestDir();
+  EXPECT_EQ(RunCli({"run", (kScenarios / file).string(), "--out", dir.string()}, out), 0) << *out;
+  return Transitions(dir / "events.csv");
+}
+
+int Count(const std::vector<std::string>& fired, const std::string& name) {
+  return static_cast<int>(std::count(fired.begin(), fired.end(), name));
+}
+
+// Whether `names` fired in this order (other transitions in between).
+bool InOrder(const std::vector<std::string>& fired, const std::vector<std::string>& names) {
+  auto it = fired.begin();
+  for (const std::string& n : names) {
+    it = std::find(it, fired.end(), n);
+    if (it == fired.end()) return false;
+    ++it;
+  }
+  return true;
+}
+
+std::string Joined(const std::vector<std::string>& fired) {
+  std::string s;
+  for (const std::string& t : fired) s += t + " ";
+  return s;
+}
+
+// Figs. 14 and 15: four palm-camera occlusions answered by vertical moves, the palm camera
+// switched off and the stereo camera taking over, three stereo occlusions answered by lateral
+// moves, and still the can at B.
+TEST(ScenarioTest, OcclusionsGiveEveryCorrectionAndTheHandover) {
+  std::string out;
+  const auto fired = RunScenario("03_occlusions.yaml", &out);
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+  EXPECT_EQ(Count(fired, "palm_occluded"), 4) << Joined(fired);
+  EXPECT_EQ(Count(fired, "palm_free"), 4) << Joined(fired);
+  EXPECT_EQ(Count(fired, "stereo_occluded"), 3) << Joined(fired);
+  EXPECT_EQ(Count(fired, "stereo_free"), 3) << Joined(fired);
+  // the handover comes after the last palm correction and before the first stereo one
+  EXPECT_TRUE(InOrder(fired, {"palm_occluded", "palm_occluded", "palm_occluded", "palm_occluded",
+                              "hand_to_head", "stereo_occluded", "reached_head", "retreated"}))
+      << Joined(fired);
+}
+
+// T1: the carried can slips out; the robot finds it where it fell and grasps it again.
+TEST(ScenarioTest, CarriedObjectFellIsGraspedAgain) {
+  std::string out;
+  const auto fired = RunScenario("04_carried_object_fell.yaml", &out);
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+  const bool head = InOrder(fired, {"grasped", "TA_object_fell", "T1_carried_fell_head",
+                                    "regrasped", "at_place_felt", "retreated"});
+  const bool hand = InOrder(fired, {"grasped", "TA_object_fell", "T1_carried_fell_hand",
+                                    "regrasped", "at_place_felt", "retreated"});
+  EXPECT_TRUE(head || hand) << Joined(fired);
+}
+
+// T2: another can falls within reach; the first is placed, then the second is picked and placed
+// beside it (the outcome checks both places within 3 cm).
+TEST(ScenarioTest, OtherObjectFellIsPickedAfterTheFirst) {
+  std::string out;
+  const auto fired = RunScenario("05_other_object_fell.yaml", &out);
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+  EXPECT_TRUE(InOrder(fired, {"TA_object_fell", "T2_other_object_fell", "retreated", "next_object",
+                              "grasped", "retreated"}))
+      << Joined(fired);
+  EXPECT_EQ(Count(fired, "retreated"), 2) << Joined(fired);
+}
+
+// T3: a mug falls, the task's object is not there: widen the search once, then resume.
+TEST(ScenarioTest, NothingFoundWidensTheSearchAndResumes) {
+  std::string out;
+  const auto fired = RunScenario("06_nothing_found.yaml", &out);
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+  EXPECT_TRUE(InOrder(fired, {"TA_object_fell", "T3_nothing_found", "widened",
+                              "T3_search_exhausted", "grasped", "retreated"}))
+      << Joined(fired);
+}
+
+// T4: a can falls beyond the arm's reach: reported, and the primary task resumes.
+TEST(ScenarioTest, OutOfReachIsReportedAndTheTaskResumes) {
+  std::string out;
+  const auto fired = RunScenario("07_out_of_reach.yaml", &out);
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+  EXPECT_TRUE(InOrder(
+      fired, {"TA_object_fell", "T4_unreachable", "unreachable_reported", "grasped", "retreated"}))
+      << Joined(fired);
+}
+
+// TC and TB: the alarm is looked at and noted, the clatter ignored; the task goes on.
+TEST(ScenarioTest, AlarmIsNotedAndUnknownSoundIgnored) {
+  std::string out;
+  const auto fired = RunScenario("08_alarm_and_unknown_sound.yaml", &out);
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+  EXPECT_TRUE(InOrder(fired, {"TC_alarm", "alarm_reported", "TB_unknown_sound", "retreated"}))
+      << Joined(fired);
+  EXPECT_EQ(Count(fired, "TA_object_fell"), 0) << Joined(fired);
 }
 
 }  // namespace

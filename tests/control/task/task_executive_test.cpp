@@ -107,8 +107,27 @@ TEST(TaskExecutiveTest, OcclusionNeedsTheObjectLostInsideTheWorkingRange) {
     o.palm.seen = true;
     o.palm.missed_frames = 3;
     o.palm.last_range_normalized = last_range;
+    o.palm.expected_in_view = true;
     executive.Tick(o, 0.01);
     EXPECT_EQ(executive.camera_occluded("palm_camera"), last_range > 0) << last_range;
+  }
+}
+
+// A camera that points elsewhere (the head turned to a sound) has not lost the object to an
+// occluder: no corrective move for it.
+TEST(TaskExecutiveTest, OcclusionNeedsTheCameraPointingAtTheObject) {
+  const Shipped s;
+  for (const bool in_view : {false, true}) {
+    TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
+    TaskObservation o;
+    o.q = s.model.MidRangePositions();
+    o.head_stereo.link_up = true;
+    o.head_stereo.seen = true;
+    o.head_stereo.missed_frames = 3;
+    o.head_stereo.last_range_normalized = 0.5;
+    o.head_stereo.expected_in_view = in_view;
+    executive.Tick(o, 0.01);
+    EXPECT_EQ(executive.camera_occluded("head_stereo_camera"), in_view) << in_view;
   }
 }
 

@@ -101,6 +101,32 @@ TEST_F(PalmCameraLocalizerTest, CovarianceAndFeaturesScaleWithRange) {
   EXPECT_NEAR(near.apparent_diameter_px, 170.0 * kCupDiameter / 0.12, 3.0);
 }
 
+// Two cups alike in view: without a prior the larger (nearer) one; with the expected position of
+// the farther one, that one (data association, as the task executive asks for its target).
+TEST_F(PalmCameraLocalizerTest, ExpectedPositionPicksAmongObjectsAlike) {
+  RandomStream rng(7);
+  const cv::Vec3d near_cup(-0.05, 0.0, 0.20), far_cup(0.06, 0.02, 0.30);
+  SyntheticImage image(background_);
+  for (const cv::Vec3d& p : {near_cup, far_cup}) {
+    SyntheticProp prop;
+    prop.shape = SyntheticProp::Shape::kDisc;
+    prop.diameter_m = kCupDiameter;
+    prop.rgb = kRed;
+    prop.p_CO = p;
+    image.DrawProp(prop);
+  }
+  const cv::Mat frame = image.Capture(1.0, 2.0, rng);
+  const VisualEstimate largest = localizer_.Locate(frame, red_, kCupDiameter);
+  ASSERT_TRUE(largest.detected);
+  // 5% of range, the localizer's accuracy
+  EXPECT_NEAR(largest.p_CO.z(), near_cup[2], 0.05 * near_cup[2]);
+  const VisualEstimate expected = localizer_.Locate(
+      frame, red_, kCupDiameter, 0.0, Eigen::Vector3d(far_cup[0], far_cup[1], far_cup[2]));
+  ASSERT_TRUE(expected.detected);
+  EXPECT_NEAR(expected.p_CO.z(), far_cup[2], 0.05 * far_cup[2]);
+  EXPECT_NEAR(expected.p_CO.x(), far_cup[0], 0.01);
+}
+
 TEST_F(PalmCameraLocalizerTest, CutOffSilhouetteGivesNoEstimate) {
   RandomStream rng(6);
   // the cup half out of the image on the right: its size would be wrong, so no estimate

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/random.h"
 
 namespace kitchensim::perception {
@@ -34,6 +36,27 @@ TEST(VisualQualityMonitorTest, AvailabilityFollowsFreshnessOverNFrames) {
   }
   // fresh while the last detection is one of the last 3 frames
   EXPECT_EQ(availability, (std::vector<double>{1, 1, 1, 1, 0, 0, 0, 0}));
+}
+
+// While a measurement is fresh, a frame without a detection keeps the last detection's working
+// range and noise: the decision unit judges the measurement it still acts on, not an empty frame.
+TEST(VisualQualityMonitorTest, FreshMissKeepsTheLastDetectionsFeatures) {
+  QualityMonitorOptions options;
+  options.fresh_frames = 2;
+  VisualQualityMonitor monitor(options);
+  VisualEstimate hit = Detection(0, Eigen::Vector3d(0, 0, 1));
+  hit.features.range_m = 1.0;
+  hit.features.range_normalized = 0.4;
+  monitor.Update(hit, true);
+  VisualEstimate fresh_miss = Miss(1);
+  monitor.Update(fresh_miss, true);
+  EXPECT_TRUE(fresh_miss.features.fresh);
+  EXPECT_DOUBLE_EQ(fresh_miss.features.range_normalized, 0.4);
+  EXPECT_DOUBLE_EQ(fresh_miss.features.noise_m, 0.123);
+  VisualEstimate stale_miss = Miss(2);
+  monitor.Update(stale_miss, true);
+  EXPECT_FALSE(stale_miss.features.fresh);
+  EXPECT_TRUE(std::isnan(stale_miss.features.range_normalized));
 }
 
 TEST(VisualQualityMonitorTest, LinkDownMeansNoAvailabilityEvenWithAnEstimate) {

@@ -61,6 +61,32 @@ TEST(RendererTest, PlaneAtKnownDistanceRendersAtThatDepth) {
   EXPECT_GT(wall_pixels, 160 * 120 / 2);
 }
 
+// A camera mounted flush on a surface (the palm camera on the palm) sees the scene in front, not
+// the housing behind its lens: the box whose face the camera sits on appears in no pixel.
+TEST(RendererTest, CameraFlushWithAHousingDoesNotSeeIt) {
+  const Scene scene = LoadInline(R"(
+nodes:
+  - name: housing
+    pose: {xyz: [-0.0498, 0, 0]}
+    shape: {box: [0.1, 0.1, 0.1]}
+  - name: wall
+    pose: {xyz: [2.05, 0, 0]}
+    shape: {box: [0.1, 6, 6]}
+)");
+  const auto renderer = PosedRenderer(scene);
+  const CameraRays rays(PinholeFromFov(64, 48, 60.0));
+  RenderedView view;
+  // the camera's origin lies 0.2 mm inside the housing's front face, as a mount on the face may
+  // by rounding
+  renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &view);
+  const int housing = *scene.Find("housing");
+  int housing_pixels = 0;
+  for (int v = 0; v < view.ids.rows; ++v) {
+    for (int u = 0; u < view.ids.cols; ++u) housing_pixels += view.ids.at<int>(v, u) == housing;
+  }
+  EXPECT_EQ(housing_pixels, 0);
+}
+
 // Independent ground truth: the analytic first hit of the plane x = 2 and the sphere, along the
 // ray through the pixel from CameraModel (OpenCV's undistortion), in double precision.
 TEST(RendererTest, DepthAndIdsEqualAnalyticRayCastWithDistortion) {

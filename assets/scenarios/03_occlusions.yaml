@@ -1,0 +1,86 @@
+# 03: the occlusions of Figs. 14 and 15 (sec. 5.2), during the approach to the green can at A.
+# The kinematic occluder_board, turned horizontal (0.4 m along x, 0.3 m along y, 2 cm thick), works
+# between the hand and the can at z = 1.10 m, in three poses:
+#   park  (0.45, 0.50): beside the can, hides nothing;
+#   S     (0.45, 0.10): in the head's line of sight to the can, short of the palm camera's view:
+#                       the stereo camera loses the can, the palm camera keeps it;
+#   B     (0.62, 0.10): right under the hand (its fingertips stay >= 5 cm above): both cameras
+#                       lose the can.
+# The board holds S through the whole palm phase and dips into B for each palm occlusion, so the
+# approach stays on the palm camera while it corrects (with the head's view free as well, the
+# decision unit could equally hand the approach to the head, which the paper's figure does not
+# show here).
+# Seed 1, times measured from events.csv:
+#   3.20 head_to_hand: the hand comes over the can and the palm camera takes the approach.
+#   3.30 the board blocks the head's view (S) and stays there through the palm phase.
+#   four passes S -> B -> S: palm_occluded at 3.40, 4.07, 4.74, 5.40, each a vertical
+#        correction that ends when the palm camera sees the can again (palm_free at 3.70, 4.38,
+#        5.05, 5.71).
+#   6.01 the palm camera is switched off; 6.11 the board leaves S and the head sees again:
+#   6.20 hand_to_head, with the palm camera down.
+#   three passes park -> S -> park: stereo_occluded at 6.90, 7.90, 8.90, each a lateral
+#        correction (sideways, clear above the can), stereo_free at 7.21, 8.21, 9.20.
+#   10.37 reached_head, 10.78 grasped, 12.37 at_place_felt, 15.14 put_down_felt,
+#   15.60 retreated: the can 2 mm from B.
+# The board's times are fixed, the robot's are not: the schedule fits seed 1.
+name: 03_occlusions
+description: four palm camera occlusions with vertical corrections, the palm camera off and the stereo camera taking over, three stereo occlusions with lateral corrections (Figs. 14, 15)
+scene: ../scenes/kitchen.yaml
+seed: 1
+duration_s: 16.5
+task:
+  object: green_can
+  start: {xyz: [0.72, 0.08, 0.961]}
+  place: [0.72, -0.22]
+cameras:
+  head_left: {width_px: 320, height_px: 240, rate_hz: 10}
+  head_right: {width_px: 320, height_px: 240, rate_hz: 10}
+  palm: {rate_hz: 15}
+disturbances:
+  - move:
+      node: occluder_board
+      waypoints:
+        # park beside the can from the start
+        - {time: 0.00, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 3.22, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        # S: the head loses the can
+        - {time: 3.30, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        # palm occlusion 1: B and back to S
+        - {time: 3.38, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 3.48, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 3.56, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        # palm occlusion 2
+        - {time: 3.97, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.05, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.15, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.23, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        # palm occlusion 3
+        - {time: 4.64, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.72, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.82, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.90, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        # palm occlusion 4
+        - {time: 5.31, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 5.39, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 5.49, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 5.57, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        # the palm camera is off (below): free the head's view, the stereo camera takes over
+        - {time: 6.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 6.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        # stereo occlusion 1: park -> S -> park
+        - {time: 6.71, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 6.79, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 7.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 7.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        # stereo occlusion 2
+        - {time: 7.71, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 7.79, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 8.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 8.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        # stereo occlusion 3
+        - {time: 8.71, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 8.79, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 9.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 9.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+  # the palm camera's fault: down from 6.01 s to the end
+  - sensor_off: {sensor: palm, from: 6.01, to: 16.5}
