@@ -1,5 +1,6 @@
 # Benchmarks report ratios against a floor measured in the same run (see README "Benchmarks").
 add_subdirectory(acoustics)
+add_subdirectory(cli)
 add_subdirectory(control)
 add_subdirectory(perception)
 add_subdirectory(render)

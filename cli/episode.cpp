@@ -94,6 +94,8 @@ const std::vector<std::string>& KnownPolicies() {
 
 EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& overrides,
                           const EpisodeOutputs& outputs) {
+  EpisodeProfile* const profile = overrides.profile;
+  const StageTimer total_timer(profile ? &profile->total_s : nullptr);
   const sim::Scene& scene = *scenario.scene;
   EpisodeSummary summary;
   summary.seed = overrides.seed.value_or(scenario.seed);
@@ -134,6 +136,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
                                    : overrides.policy;
     task = std::make_unique<TaskRunner>(*scenario.task, scenario.cameras, world, *robots.front(),
                                         summary.seed, *control::TaskPolicyFromName(policy));
+    task->set_profile(profile);
     task->Begin();
     task->DeclareColumns(trace);
   }
@@ -162,13 +165,20 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     }
     // physics substeps up to this tick; contacts -> impacts; disturbances fire
     while (world.time() < t_tick - 1e-9) {
-      const double t_next = world.time() + world.dt();
-      for (const auto& d : disturbances.BeforeStep(world, t_next)) {
-        events.Add({d.time_s, "disturbance", d.kind, d.subject, "", d.value, d.p_W, ""});
-        ++summary.disturbances;
+      std::vector<sim::ImpactEvent> impacts;
+      {
+        const StageTimer physics_timer(profile ? &profile->physics_s : nullptr);
+        const double t_next = world.time() + world.dt();
+        for (const auto& d : disturbances.BeforeStep(world, t_next)) {
+          events.Add({d.time_s, "disturbance", d.kind, d.subject, "", d.value, d.p_W, ""});
+          ++summary.disturbances;
+        }
+        world.Step();
+        if (profile) ++profile->physics_steps;
+        impacts = world.TakeImpacts();
       }
-      world.Step();
-      for (const auto& impact : world.TakeImpacts()) {
+      const StageTimer acoustics_timer(profile ? &profile->acoustics_s : nullptr);
+      for (const auto& impact : impacts) {
         std::ostringstream detail;
         detail << "speed_mps=" << impact.normal_speed_mps << ";materials=" << MaterialPair(impact);
         events.Add({impact.time_s, "impact", "contact", impact.node_a, impact.node_b,
@@ -181,7 +191,10 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
 
     // the microphones hear up to this tick; the sound events that ended in it
     std::vector<SoundEventRecord> sound_events;
-    if (audio) sound_events = audio->Advance(t_tick, world.world_pose(audio->array_node()));
+    if (audio) {
+      const StageTimer acoustics_timer(profile ? &profile->acoustics_s : nullptr);
+      sound_events = audio->Advance(t_tick, world.world_pose(audio->array_node()));
+    }
     for (const auto& e : sound_events) events.Add(SoundEventRow(e, audio->array_node_name()));
 
     // one trace row per control tick

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/episode_profile.h"
 #include "cli/scenario.h"
 #include "perception/audio/wav_file.h"
 
@@ -40,6 +41,8 @@ struct EpisodeOverrides {
   /// `*cancel` is true the episode stops and is reported failed with the reason.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
   const std::atomic<bool>* cancel = nullptr;
+  /// When set, the stages' wall times are added to it (the episode benchmark).
+  EpisodeProfile* profile = nullptr;
 };
 
 /// What came of an episode: one summary row.

@@ -183,20 +183,25 @@ void TaskRunner::DeclareColumns(TraceRecorder& trace) {
 void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances) {
   const sim::SensorFaults& faults = disturbances.faults();
   bool posed = false;
-  for (auto& c : cameras_) {
-    c->attempted_before = c->sensor.frames_attempted();
-    while (c->sensor.IsDue(t_s)) {
-      if (!posed) {
-        renderer_.SetPoses(world_.world_poses());
-        posed = true;
+  {
+    const StageTimer render_timer(profile_ ? &profile_->render_s : nullptr);
+    for (auto& c : cameras_) {
+      c->attempted_before = c->sensor.frames_attempted();
+      while (c->sensor.IsDue(t_s)) {
+        if (!posed) {
+          renderer_.SetPoses(world_.world_poses());
+          posed = true;
+        }
+        c->sensor.Capture(renderer_, world_.world_pose(c->mount), disturbances.LightLevel(t_s),
+                          faults);
+        if (profile_) profile_->camera_rays += c->spec.model.width_px * c->spec.model.height_px;
       }
-      c->sensor.Capture(renderer_, world_.world_pose(c->mount), disturbances.LightLevel(t_s),
-                        faults);
-    }
-    for (sim::CameraFrame& f : c->sensor.Deliver(t_s, faults)) {
-      c->latest = std::move(f);
+      for (sim::CameraFrame& f : c->sensor.Deliver(t_s, faults)) {
+        c->latest = std::move(f);
+      }
     }
   }
+  const StageTimer perception_timer(profile_ ? &profile_->perception_s : nullptr);
   const perception::ColourRange& colour = config_.catalogue->Find(config_.spec.object).colour;
   const double size_m = config_.catalogue->Find(config_.spec.object).size_m;
   // where the executive expects the object it is after (its last tick's view)
@@ -314,7 +319,11 @@ void TaskRunner::Tick(double t_s, double dt, const sim::DisturbanceSchedule& dis
   o.f_W = R_WS * (wrench.force_S + noise);
 
   // decide and move
-  const control::TaskCommand cmd = executive_.Tick(o, dt);
+  control::TaskCommand cmd;
+  {
+    const StageTimer decision_timer(profile_ ? &profile_->decision_s : nullptr);
+    cmd = executive_.Tick(o, dt);
+  }
   for (int i = 0; i < model.num_positions(); ++i) {
     if (to_sim_[i] < 0 || is_finger_[i]) continue;
     robot_.CommandJoint(to_sim_[i], cmd.q[i], cmd.v[i], model.effort_limits()[i]);

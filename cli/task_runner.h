@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/episode_profile.h"
 #include "cli/event_log.h"
 #include "cli/task_config.h"
 #include "cli/trace_recorder.h"
@@ -51,6 +52,8 @@ class TaskRunner {
             const std::vector<control::HeardSound>& sounds, TraceRecorder& trace, EventLog& events);
 
   bool done() const { return executive_.done(); }
+  /// Stage timing for the episode benchmark (null: none).
+  void set_profile(EpisodeProfile* profile) { profile_ = profile; }
   const TaskCounts& counts() const { return counts_; }
   const control::TaskExecutive& executive() const { return executive_; }
 
@@ -84,6 +87,7 @@ class TaskRunner {
   int c_stereo_est_ = -1, c_palm_est_ = -1, c_truth_ = -1, c_occluded_ = -1, c_gripper_state_ = -1,
       c_force_ = -1;
   std::vector<std::string> resource_ids_;
+  EpisodeProfile* profile_ = nullptr;
 };
 
 }  // namespace kitchensim::cli
