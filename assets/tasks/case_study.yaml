@@ -51,6 +51,8 @@ transitions:
   # after T2 the fallen object is picked too: the primary task starts again from the goal
   - {name: next_object, from: [placed], to: [localise_object],
      guard: {condition: object_pending}}
+  - {name: object_missing, from: [localise_object], to: [placed],
+     guard: {condition: object_not_found}}
   - {name: sound_heard, from: [listening], to: [classify_sound], guard: {event: sound},
      preempts: main}
   - {name: TA_object_fell, from: [classify_sound], to: [search], guard: {condition: object_fell}}

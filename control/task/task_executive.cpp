@@ -156,6 +156,10 @@ ExpectedObject TaskExecutive::expected_object() const {
     // searching after a sound: whatever lies where the head looks
     if (c == "head_look_at" || c == "head_scan") return {p_W_look_, kInfinity};
   }
+  // the object in the hand moves with it
+  if (carrying_ && gripper_.holding() && !hand_history_.empty()) {
+    return {hand_history_.back().p_WE, 0.15};
+  }
   if (IsFinite(p_W_target_)) return {p_W_target_, 0.15};
   return {spec_.p_W_search, 0.3};
 }
@@ -382,6 +386,13 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
     }
   }
   if (!pending_.empty()) signals.conditions.insert("object_pending");
+  // an object queued by T2 that the stereo camera does not find where it fell within 5 s is
+  // given up (it rolled away, or what was seen was not one): the task ends with the others
+  const int localise = net_.PlaceIndex("localise_object");
+  if (localise >= 0 && marking_[localise] > 0 && places_.size() > 1 &&
+      o.time_s - entered_s_[localise] > 5.0 && !o.head_stereo.estimate.features.fresh) {
+    signals.conditions.insert("object_not_found");
+  }
   for (int p = 0; p < static_cast<int>(marking_.size()); ++p) {
     if (marking_[p] > 0 && LeaveHolds(p, o)) signals.left_skills.insert(net_.places()[p].skill);
   }
@@ -516,6 +527,11 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
     }
     if (tr.name == "retreated") ++objects_placed_;
     if (tr.name.rfind("T1", 0) == 0) p_W_target_ = p_W_fallen_;  // approach it where it lies
+    if (tr.name == "object_missing") {
+      places_.pop_back();
+      spec_.p_W_place.head<2>() -= spec_.place_step_W;
+      notes_.push_back("T2: the fallen object is not where it fell; given up");
+    }
     if (tr.name == "next_object") {
       // the primary task again, for the fallen object, put beside the last one
       spec_.p_W_search = pending_.front();
