@@ -354,10 +354,12 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
     }
     // the task's object still where it was seen last did not fall, nor did an object the robot
     // put down, nor one it already knows fell
-    auto near = [&](const Eigen::Vector3d& p) { return (s.p_WO - p).norm() < 0.06; };
+    // (compared on the support's plane: the palm camera's estimate is of the object's top, the
+    // stereo camera's of its centre)
+    auto near = [&](const Eigen::Vector3d& p) { return (s.p_WO - p).head<2>().norm() < 0.06; };
     if (sighted && !carrying_ && IsFinite(p_W_target_) && near(p_W_target_)) consistent = false;
     for (int k = 0; k < objects_placed_ && k < static_cast<int>(places_.size()); ++k) {
-      if (sighted && (s.p_WO - places_[k]).head<2>().norm() < 0.06) consistent = false;
+      if (sighted && near(places_[k])) consistent = false;
     }
     for (const Eigen::Vector3d& p : pending_) {
       if (sighted && near(p)) consistent = false;
