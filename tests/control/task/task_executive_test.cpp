@@ -95,6 +95,17 @@ TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher
   EXPECT_EQ(executive.main_skill(), "approach_palm_camera");
 }
 
+// A camera that saw the object and has missed it for three frames since, its link up.
+ObjectSighting LostSighting(double last_range_normalized, bool expected_in_view) {
+  ObjectSighting sighting;
+  sighting.link_up = true;
+  sighting.seen = true;
+  sighting.missed_frames = 3;
+  sighting.last_range_normalized = last_range_normalized;
+  sighting.expected_in_view = expected_in_view;
+  return sighting;
+}
+
 // An object lost below the camera's near range is too close to see, not occluded; lost in the
 // middle of the range, it is occluded.
 TEST(TaskExecutiveTest, OcclusionNeedsTheObjectLostInsideTheWorkingRange) {
@@ -103,11 +114,7 @@ TEST(TaskExecutiveTest, OcclusionNeedsTheObjectLostInsideTheWorkingRange) {
     TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
     TaskObservation o;
     o.q = s.model.MidRangePositions();
-    o.palm.link_up = true;
-    o.palm.seen = true;
-    o.palm.missed_frames = 3;
-    o.palm.last_range_normalized = last_range;
-    o.palm.expected_in_view = true;
+    o.palm = LostSighting(last_range, true);
     executive.Tick(o, 0.01);
     EXPECT_EQ(executive.camera_occluded("palm_camera"), last_range > 0) << last_range;
   }
@@ -121,11 +128,7 @@ TEST(TaskExecutiveTest, OcclusionNeedsTheCameraPointingAtTheObject) {
     TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
     TaskObservation o;
     o.q = s.model.MidRangePositions();
-    o.head_stereo.link_up = true;
-    o.head_stereo.seen = true;
-    o.head_stereo.missed_frames = 3;
-    o.head_stereo.last_range_normalized = 0.5;
-    o.head_stereo.expected_in_view = in_view;
+    o.head_stereo = LostSighting(0.5, in_view);
     executive.Tick(o, 0.01);
     EXPECT_EQ(executive.camera_occluded("head_stereo_camera"), in_view) << in_view;
   }
