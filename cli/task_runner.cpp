@@ -208,7 +208,9 @@ void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances)
   const control::ExpectedObject expected = executive_.expected_object();
   const Eigen::Vector3d& p_W_expected = expected.p_W;
 
-  // one frame slot of a camera: the estimate (a detection or not) through the quality monitor
+  // one frame slot of a camera: the estimate (a detection or not) through the quality monitor;
+  // `model` is null when the slot brought no frame (dropped or late), which says nothing about
+  // whether the object is in view and so is no miss
   auto update = [&](control::ObjectSighting& s, perception::VisualEstimate e,
                     perception::VisualQualityMonitor& monitor, bool link_up,
                     const Eigen::Isometry3d& X_WC, const perception::CameraModel* model) {
@@ -229,7 +231,7 @@ void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances)
       s.expected_in_view = true;
     } else {
       s.p_WO = Eigen::Vector3d::Constant(kNaN);
-      if (link_up) ++s.missed_frames;
+      if (link_up && model) ++s.missed_frames;
       if (model && s.seen) {
         const Eigen::Vector3d p_CO = X_WC.inverse() * s.p_WO_last;
         const cv::Point2d px = model->Project(cv::Vec3d(p_CO.x(), p_CO.y(), p_CO.z()));

@@ -235,6 +235,8 @@ std::vector<DisturbanceRecord> DisturbanceSchedule::BeforeStep(PhysicsWorld& wor
     ++light_reported_;
   }
   for (std::size_t i = 0; i < off_.size(); ++i) {
+    // a drawn interval that ends before it starts is empty: the sensor never goes down
+    if (off_[i].second.to_s <= off_[i].second.from_s) continue;
     if (!off_reported_start_[i] && off_[i].second.from_s < t_next_s) {
       off_reported_start_[i] = true;
       records.push_back({off_[i].second.from_s, "sensor_off", off_[i].first, 0.0, {0, 0, 0}});

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,6 +41,29 @@ TEST(CaseStudyTest, FixedSensorPoliciesApproachWithTheirCameraAndTheSameSeedRepe
   for (const char* f : {"trace.csv", "events.csv"}) {
     EXPECT_EQ(ReadFile(dir / "head-only" / f), ReadFile(dir / "again" / f)) << f;
   }
+}
+
+// A dropped frame shows nothing, so it is no evidence of an occluder: with a third of the stereo
+// frames lost and nothing in the way, the head-only approach reaches the can without a single
+// lateral correction. (Every lost frame once counted as a miss, and two in a row read as an
+// occlusion: the policy ranking sweep's global runs corrected sideways for ever.)
+TEST(CaseStudyTest, DroppedStereoFramesAreNoOcclusion) {
+  const fs::path dir = TestDir();
+  std::string scenario = ReadFile(kScenarios / "01_pick_and_place.yaml");
+  const std::string scene = "scene: ../scenes/kitchen.yaml";
+  scenario.replace(scenario.find(scene), scene.size(),
+                   "scene: " + (kScenarios / "../scenes/kitchen.yaml").string());
+  scenario +=
+      "disturbances:\n"
+      "  - sensor_drop: {sensor: head_left, probability: 0.3}\n"
+      "  - sensor_drop: {sensor: head_right, probability: 0.3}\n";
+  WriteFileAtomically(dir / "dropped.yaml", scenario);
+  ASSERT_EQ(RunCli({"run", (dir / "dropped.yaml").string(), "--policy", "head-only", "--duration",
+                    "7", "--out", (dir / "run").string()}),
+            1);  // 7 s reach the grasp, not the place
+  const auto fired = Transitions(dir / "run" / "events.csv");
+  EXPECT_EQ(std::count(fired.begin(), fired.end(), "stereo_occluded"), 0);
+  EXPECT_NE(std::find(fired.begin(), fired.end(), "reached_head"), fired.end());
 }
 
 TEST(CaseStudyTest, BadPolicyAndBadTaskKeysAreInputErrors) {
