@@ -44,6 +44,7 @@ TaskConfig ReadTaskConfig(const YamlNode& node, const sim::Scene& scene) {
   } else {
     c.catalogue->Find(c.spec.object);
   }
+  c.spec.object_width_m = c.catalogue->Find(c.spec.object).size_m;
   if (scene.robots().empty()) node.Fail("the task needs a robot in the scene (robots:)");
   c.model = std::make_shared<const control::KinematicModel>(*scene.robots().front().description);
 

@@ -9,6 +9,7 @@ processes:
 places:
   # main task: localise, approach (head stereo or palm camera), grasp, transport, place
   - {name: localise_object, skill: localise_stereo, tokens: 1}
+  - {name: localise_touch, skill: localise_touch}  # the head cannot see the object
   - {name: approach_head, skill: approach_head_stereo}
   - {name: approach_hand, skill: approach_palm_camera}
   - {name: move_lateral, skill: move_lateral}     # the stereo camera is occluded (Fig. 13b)
@@ -32,6 +33,12 @@ places:
 transitions:
   - {name: located_head, from: [localise_object], to: [approach_head], guard: leave}
   - {name: located_hand, from: [localise_object], to: [approach_hand], guard: leave}
+  # the stereo camera has not found the object for a while: touch may take over, by E*a
+  - {name: stereo_to_touch, from: [localise_object], to: [localise_touch], switch: true,
+     guard: {condition: localisation_stalled}}
+  - {name: touch_to_stereo, from: [localise_touch], to: [localise_object], switch: true}
+  # the object is between the pads: the hand is already where the grasp is
+  - {name: located_touch, from: [localise_touch], to: [grasp], guard: leave}
   - {name: head_to_hand, from: [approach_head], to: [approach_hand], switch: true}
   - {name: hand_to_head, from: [approach_hand], to: [approach_head], switch: true}
   - {name: stereo_occluded, from: [approach_head], to: [move_lateral],
@@ -52,6 +59,8 @@ transitions:
   - {name: next_object, from: [placed], to: [localise_object],
      guard: {condition: object_pending}}
   - {name: object_missing, from: [localise_object], to: [placed],
+     guard: {condition: object_not_found}}
+  - {name: object_missing_touch, from: [localise_touch], to: [placed],
      guard: {condition: object_not_found}}
   - {name: sound_heard, from: [listening], to: [classify_sound], guard: {event: sound},
      preempts: main}

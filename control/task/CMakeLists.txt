@@ -3,4 +3,5 @@
 # joint commands) tick by tick, on perception's estimates and the robot's joint state.
 target_sources(kitchensim_control PRIVATE
   task_executive.cpp
+  touch_probe.cpp
 )

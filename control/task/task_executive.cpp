@@ -27,7 +27,8 @@ const std::set<std::string>& KnownControllers() {
                                                "hold",
                                                "head_look_at",
                                                "head_scan",
-                                               "report"};
+                                               "report",
+                                               "touch_probe"};
   return kNames;
 }
 
@@ -243,6 +244,7 @@ bool TaskExecutive::LeaveHolds(int place, const TaskObservation& o) const {
     const ObjectSighting* s_ = SightingOf(skill, o);
     return s_ && s_->estimate.features.fresh && IsFinite(s_->p_WO) && held_s > 0.2;
   }
+  if (lc.condition == "object_touched") return touch_ && touch_->found();
   if (lc.condition == "target_reached") {
     if (!IsFinite(p_W_target_)) return false;
     const double tol = Param(lc.parameters, "tolerance_m", 0.01);
@@ -285,7 +287,7 @@ void TaskExecutive::RecordHand(const TaskObservation& o) {
   HandSample h;
   h.time_s = o.time_s;
   h.p_WE = (o.X_WB * model_.FramePose(o.q, tcp_link_)).translation();
-  h.touching = skill == "grasp_tactile" || skill == "retreat";
+  h.touching = skill == "grasp_tactile" || skill == "retreat" || skill == "localise_touch";
   hand_history_.push_back(h);
   // a sound ends at most 1.5 s plus a hangover after its onset
   while (hand_history_.size() > 1 && hand_history_.front().time_s < o.time_s - 3.0) {
@@ -390,10 +392,21 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
   if (!pending_.empty()) signals.conditions.insert("object_pending");
   // an object queued by T2 that the stereo camera does not find where it fell within 5 s is
   // given up (it rolled away, or what was seen was not one): the task ends with the others
+  // (or, searched by touch, is not under any point of the grid)
   const int localise = net_.PlaceIndex("localise_object");
   if (localise >= 0 && marking_[localise] > 0 && places_.size() > 1 &&
       o.time_s - entered_s_[localise] > 5.0 && !o.head_stereo.estimate.features.fresh) {
     signals.conditions.insert("object_not_found");
+  }
+  const int touch = net_.PlaceIndex("localise_touch");
+  if (touch >= 0 && marking_[touch] > 0 && places_.size() > 1 && touch_ && touch_->exhausted()) {
+    signals.conditions.insert("object_not_found");
+  }
+  // the stereo camera has looked for 1.5 s without a fresh sighting of the object (its first
+  // frames take 0.2 s): touch becomes an alternative, chosen or not by E*a
+  if (localise >= 0 && marking_[localise] > 0 && o.time_s - entered_s_[localise] > 1.5 &&
+      !o.head_stereo.estimate.features.fresh) {
+    signals.conditions.insert("localisation_stalled");
   }
   for (int p = 0; p < static_cast<int>(marking_.size()); ++p) {
     if (marking_[p] > 0 && LeaveHolds(p, o)) signals.left_skills.insert(net_.places()[p].skill);
@@ -466,6 +479,18 @@ void TaskExecutive::OnEnter(int place, const TaskObservation& o) {
   } else if (c == "guarded_move" || c == "place_blind") {
     released_ = false;
     contact_force_baseline_N_ = o.f_W.z();
+  } else if (c == "touch_probe") {
+    const HybridMotion& hm = skill.hybrid_motion;
+    TouchProbeOptions options;
+    options.grid_step_m = SetPoint(hm, "grid_step_m", options.grid_step_m);
+    options.grid_size = static_cast<int>(SetPoint(hm, "grid_size", options.grid_size));
+    options.descent_m = SetPoint(hm, "descent_m", options.descent_m);
+    options.approach_speed_mps = SetPoint(hm, "approach_speed_mps", options.approach_speed_mps);
+    options.contact_force_N = SetPoint(hm, "contact_force_n", options.contact_force_N);
+    options.width_tolerance_m = SetPoint(hm, "width_tolerance_m", options.width_tolerance_m);
+    options.pad_half_width_m = SetPoint(hm, "pad_half_width_m", options.pad_half_width_m);
+    options.object_width_m = spec_.object_width_m;
+    touch_.emplace(options, GraspPose(spec_.p_W_search).translation());
   }
   // a skill that holds the hand holds it where it is now, not where an earlier skill left it
   X_WE_hold_ = X_WE;
@@ -529,10 +554,15 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
     }
     if (tr.name == "retreated") ++objects_placed_;
     if (tr.name.rfind("T1", 0) == 0) p_W_target_ = p_W_fallen_;  // approach it where it lies
-    if (tr.name == "object_missing") {
+    if (tr.name.rfind("object_missing", 0) == 0) {
       places_.pop_back();
       spec_.p_W_place.head<2>() -= spec_.place_step_W;
       notes_.push_back("T2: the fallen object is not where it fell; given up");
+    }
+    if (tr.name == "located_touch") {
+      // the object is between the pads: where the tcp is, standing on the support
+      p_W_target_ = touch_->p_W_found();
+      p_W_target_.z() = spec_.surface_z_m + 0.5 * spec_.object_height_m;
     }
     if (tr.name == "next_object") {
       // the primary task again, for the fallen object, put beside the last one
@@ -606,6 +636,18 @@ TaskCommand TaskExecutive::Move(const TaskObservation& o, double dt) {
       if (IsFinite(p_W_target_)) look_at = p_W_target_;
     } else if (c == "grasp") {
       X_WD = X_WE_hold_;
+    } else if (c == "touch_probe" && touch_) {
+      const TouchProbeOutput out =
+          touch_->Step({p_WE, o.f_W.z(), gripper_.state(), gripper_.contact_width()});
+      X_WD.linear() = GraspRotation();
+      X_WD.translation() = out.p_WD;
+      if (out.gripper == TouchProbeOutput::Gripper::kOpen) gripper_.Open();
+      if (out.gripper == TouchProbeOutput::Gripper::kClose) {
+        gripper_.Close();
+        last_contact_s_ = o.time_s;
+      }
+      look_at = spec_.p_W_search;
+      speed_scale = 0.6;
     } else if (c == "transport" && carrying_ && !gripper_.holding()) {
       // the object slipped out of the hand: there is nothing to carry, so the hand waits where
       // it is until the listener has found the object (T1) and grasped it again

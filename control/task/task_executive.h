@@ -18,6 +18,7 @@
 #include "control/skills/skill_library.h"
 #include "control/skills/skill_state.h"
 #include "control/task/task_observation.h"
+#include "control/task/touch_probe.h"
 
 namespace kitchensim::control {
 
@@ -46,7 +47,8 @@ struct TaskSpec {
   Eigen::Vector3d p_W_search{0.6, 0, 0.9};     ///< where the object is expected (A's region)
   Eigen::Vector3d p_W_place{0.6, -0.25, 0.9};  ///< B: the point on the surface to put it on
   double object_height_m = 0.122;              ///< the object stands this tall on its support
-  double surface_z_m = 0.9;                    ///< height of the support surface at A and B
+  double object_width_m = 0.066;  ///< its width between the pads (a touch search's check)
+  double surface_z_m = 0.9;       ///< height of the support surface at A and B
   /// tcp above the surface while grasping: 3.5 cm below the object's top, where the pads hold
   /// it and the palm stays clear of its rim
   double grasp_height_m = 0.087;
@@ -72,7 +74,7 @@ struct TaskSpec {
 ///
 /// Each skill's hybrid motion is resolved by its controller name (assets/skills):
 ///   look_for_object, cartesian_servo, vertical_correction, lateral_correction, grasp, transport,
-///   place_contact, place_blind, retreat, hold, align_head, head_scan, report.
+///   place_contact, place_blind, retreat, hold, align_head, head_scan, report, touch_probe.
 /// The approach servo's gains follow the active skill's efficiency E (sec. 4.3: slower and more
 /// careful when the measurement is poor): speed and gain are scaled by max(E, 0.25).
 class TaskExecutive {
@@ -172,6 +174,7 @@ class TaskExecutive {
   bool released_ = false;
   bool lost_hold_ = false;               // transport waits: the carried object slipped out
   std::deque<HandSample> hand_history_;  // the last 3 s
+  std::optional<TouchProbe> touch_;      // the running touch search (localise_touch)
 };
 
 }  // namespace kitchensim::control

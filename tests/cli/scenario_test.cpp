@@ -191,5 +191,27 @@ TEST(ScenarioTest, AlarmIsNotedAndUnknownSoundIgnored) {
   EXPECT_EQ(Count(fired, "TA_object_fell"), 0) << Joined(fired);
 }
 
+// Localisation by touch: with the stereo camera down from the start, the decision unit hands
+// the localisation to touch after 1.5 s, the hand finds the can between its pads, grasps it
+// where it is and the task goes on as in 01.
+TEST(ScenarioTest, StereoDownTheObjectIsFoundByTouch) {
+  const fs::path dir = TestDir();
+  std::string out;
+  ASSERT_EQ(
+      RunCli({"run", (kScenarios / "09_localise_by_touch.yaml").string(), "--out", dir.string()},
+             &out),
+      0)
+      << out;
+  const auto fired = Transitions(dir / "events.csv");
+  EXPECT_EQ(fired, (std::vector<std::string>{"stereo_to_touch", "located_touch", "grasped",
+                                             "at_place_felt", "put_down_felt", "retreated"}))
+      << Joined(fired);
+  // the pads tell the can's axis to their half width across the fingers (9 mm), so the place
+  // error can be that larger than after a look
+  const fs::path trace = dir / "trace.csv";
+  EXPECT_NEAR(LastValue(trace, "target_true_x_m"), 0.72, 0.03);
+  EXPECT_NEAR(LastValue(trace, "target_true_y_m"), -0.22, 0.03);
+}
+
 }  // namespace
 }  // namespace kitchensim::cli

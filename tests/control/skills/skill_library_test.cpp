@@ -55,6 +55,9 @@ TEST(SkillLibraryTest, ShippedSkillsGiveTheCaseStudyAffinitiesFromEquationFour) 
   EXPECT_NEAR(library.affinity(library.IndexOf("place_with_contact")), 1.0, 1e-12);
   EXPECT_NEAR(library.affinity(library.IndexOf("place_blind")), 0.8, 1e-12);
   EXPECT_EQ(library.AffinityFor(library.IndexOf("place_blind"), "object_approached"), 0.0);
+  // localise_touch: k = 0.5, 6 s against the 1 s of localise_stereo: 1 - 0.5 * 5 / 6
+  EXPECT_NEAR(library.affinity(library.IndexOf("localise_touch")), 1.0 - 0.5 * 5.0 / 6.0, 1e-12);
+  EXPECT_NEAR(library.affinity(library.IndexOf("localise_stereo")), 1.0, 1e-12);
   // three rule files shared by six skills are loaded once each
   EXPECT_EQ(library.rule_bases().size(), 3u);
   const Skill& place = library.Get("place_with_contact");
