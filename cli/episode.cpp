@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cli/collision_monitor.h"
 #include "cli/episode_audio.h"
 #include "cli/event_log.h"
 #include "cli/run_manifest.h"
@@ -147,6 +148,11 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     throw InputError(scenario.file.string(), 0, "audio", "no microphone array to record");
   }
 
+  // collisions of the task's robot with props, furniture and walls
+  std::optional<CollisionMonitor> collisions;
+  std::string first_collision;
+  if (task) collisions.emplace(scenario.task->collision_force_N, scenario.task->object_node);
+
   std::optional<double> task_done_s;
   const double control_dt = 1.0 / scenario.control_rate_hz;
   const long n_ticks = std::lround(duration * scenario.control_rate_hz);
@@ -176,6 +182,14 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
         world.Step();
         if (profile) ++profile->physics_steps;
         impacts = world.TakeImpacts();
+        if (collisions) {
+          for (const Collision& c : collisions->Update(world.time(), robots.front()->Contacts(),
+                                                       robots.front()->Pads())) {
+            events.Add({c.time_s, "collision", c.link, c.node, "", c.force_N,
+                        Eigen::Vector3d::Zero(), ""});
+            if (first_collision.empty()) first_collision = c.link + " with " + c.node;
+          }
+        }
       }
       const StageTimer acoustics_timer(profile ? &profile->acoustics_s : nullptr);
       for (const auto& impact : impacts) {
@@ -244,9 +258,14 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     summary.transitions = c.transitions;
     summary.place_error_m = c.placed_error_m;
     summary.task_time_s = task_done_s.value_or(std::nan(""));
-    // success: the goal reached with the object standing within 3 cm of B
+    summary.collisions = collisions->count();
+    // success: the goal reached without a collision, the object standing within 3 cm of B
     if (summary.outcome == "completed") {
-      if (!task_done_s) {
+      // (a collision first: it is often why the task ran out of time)
+      if (!first_collision.empty()) {
+        summary.outcome = "failed";
+        summary.failure_reason = "collision: " + first_collision;
+      } else if (!task_done_s) {
         summary.outcome = "failed";
         summary.failure_reason = "time limit in " + task->executive().main_skill();
       } else if (c.placed_error_m > 0.03) {

@@ -59,6 +59,7 @@ struct EpisodeSummary {
   int switches = 0;                     ///< approach switches between the cameras
   int corrections = 0;                  ///< corrective vertical and lateral moves
   int transitions = 0;                  ///< Petri-net transitions fired
+  int collisions = 0;                   ///< the robot's collisions (CollisionMonitor)
   double place_error_m = std::nan("");  ///< the object's horizontal distance from B at the end
   double task_time_s = std::nan("");    ///< when the task's goal was reached
   std::vector<std::pair<std::string, double>> sampled;  ///< every random draw of the scenario

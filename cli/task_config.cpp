@@ -11,7 +11,7 @@ TaskConfig ReadTaskConfig(const YamlNode& node, const sim::Scene& scene) {
   if (!node.IsMap()) node.Fail("expected a task map with at least 'object' and 'place'");
   node.ExpectKeys({"net", "skills", "objects", "object", "look", "start", "search", "place",
                    "place_step", "carry_height_m", "surface_z_m", "policy", "robot_start",
-                   "switch_hysteresis"});
+                   "switch_hysteresis", "collision_force_n"});
   TaskConfig c;
   auto path = [&](const char* key, const char* fallback) {
     const auto n = node.Find(key);
@@ -74,6 +74,7 @@ TaskConfig ReadTaskConfig(const YamlNode& node, const sim::Scene& scene) {
   if (const auto h = node.Find("switch_hysteresis")) {
     c.spec.switch_hysteresis = h->AsDoubleIn(0.0, 1.0);
   }
+  if (const auto f = node.Find("collision_force_n")) c.collision_force_N = f->AsDoubleIn(0.1, 1e4);
   if (const auto s = node.Find("robot_start")) c.p_WE_start = sim::ReadPose(*s).translation();
   return c;
 }

@@ -33,6 +33,8 @@ namespace kitchensim::cli {
 ///   policy: global                     default decision policy (--policy overrides it)
 ///   robot_start: {xyz: [x, y, z]}      the tcp's start position, pointing down (IK)
 ///   switch_hysteresis: 0.0             margin in E*a an approach camera switch must beat
+///   collision_force_n: 20              a robot contact this hard, not the hand handling an
+///                                      object, is a collision and fails the episode [N]
 struct TaskConfig {
   std::shared_ptr<const control::petri::PetriNet> net;
   std::shared_ptr<const control::SkillLibrary> skills;
@@ -43,6 +45,7 @@ struct TaskConfig {
   std::optional<Eigen::Isometry3d> X_WO_start;
   Eigen::Vector3d p_WE_start{0.3, -0.5, 1.05};
   std::string policy = "global";
+  double collision_force_N = 20.0;
 };
 
 /// @throws InputError with file, line and key.

@@ -1,11 +1,12 @@
 # 03: the occlusions of Figs. 14 and 15 (sec. 5.2), during the approach to the green can at A.
 # The kinematic occluder_board, turned horizontal (0.4 m along x, 0.3 m along y, 2 cm thick), works
-# between the hand and the can at z = 1.10 m, in three poses:
-#   park  (0.45, 0.50): beside the can, hides nothing;
-#   S     (0.45, 0.10): in the head's line of sight to the can, short of the palm camera's view:
-#                       the stereo camera loses the can, the palm camera keeps it;
-#   B     (0.62, 0.10): right under the hand (its fingertips stay >= 5 cm above): both cameras
-#                       lose the can.
+# between the hand and the can, in three poses:
+#   park  (0.45, 0.50, 1.10): beside the can, hides nothing;
+#   S     (0.45, 0.10, 1.10): in the head's line of sight to the can, short of the palm camera's
+#                             view: the stereo camera loses the can, the palm camera keeps it;
+#   B     (0.62, 0.10, 1.05): right under the hand, 2 cm over the can's top and at least 3 cm
+#                             under the fingertips: both cameras lose the can. (At 1.10 m the
+#                             board hit the descending fingers, which the collision check found.)
 # The board holds S through the whole palm phase and dips into B for each palm occlusion, so the
 # approach stays on the palm camera while it corrects (with the head's view free as well, the
 # decision unit could equally hand the approach to the head, which the paper's figure does not
@@ -46,23 +47,23 @@ disturbances:
         # S: the head loses the can
         - {time: 3.30, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 1: B and back to S
-        - {time: 3.38, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 3.48, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 3.38, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 3.48, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
         - {time: 3.56, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 2
         - {time: 3.97, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 4.05, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 4.15, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.05, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 4.15, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
         - {time: 4.23, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 3
         - {time: 4.64, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 4.72, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 4.82, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.72, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 4.82, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
         - {time: 4.90, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 4
         - {time: 5.31, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 5.39, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 5.49, pose: {xyz: [0.62, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 5.39, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 5.49, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
         - {time: 5.57, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # the palm camera is off (below): free the head's view, the stereo camera takes over
         - {time: 6.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}

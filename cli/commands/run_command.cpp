@@ -63,9 +63,9 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
                 << ", impacts: " << s.impacts << ", disturbances: " << s.disturbances << "\n";
     if (scenario.task) {
       std::snprintf(line, sizeof(line),
-                    "  task: %d transitions, %d camera switches, %d corrections, object %.3f m "
-                    "from B\n",
-                    s.transitions, s.switches, s.corrections, s.place_error_m);
+                    "  task: %d transitions, %d camera switches, %d corrections, %d collisions, "
+                    "object %.3f m from B\n",
+                    s.transitions, s.switches, s.corrections, s.collisions, s.place_error_m);
       context.out << line;
     }
     for (const auto& [name, value] : s.sampled) {

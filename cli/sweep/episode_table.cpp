@@ -33,6 +33,7 @@ const std::vector<SummaryColumn>& EpisodeSummaryColumns() {
       {"transitions", [](const EpisodeSummary& s) { return std::to_string(s.transitions); }},
       {"switches", [](const EpisodeSummary& s) { return std::to_string(s.switches); }},
       {"corrections", [](const EpisodeSummary& s) { return std::to_string(s.corrections); }},
+      {"collisions", [](const EpisodeSummary& s) { return std::to_string(s.collisions); }},
       {"place_error_m", [](const EpisodeSummary& s) { return FormatOptional(s.place_error_m); }},
       // the scenario's own random draws (name=value;...), one column whatever their number
       {"scenario_draws",

@@ -482,4 +482,39 @@ std::vector<PadReading> RobotArticulation::Pads() const {
   return out;
 }
 
+std::vector<RobotContact> RobotArticulation::Contacts() const {
+  const Impl& m = *impl_;
+  btDispatcher* dispatcher = m.world->bullet().world().getDispatcher();
+  const double dt = m.world->dt();
+  std::map<std::pair<int, int>, double> force;  // (multibody link, node) -> N
+  for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
+    int link0 = 0, link1 = 0;
+    const bool ours0 = m.IsOurLink(manifold->getBody0(), &link0);
+    const bool ours1 = m.IsOurLink(manifold->getBody1(), &link1);
+    if (ours0 == ours1) continue;  // nothing of ours, or the robot touching itself
+    const int link = ours0 ? link0 : link1;
+    const int node = m.NodeOfCollider(ours0 ? manifold->getBody1() : manifold->getBody0());
+    if (node < 0) continue;
+    double f = 0.0;
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      f +=
+          std::max(0.0, static_cast<double>(manifold->getContactPoint(c).getAppliedImpulse())) / dt;
+    }
+    if (f > 0) force[{link, node}] += f;
+  }
+  std::map<int, std::string> link_name;
+  for (const auto& [name, index] : m.link_index) link_name.emplace(index, name);
+  std::vector<RobotContact> out;
+  for (const auto& [key, f] : force) {
+    RobotContact c;
+    c.link = link_name.count(key.first) ? link_name.at(key.first) : std::to_string(key.first);
+    c.node = m.world->scene().node(key.second).name;
+    c.tool = std::find(m.distal.begin(), m.distal.end(), key.first) != m.distal.end();
+    c.normal_force_N = f;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 }  // namespace kitchensim::sim

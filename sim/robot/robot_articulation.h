@@ -44,6 +44,15 @@ struct PadReading {
   std::string touching;         ///< node the pad touches most, empty when none
 };
 
+/// A contact of one of the robot's links with something that is not the robot, over the last
+/// step.
+struct RobotContact {
+  std::string link;             ///< URDF link
+  std::string node;             ///< scene node touched
+  bool tool = false;            ///< the link is beyond the wrist force-torque sensor (the hand)
+  double normal_force_N = 0.0;  ///< summed contact normal force
+};
+
 /// One robot's Featherstone multibody in a PhysicsWorld (per-episode state): links from the
 /// URDF, fixed base at the robot's placement, joint motors with the URDF's effort limits,
 /// joint state, the wrist force-torque sensor and the finger pads.
@@ -88,6 +97,8 @@ class RobotArticulation {
   Wrench ForceTorque() const;
   /// Contact normal force and slip of each pad (config order).
   std::vector<PadReading> Pads() const;
+  /// Every (link, touched node) pair in contact over the last step, ordered by link, then node.
+  std::vector<RobotContact> Contacts() const;
 
   /// Nodes of the robot's links, by link name.
   std::optional<int> LinkNode(const std::string& link) const;

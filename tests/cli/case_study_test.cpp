@@ -66,6 +66,39 @@ TEST(CaseStudyTest, DroppedStereoFramesAreNoOcclusion) {
   EXPECT_NE(std::find(fired.begin(), fired.end(), "reached_head"), fired.end());
 }
 
+// A post in the arm's way: the forearm hits it carrying the can to B, and a collision above the
+// threshold fails the episode with its reason (before the time limit, which it caused).
+TEST(CaseStudyTest, AnArmThatHitsSomethingFailsTheEpisode) {
+  const fs::path dir = TestDir();
+  const fs::path scenes = kScenarios / "../scenes";
+  const fs::path robots = kScenarios / "../robots";
+  WriteFileAtomically(dir / "scene.yaml",
+                      "nodes:\n  - include: " + (scenes / "kitchen_room.yaml").string() +
+                          "\n  - include: " + (scenes / "kitchen_props.yaml").string() + R"(
+  - name: post
+    pose: {xyz: [0.55, -0.15, 1.15]}
+    shape: {box: [0.1, 0.1, 0.3]}
+    body: {type: static}
+robots:
+  - name: robot
+    urdf: )" + (robots / "kitchen_robot.urdf").string() +
+                          "\n    pose: {xyz: [0, 0, 0]}\n");
+  std::string scenario = ReadFile(kScenarios / "01_pick_and_place.yaml");
+  const std::string scene = "scene: ../scenes/kitchen.yaml";
+  scenario.replace(scenario.find(scene), scene.size(), "scene: scene.yaml");
+  WriteFileAtomically(dir / "post.yaml", scenario);
+  std::string out;
+  // the forearm meets the post about 6.7 s in, on the way to B
+  EXPECT_EQ(RunCli({"run", (dir / "post.yaml").string(), "--duration", "8", "--out",
+                    (dir / "run").string()},
+                   &out),
+            1);
+  EXPECT_NE(out.find("collision: "), std::string::npos) << out;
+  EXPECT_NE(out.find(" with post"), std::string::npos) << out;
+  const std::string events = ReadFile(dir / "run" / "events.csv");
+  EXPECT_NE(events.find(",collision,"), std::string::npos);
+}
+
 TEST(CaseStudyTest, BadPolicyAndBadTaskKeysAreInputErrors) {
   const fs::path dir = TestDir();
   const std::string scenario = (kScenarios / "01_pick_and_place.yaml").string();
@@ -80,8 +113,9 @@ TEST(CaseStudyTest, BadPolicyAndBadTaskKeysAreInputErrors) {
            {"  object: green_can\n  place: [0.7]\n", "place"},
            {"  object: green_can\n  place: [0.7, -0.2]\n  policy: greedy\n", "greedy"},
            {"  object: green_can\n  place: [0.7, -0.2]\n  place_step: [0.1]\n", "place_step"},
-           {"  object: green_can\n  place: [0.7, -0.2]\n  carry_height_m: 2\n",
-            "carry_height_m"}}) {
+           {"  object: green_can\n  place: [0.7, -0.2]\n  carry_height_m: 2\n", "carry_height_m"},
+           {"  object: green_can\n  place: [0.7, -0.2]\n  collision_force_n: -1\n",
+            "collision_force_n"}}) {
     std::ofstream(dir / "bad.yaml") << "scene: " << kitchen << "\ntask:\n" << task;
     err.clear();
     EXPECT_EQ(

@@ -48,7 +48,7 @@ TEST_F(SweepRunnerTest, SameRowsForAnyThreadCountShardSplitAndResume) {
   EXPECT_EQ(one.substr(0, one.find('\n')),
             "index,policy,seed,duration_s,disturbances[0].drop.time,physics.solver_iterations,"
             "outcome,failure_reason,sim_time_s,physics_steps,control_ticks,impacts,disturbances,"
-            "task_time_s,transitions,switches,corrections,place_error_m,"
+            "task_time_s,transitions,switches,corrections,collisions,place_error_m,"
             "scenario_draws");
   EXPECT_NE(one.find("\n0,none,"), std::string::npos);
   EXPECT_NE(one.find("\n5,none,"), std::string::npos);
