@@ -1,6 +1,6 @@
-// The numbered case-study scenarios run whole (label `scenario`: the sanitizer suite leaves them
-// out, they take minutes there): rendering, perception, the decision unit and the arm on the
-// simulated robot, through the command line as a user runs them.
+// The numbered case-study scenarios, and variants of them, run whole (label `scenario`: the
+// sanitizer suite leaves them out, they take minutes there): rendering, perception, the decision
+// unit and the arm on the simulated robot, through the command line as a user runs them.
 
 #include <gtest/gtest.h>
 
@@ -211,6 +211,62 @@ TEST(ScenarioTest, StereoDownTheObjectIsFoundByTouch) {
   const fs::path trace = dir / "trace.csv";
   EXPECT_NEAR(LastValue(trace, "target_true_x_m"), 0.72, 0.03);
   EXPECT_NEAR(LastValue(trace, "target_true_y_m"), -0.22, 0.03);
+}
+
+// A dropped frame shows nothing, so it is no evidence of an occluder: with a third of the stereo
+// frames lost and nothing in the way, the head-only approach reaches the can without a single
+// lateral correction. (Every lost frame once counted as a miss, and two in a row read as an
+// occlusion: the policy ranking sweep's global runs corrected sideways for ever.)
+TEST(ScenarioTest, DroppedStereoFramesAreNoOcclusion) {
+  const fs::path dir = TestDir();
+  std::string scenario = ReadFile(kScenarios / "01_pick_and_place.yaml");
+  const std::string scene = "scene: ../scenes/kitchen.yaml";
+  scenario.replace(scenario.find(scene), scene.size(),
+                   "scene: " + (kScenarios / "../scenes/kitchen.yaml").string());
+  scenario +=
+      "disturbances:\n"
+      "  - sensor_drop: {sensor: head_left, probability: 0.3}\n"
+      "  - sensor_drop: {sensor: head_right, probability: 0.3}\n";
+  WriteFileAtomically(dir / "dropped.yaml", scenario);
+  ASSERT_EQ(RunCli({"run", (dir / "dropped.yaml").string(), "--policy", "head-only", "--duration",
+                    "7", "--out", (dir / "run").string()}),
+            1);  // 7 s reach the grasp, not the place
+  const auto fired = Transitions(dir / "run" / "events.csv");
+  EXPECT_EQ(std::count(fired.begin(), fired.end(), "stereo_occluded"), 0);
+  EXPECT_NE(std::find(fired.begin(), fired.end(), "reached_head"), fired.end());
+}
+
+// A post in the arm's way: the forearm hits it carrying the can to B, and a collision above the
+// threshold fails the episode with its reason (before the time limit, which it caused).
+TEST(ScenarioTest, AnArmThatHitsSomethingFailsTheEpisode) {
+  const fs::path dir = TestDir();
+  const fs::path scenes = kScenarios / "../scenes";
+  const fs::path robots = kScenarios / "../robots";
+  WriteFileAtomically(dir / "scene.yaml",
+                      "nodes:\n  - include: " + (scenes / "kitchen_room.yaml").string() +
+                          "\n  - include: " + (scenes / "kitchen_props.yaml").string() + R"(
+  - name: post
+    pose: {xyz: [0.55, -0.15, 1.15]}
+    shape: {box: [0.1, 0.1, 0.3]}
+    body: {type: static}
+robots:
+  - name: robot
+    urdf: )" + (robots / "kitchen_robot.urdf").string() +
+                          "\n    pose: {xyz: [0, 0, 0]}\n");
+  std::string scenario = ReadFile(kScenarios / "01_pick_and_place.yaml");
+  const std::string scene = "scene: ../scenes/kitchen.yaml";
+  scenario.replace(scenario.find(scene), scene.size(), "scene: scene.yaml");
+  WriteFileAtomically(dir / "post.yaml", scenario);
+  std::string out;
+  // the forearm meets the post about 6.7 s in, on the way to B
+  EXPECT_EQ(RunCli({"run", (dir / "post.yaml").string(), "--duration", "8", "--out",
+                    (dir / "run").string()},
+                   &out),
+            1);
+  EXPECT_NE(out.find("collision: "), std::string::npos) << out;
+  EXPECT_NE(out.find(" with post"), std::string::npos) << out;
+  const std::string events = ReadFile(dir / "run" / "events.csv");
+  EXPECT_NE(events.find(",collision,"), std::string::npos);
 }
 
 }  // namespace
