@@ -253,7 +253,10 @@ bool TaskExecutive::LeaveHolds(int place, const TaskObservation& o) const {
   if (lc.condition == "occlusion_cleared") {
     const ObjectSighting* s_ = SightingOf(skill, o);
     const bool sees = s_ && s_->estimate.features.fresh;
-    return held_s > 0.3 && (sees || (p_WE - p_W_correction_).norm() < 0.01);
+    // (a correction point the arm cannot reach ends the move after timeout_s: the approach
+    // decides again from where the hand is)
+    return held_s > 0.3 && (sees || (p_WE - p_W_correction_).norm() < 0.01 ||
+                            held_s > Param(lc.parameters, "timeout_s", 3.0));
   }
   if (lc.condition == "holding") return gripper_.holding() && held_s > 0.4;
   if (lc.condition == "at_place") {
@@ -463,13 +466,19 @@ void TaskExecutive::OnEnter(int place, const TaskObservation& o) {
     p_W_correction_ =
         p_W_entry_ + Eigen::Vector3d(0, 0, SetPoint(skill.hybrid_motion, "distance_m", 0.08));
   } else if (c == "lateral_correction") {
-    // sideways, perpendicular to the head's line of sight to the tcp, away from the body
+    // sideways, perpendicular to the head's line of sight to the object (to the tcp while no
+    // object is known), away from the body. The distance is measured from the object, not from
+    // where the hand is: corrections in a row go to the same point instead of walking the hand
+    // ever further out (and the arm into the line of sight).
     const Eigen::Vector3d p_WH = (o.X_WB * model_.FramePose(o.q, head_camera_link_)).translation();
-    Eigen::Vector3d sight = p_W_entry_ - p_WH;
+    const Eigen::Vector3d base = IsFinite(p_W_target_) ? p_W_target_ : p_W_entry_;
+    Eigen::Vector3d sight = base - p_WH;
     sight.z() = 0;
     Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(sight).normalized();
     if (side.y() * p_W_entry_.y() < 0) side = -side;
-    p_W_correction_ = p_W_entry_ + SetPoint(skill.hybrid_motion, "distance_m", 0.08) * side;
+    p_W_correction_ = p_W_entry_;
+    p_W_correction_.head<2>() =
+        base.head<2>() + SetPoint(skill.hybrid_motion, "distance_m", 0.08) * side.head<2>();
     // low over the object, a sideways move would sweep the fingers into it: rise clear of it too
     p_W_correction_.z() =
         std::max(p_W_correction_.z(), spec_.surface_z_m + spec_.grasp_height_m + 0.1);

@@ -25,9 +25,9 @@ TEST(CaseStudyTest, FixedSensorPoliciesApproachWithTheirCameraAndTheSameSeedRepe
   const fs::path dir = TestDir();
   const std::string scenario = (kScenarios / "01_pick_and_place.yaml").string();
   for (const char* policy : {"hand-only", "head-only"}) {
-    ASSERT_EQ(RunCli({"run", scenario, "--policy", policy, "--duration", "0.5", "--out",
+    ASSERT_EQ(RunCli({"run", scenario, "--policy", policy, "--duration", "0.3", "--out",
                       (dir / policy).string()}),
-              1);  // half a second is too short to place the object: reported as a failure
+              1);  // 0.3 s is too short to place the object: reported as a failure
   }
   const auto hand = Transitions(dir / "hand-only" / "events.csv");
   const auto head = Transitions(dir / "head-only" / "events.csv");
@@ -35,7 +35,7 @@ TEST(CaseStudyTest, FixedSensorPoliciesApproachWithTheirCameraAndTheSameSeedRepe
   ASSERT_FALSE(head.empty());
   EXPECT_EQ(hand.front(), "located_hand");
   EXPECT_EQ(head.front(), "located_head");
-  ASSERT_EQ(RunCli({"run", scenario, "--policy", "head-only", "--duration", "0.5", "--out",
+  ASSERT_EQ(RunCli({"run", scenario, "--policy", "head-only", "--duration", "0.3", "--out",
                     (dir / "again").string()}),
             1);
   for (const char* f : {"trace.csv", "events.csv"}) {
