@@ -60,8 +60,6 @@ transitions:
      guard: {condition: object_pending}}
   - {name: object_missing, from: [localise_object], to: [placed],
      guard: {condition: object_not_found}}
-  - {name: object_missing_touch, from: [localise_touch], to: [placed],
-     guard: {condition: object_not_found}}
   - {name: sound_heard, from: [listening], to: [classify_sound], guard: {event: sound},
      preempts: main}
   - {name: TA_object_fell, from: [classify_sound], to: [search], guard: {condition: object_fell}}

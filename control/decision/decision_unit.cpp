@@ -76,14 +76,19 @@ std::vector<PlaceScore> ScorePlaces(const std::vector<int>& skill_of_place,
 DecisionUnit::DecisionUnit(const petri::PetriNet& net, DecisionOptions options)
     : net_(&net), options_(options), entered_s_(net.places().size(), 0.0) {}
 
-std::vector<double> DecisionUnit::CostToGoal(int process,
-                                             const std::vector<PlaceScore>& scores) const {
+std::vector<double> DecisionUnit::CostToGoal(int process, const std::vector<PlaceScore>& scores,
+                                             const petri::NetSignals* signals) const {
   // Dijkstra backwards from the goal: cost(p) = min over edges p -> q of w(q) + cost(q), with
   // w(q) = 1 - E_q a_q, never negative because E and a lie in [0, 1]
   const std::size_t n = net_->places().size();
   std::vector<std::vector<std::pair<int, double>>> predecessors(n);
   for (std::size_t p = 0; p < n; ++p) {
     for (const auto& edge : net_->successors()[p]) {
+      const petri::Guard& guard = net_->transitions()[edge.transition].guard;
+      if (signals && guard.kind == petri::GuardKind::kCondition &&
+          signals->conditions.count(guard.name) == 0) {
+        continue;
+      }
       const double w = std::max(0.0, 1.0 - scores.at(edge.to).utility());
       predecessors[edge.to].emplace_back(static_cast<int>(p), w);
     }
@@ -127,7 +132,7 @@ DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::Ne
   std::vector<std::vector<double>> costs(net.processes().size());
   const auto cost_to_goal = [&](int place) {
     std::vector<double>& c = costs[net.places()[place].process];
-    if (c.empty()) c = CostToGoal(net.places()[place].process, scores);
+    if (c.empty()) c = CostToGoal(net.places()[place].process, scores, &signals);
     return c[place];
   };
   const auto weight = [&](int place) { return std::max(0.0, 1.0 - scores.at(place).utility()); };

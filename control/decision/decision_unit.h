@@ -73,7 +73,11 @@ class DecisionUnit {
 
   /// Dijkstra towards the goal of `process`: the cost of the cheapest path from every place,
   /// infinity where the goal cannot be reached. Exposed for tests and traces.
-  std::vector<double> CostToGoal(int process, const std::vector<PlaceScore>& scores) const;
+  /// @param signals when given, a transition guarded by a condition is a path only while its
+  ///        condition holds: the plan does not count on an exception (an occlusion, an object
+  ///        given up) to reach the goal. Decide() passes the tick's signals.
+  std::vector<double> CostToGoal(int process, const std::vector<PlaceScore>& scores,
+                                 const petri::NetSignals* signals = nullptr) const;
 
   const DecisionOptions& options() const { return options_; }
 

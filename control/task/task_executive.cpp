@@ -395,20 +395,17 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
   if (!pending_.empty()) signals.conditions.insert("object_pending");
   // an object queued by T2 that the stereo camera does not find where it fell within 5 s is
   // given up (it rolled away, or what was seen was not one): the task ends with the others
-  // (or, searched by touch, is not under any point of the grid)
   const int localise = net_.PlaceIndex("localise_object");
   if (localise >= 0 && marking_[localise] > 0 && places_.size() > 1 &&
       o.time_s - entered_s_[localise] > 5.0 && !o.head_stereo.estimate.features.fresh) {
     signals.conditions.insert("object_not_found");
   }
-  const int touch = net_.PlaceIndex("localise_touch");
-  if (touch >= 0 && marking_[touch] > 0 && places_.size() > 1 && touch_ && touch_->exhausted()) {
-    signals.conditions.insert("object_not_found");
-  }
-  // the stereo camera has looked for 1.5 s without a fresh sighting of the object (its first
-  // frames take 0.2 s): touch becomes an alternative, chosen or not by E*a
-  if (localise >= 0 && marking_[localise] > 0 && o.time_s - entered_s_[localise] > 1.5 &&
-      !o.head_stereo.estimate.features.fresh) {
+  // the stereo camera has looked for 1.5 s without a fresh sighting of the task's object (its
+  // first frames take 0.2 s): touch becomes an alternative, chosen or not by E*a. Only where the
+  // task says the object stands (A): an object seen falling that the camera cannot find again
+  // is given up as above, not groped for.
+  if (localise >= 0 && marking_[localise] > 0 && places_.size() == 1 &&
+      o.time_s - entered_s_[localise] > 1.5 && !o.head_stereo.estimate.features.fresh) {
     signals.conditions.insert("localisation_stalled");
   }
   for (int p = 0; p < static_cast<int>(marking_.size()); ++p) {
@@ -563,7 +560,7 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
     }
     if (tr.name == "retreated") ++objects_placed_;
     if (tr.name.rfind("T1", 0) == 0) p_W_target_ = p_W_fallen_;  // approach it where it lies
-    if (tr.name.rfind("object_missing", 0) == 0) {
+    if (tr.name == "object_missing") {
       places_.pop_back();
       spec_.p_W_place.head<2>() -= spec_.place_step_W;
       notes_.push_back("T2: the fallen object is not where it fell; given up");

@@ -90,6 +90,53 @@ TEST_F(GlobalVersusLocalTest, DijkstraCostsAreTheSumsOfOneMinusUtility) {
   EXPECT_EQ(r.candidates[r.chosen].transition, "to_b");
 }
 
+// Localisation by sight or by touch, with a give-up exit from the first (scenario 09's net in
+// small): the give-up reaches the goal at no cost, but the plan may count on it only while its
+// condition holds. When it counted always, staying with touch looked dearer than switching
+// back to a stereo camera with E = 0, because that place had the free exit.
+const char* kGiveUp = R"(net: give_up
+goal: done
+places:
+  - {name: sight, skill: localise_stereo, tokens: 1}
+  - {name: touch, skill: localise_touch}
+  - {name: grasp, skill: grasp_tactile}
+  - done
+transitions:
+  - {name: to_touch, from: [sight], to: [touch], switch: true}
+  - {name: to_sight, from: [touch], to: [sight], switch: true}
+  - {name: seen, from: [sight], to: [grasp], guard: leave}
+  - {name: felt, from: [touch], to: [grasp], guard: leave}
+  - {name: grasped, from: [grasp], to: [done], guard: leave}
+  - {name: given_up, from: [sight], to: [done], guard: {condition: object_not_found}}
+)";
+
+TEST(GlobalDecisionTest, AConditionGuardedExitIsAPathOnlyWhileItsConditionHolds) {
+  const PetriNet net = petri::LoadNetString(kGiveUp, "give_up.yaml");
+  DecisionUnit unit(net, {DecisionPolicy::kGlobal, 0.0, 0.0});
+  // the stereo camera sees nothing (E = 0), touch works (E a = 0.583), the rest of the task
+  // weighs 0.7 (E a = 0.3: in the case study, grasp, transport, place and retreat together)
+  std::vector<PlaceScore> scores(net.places().size());
+  scores[net.PlaceIndex("sight")] = {0.0, 1.0};
+  scores[net.PlaceIndex("touch")] = {1.0, 0.583};
+  scores[net.PlaceIndex("grasp")] = {0.3, 1.0};
+  const int sight = net.PlaceIndex("sight");
+  const int touch = net.PlaceIndex("touch");
+  EXPECT_NEAR(unit.CostToGoal(0, scores)[sight], 0.0, 1e-12);  // every path counts
+  const NetSignals none;
+  EXPECT_NEAR(unit.CostToGoal(0, scores, &none)[sight], 0.7, 1e-12);  // seen, then the grasp
+  NetSignals given_up;
+  given_up.conditions = {"object_not_found"};
+  EXPECT_NEAR(unit.CostToGoal(0, scores, &given_up)[sight], 0.0, 1e-12);
+
+  // on touch, staying (0.417 + 0.7) beats switching back to sight (1 + 0.7); with the give-up
+  // counted, switching looked like 1 + 0
+  Marking m = net.InitialMarking();
+  m[sight] = 0;
+  m[touch] = 1;
+  const DecisionStep step = unit.Decide(m, none, scores, 1.0);
+  EXPECT_TRUE(step.fire.empty());
+}
+
 // The approach of sec. 5.2: switch between head stereo and palm camera by utility.
 const char* kApproach = R"(net: approach
 goal: grasped

@@ -134,5 +134,28 @@ TEST(TaskExecutiveTest, OcclusionNeedsTheCameraPointingAtTheObject) {
   }
 }
 
+// The stereo camera up but never seeing the object where the task says it stands: after 1.5 s
+// of looking, touch is the better way to find it (E*a of a camera that sees nothing is 0), and
+// not before.
+TEST(TaskExecutiveTest, AnObjectTheStereoCameraCannotFindIsSearchedByTouch) {
+  const Shipped s;
+  TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
+  TaskObservation o;
+  o.q = s.model.MidRangePositions();
+  o.head_stereo.link_up = true;
+  o.gripper_width_m = 0.08;
+  const double dt = 0.01;
+  double switched_s = -1.0;
+  for (int tick = 0; tick < 250 && switched_s < 0.0; ++tick) {
+    o.time_s = tick * dt;
+    executive.Tick(o, dt);
+    for (const auto& f : executive.fired()) {
+      if (f.transition == "stereo_to_touch") switched_s = o.time_s;
+    }
+  }
+  EXPECT_NEAR(switched_s, 1.5, 2.0 * dt);
+  EXPECT_EQ(executive.main_skill(), "localise_touch");
+}
+
 }  // namespace
 }  // namespace kitchensim::control
