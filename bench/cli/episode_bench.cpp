@@ -3,25 +3,81 @@
 // and localised, the microphone array synthesised and analysed, the task executive deciding, on
 // one core. Reports the real-time factor (simulated time / wall time) and where the wall time
 // goes: physics, rendering, perception, acoustics, decision and the rest (recorders, setup).
+// In the same iteration it measures the episode's floor: a bare Bullet world stepping the same
+// bodies (the scene's and the robot's, built by sim/, stepped by Bullet alone, no pose sync, no
+// impacts, no sensors) as many steps as the episode took, plus a bare Embree loop casting as many
+// primary rays at the same geometry (bench/common/bare_embree_kitchen.h). The ratio total/floor
+// is what our code adds to the two libraries that do the work.
 //
 //   build/bench/cli/episode_bench [--benchmark_repetitions=N]   (default 3 repetitions)
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
+#include <memory>
+#include <vector>
 
+#include "bench/common/bare_embree_kitchen.h"
 #include "bench/common/ratio_reporter.h"
 #include "cli/episode.h"
 #include "cli/scenario.h"
+#include "sim/physics/bullet_world.h"
+#include "sim/physics/physics_world.h"
+#include "sim/render/camera_config.h"
+#include "sim/robot/robot_articulation.h"
 
 namespace kitchensim::bench {
 namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The physics floor: the episode's bodies (robot held in its zero configuration by its motors, as
+// an episode starts) stepped `steps` times by Bullet alone.
+double BareBulletSeconds(const cli::Scenario& scenario, long steps) {
+  const sim::Scene& scene = *scenario.scene;
+  sim::PhysicsWorld world(scene, scenario.physics);
+  std::vector<std::unique_ptr<sim::RobotArticulation>> robots;
+  for (int r = 0; r < static_cast<int>(scene.robots().size()); ++r) {
+    sim::ArticulationConfig config;
+    config.prefix = scene.robots()[r].prefix;
+    robots.push_back(
+        std::make_unique<sim::RobotArticulation>(world, r, *scene.robots()[r].description, config));
+    robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
+  }
+  auto& bullet = world.bullet().world();
+  const double dt = world.dt();
+  const auto start = std::chrono::steady_clock::now();
+  for (long i = 0; i < steps; ++i) bullet.stepSimulation(dt, 0);
+  return SecondsSince(start);
+}
+
+// The rendering floor: `rays` primary rays cast by bare Embree at the same geometry, as whole
+// head-camera frames of the counter, one ray at a time or (packets) 4x4 rays at a time.
+double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets, long* hits) {
+  const BareEmbreeKitchen bare(*scenario.scene);
+  const sim::CameraRays frame(sim::DefaultCameraSpec("head_left").model);
+  const long per_frame = static_cast<long>(frame.directions().size());
+  const long frames = (rays + per_frame / 2) / per_frame;
+  const auto start = std::chrono::steady_clock::now();
+  for (long f = 0; f < frames; ++f) {
+    *hits +=
+        packets ? bare.CastPackets(frame, KitchenHeadView()) : bare.Cast(frame, KitchenHeadView());
+  }
+  return SecondsSince(start);
+}
 
 void BM_DefaultEpisode(benchmark::State& state) {
   static sim::MeshCache meshes;
   static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
   cli::EpisodeProfile p;
   double sim_s = 0.0;
+  double floor_physics_s = 0.0;
+  double floor_render_s = 0.0;
+  double floor_packets_s = 0.0;
+  long hits = 0;
   for (auto _ : state) {
     p = cli::EpisodeProfile{};
     cli::EpisodeOverrides overrides;
@@ -29,7 +85,14 @@ void BM_DefaultEpisode(benchmark::State& state) {
     const cli::EpisodeSummary s = cli::RunEpisode(scenario, overrides, cli::EpisodeOutputs{});
     sim_s = s.sim_time_s;
     benchmark::DoNotOptimize(s.impacts);
+    floor_physics_s = BareBulletSeconds(scenario, p.physics_steps);
+    floor_render_s = BareEmbreeSeconds(scenario, p.camera_rays, false, &hits);
+    floor_packets_s = BareEmbreeSeconds(scenario, p.camera_rays, true, &hits);
   }
+  benchmark::DoNotOptimize(hits);
+  state.counters["floor_physics_s"] = floor_physics_s;
+  state.counters["floor_render_s"] = floor_render_s;
+  state.counters["floor_packets_s"] = floor_packets_s;
   state.counters["sim_s"] = sim_s;
   state.counters["total_s"] = p.total_s;
   state.counters["physics_s"] = p.physics_s;
@@ -63,6 +126,13 @@ int main(int argc, char** argv) {
         }
         std::printf("  %-13s %7.2f s  %5.1f %%\n", "other", total - staged,
                     100.0 * (total - staged) / total);
+        const double floor = c("floor_physics_s") + c("floor_render_s");
+        std::printf("  floor: bare Bullet %.2f s + bare Embree %.2f s = %.2f s\n",
+                    c("floor_physics_s"), c("floor_render_s"), floor);
+        std::printf("  episode / floor %.2fx (target <= 1.5x)\n", total / floor);
+        const double strict = c("floor_physics_s") + c("floor_packets_s");
+        std::printf("  strict floor (Embree in 4x4 packets %.2f s): episode / floor %.2fx\n",
+                    c("floor_packets_s"), total / strict);
         std::printf("  %.0f physics steps (%.1f us each), %.2f M camera rays (%.1f ns each)\n",
                     c("steps"), 1e6 * c("physics_s") / c("steps"), 1e-6 * c("rays"),
                     1e9 * c("render_s") / c("rays"));

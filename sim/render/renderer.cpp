@@ -227,6 +227,24 @@ void InitRay(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, fl
   ray->flags = 0;
 }
 
+// Lane i of a packet of 16 rays, as InitRay sets one ray.
+template <typename Packet>
+void SetLane(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar, int i,
+             Packet* ray) {
+  ray->org_x[i] = o.x();
+  ray->org_y[i] = o.y();
+  ray->org_z[i] = o.z();
+  ray->dir_x[i] = d.x();
+  ray->dir_y[i] = d.y();
+  ray->dir_z[i] = d.z();
+  ray->tnear[i] = tnear;
+  ray->tfar[i] = tfar;
+  ray->time[i] = 0.0f;
+  ray->mask[i] = 0xFFFFFFFFu;
+  ray->id[i] = 0;
+  ray->flags[i] = 0;
+}
+
 }  // namespace
 
 int Renderer::CastRay(const Eigen::Vector3d& p_W, const Eigen::Vector3d& d_W, double* t) const {
@@ -267,65 +285,99 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   RTCIntersectContext shadow_context;
   rtcInitIntersectContext(&shadow_context);
 
-  for (int v = 0; v < h; ++v) {
-    auto* radiance = out->radiance_rgb.ptr<cv::Vec3f>(v);
-    auto* depth = out->depth_C.ptr<float>(v);
-    auto* ids = out->ids.ptr<int>(v);
-    for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3f d_W = R_WC * rays.d_C(u, v);
-      RTCRayHit rh;
-      InitRay(p_WC, d_W, kCameraNearClip_m, inf, &rh.ray);
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(s.top, &primary_context, &rh);
-      if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
-        radiance[u] = cv::Vec3f(0, 0, 0);
-        depth[u] = 0.0f;
-        ids[u] = -1;
-        continue;
+  // Rays go to Embree in packets of kTile x kTile pixels: neighbouring rays traverse the same
+  // BVH nodes, and Embree tests them together. Each lane is the ray the pixel would cast alone,
+  // shaded in the same order, so a frame is the same image as with one ray at a time.
+  constexpr int kTile = 4;
+  constexpr int kLanes = kTile * kTile;
+  static_assert(kLanes == 16, "RTCRayHit16 packets");
+  for (int v0 = 0; v0 < h; v0 += kTile) {
+    for (int u0 = 0; u0 < w; u0 += kTile) {
+      alignas(64) int valid[kLanes];
+      RTCRayHit16 rh;
+      Eigen::Vector3f d_W[kLanes];
+      for (int i = 0; i < kLanes; ++i) {
+        const int u = u0 + i % kTile, v = v0 + i / kTile;
+        valid[i] = u < w && v < h ? -1 : 0;
+        d_W[i] = valid[i] ? Eigen::Vector3f(R_WC * rays.d_C(u, v)) : Eigen::Vector3f::UnitZ();
+        SetLane(p_WC, d_W[i], kCameraNearClip_m, inf, i, &rh.ray);
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
       }
-      const std::size_t k = rh.hit.instID[0];
-      const NodeGeometry& node = g.shaped[k];
-      const float t = rh.ray.tfar;
-      depth[u] = t;  // d_C has z = 1: the ray parameter is the depth along the optical axis
-      ids[u] = node.node;
+      rtcIntersect16(valid, s.top, &primary_context, &rh);
 
-      // the surface normal in W, turned towards the camera
-      const Eigen::Vector3f p_W = p_WC + t * d_W;
-      Eigen::Vector3f n_W = node.sphere ? Eigen::Vector3f((p_W - s.p_WN[k]).normalized())
-                                        : Eigen::Vector3f(s.R_WN[k] * node.n_N[rh.hit.primID]);
-      if (n_W.dot(d_W) > 0.0f) n_W = -n_W;
+      // the hit points, their normals in W turned towards the camera, and the ambient light
+      const NodeGeometry* node[kLanes] = {};
+      Eigen::Vector3f n_W[kLanes], p_shadow[kLanes], light[kLanes];
+      for (int i = 0; i < kLanes; ++i) {
+        if (!valid[i] || rh.hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID) continue;
+        const std::size_t k = rh.hit.instID[0][i];
+        node[i] = &g.shaped[k];
+        const Eigen::Vector3f p_W = p_WC + rh.ray.tfar[i] * d_W[i];
+        n_W[i] = node[i]->sphere ? Eigen::Vector3f((p_W - s.p_WN[k]).normalized())
+                                 : Eigen::Vector3f(s.R_WN[k] * node[i]->n_N[rh.hit.primID[i]]);
+        if (n_W[i].dot(d_W[i]) > 0.0f) n_W[i] = -n_W[i];
+        p_shadow[i] = p_W + offset * n_W[i];
+        light[i] = Eigen::Vector3f::Constant(ambient);
+      }
 
-      // ambient plus Lambert from each light that the surface faces and sees
-      Eigen::Vector3f light = Eigen::Vector3f::Constant(ambient);
-      const Eigen::Vector3f p_shadow = p_W + offset * n_W;
+      // Lambert from each light that a surface faces and sees: one packet of shadow rays per
+      // light
       for (const WorldLight& l : s.lights) {
-        Eigen::Vector3f to_light;
-        float tfar;
-        float falloff = 1.0f;
-        if (l.directional) {
-          to_light = l.l_W;
-          tfar = std::max(0.0f, (l.p_WL - p_shadow).dot(l.l_W));
-        } else {
-          to_light = l.p_WL - p_shadow;
-          const float d2 = to_light.squaredNorm();
-          const float d = std::sqrt(d2);
-          to_light /= d;
-          tfar = d;
-          falloff = 1.0f / d2;
+        alignas(64) int shadow_valid[kLanes];
+        RTCRay16 shadow;
+        float weight[kLanes];
+        bool lit[kLanes];
+        for (int i = 0; i < kLanes; ++i) {
+          shadow_valid[i] = 0;
+          lit[i] = false;
+          Eigen::Vector3f to_light = Eigen::Vector3f::UnitZ();
+          float tfar = 0.0f;
+          if (node[i]) {
+            float falloff = 1.0f;
+            if (l.directional) {
+              to_light = l.l_W;
+              tfar = std::max(0.0f, (l.p_WL - p_shadow[i]).dot(l.l_W));
+            } else {
+              to_light = l.p_WL - p_shadow[i];
+              const float d2 = to_light.squaredNorm();
+              const float d = std::sqrt(d2);
+              to_light /= d;
+              tfar = d;
+              falloff = 1.0f / d2;
+            }
+            const float cosine = n_W[i].dot(to_light);
+            if (cosine > 0.0f) {
+              lit[i] = true;
+              weight[i] = level * cosine * falloff;
+              shadow_valid[i] = tfar > 0.0f ? -1 : 0;
+            }
+          }
+          SetLane(node[i] ? p_shadow[i] : p_WC, to_light, 0.0f, tfar, i, &shadow);
         }
-        const float cosine = n_W.dot(to_light);
-        if (cosine <= 0.0f) continue;
-        if (tfar > 0.0f) {
-          RTCRay shadow;
-          InitRay(p_shadow, to_light, 0.0f, tfar, &shadow);
-          rtcOccluded1(s.top, &shadow_context, &shadow);
-          if (shadow.tfar < 0.0f) continue;  // Embree marks an occluded ray with tfar = -inf
+        rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
+        for (int i = 0; i < kLanes; ++i) {
+          // Embree marks an occluded ray with tfar = -inf
+          if (!lit[i] || (shadow_valid[i] && shadow.tfar[i] < 0.0f)) continue;
+          light[i] += weight[i] * l.power;
         }
-        light += (level * cosine * falloff) * l.power;
       }
-      const Eigen::Vector3f rgb = light.cwiseProduct(node.albedo);
-      radiance[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+
+      for (int i = 0; i < kLanes; ++i) {
+        if (!valid[i]) continue;
+        const int u = u0 + i % kTile, v = v0 + i / kTile;
+        if (!node[i]) {
+          out->radiance_rgb.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, 0);
+          out->depth_C.at<float>(v, u) = 0.0f;
+          out->ids.at<int>(v, u) = -1;
+          continue;
+        }
+        // d_C has z = 1: the ray parameter is the depth along the optical axis
+        out->depth_C.at<float>(v, u) = rh.ray.tfar[i];
+        out->ids.at<int>(v, u) = node[i]->node;
+        const Eigen::Vector3f rgb = light[i].cwiseProduct(node[i]->albedo);
+        out->radiance_rgb.at<cv::Vec3f>(v, u) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+      }
     }
   }
 }

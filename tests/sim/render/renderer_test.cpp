@@ -130,6 +130,30 @@ TEST(RendererTest, DepthAndIdsEqualAnalyticRayCastWithDistortion) {
   EXPECT_GT(checked, 8000);
 }
 
+// Frames are cast in packets of 4x4 pixels. An image whose sides are no multiple of 4 has partial
+// packets at its right and bottom edges; every pixel, there too, is what a single ray through it
+// hits (Renderer::CastRay, one ray at a time).
+TEST(RendererTest, EveryPixelOfAPacketIsTheSingleRayThroughIt) {
+  const Scene scene = LoadInline(kWallAndSphere);
+  const auto renderer = PosedRenderer(scene);
+  const CameraRays rays(PinholeFromFov(101, 75, 60.0));
+  const Eigen::Isometry3d X_WC = CameraLookingAlongX({0, 0.05, 0.02});
+  RenderedView view;
+  renderer->Render(rays, X_WC, 1.0, &view);
+  ASSERT_EQ(view.ids.cols, 101);
+  ASSERT_EQ(view.ids.rows, 75);
+  for (int v = 0; v < 75; ++v) {
+    for (int u = 0; u < 101; ++u) {
+      const Eigen::Vector3d d_W = X_WC.linear() * rays.d_C(u, v).cast<double>();
+      double t = 0.0;
+      const int id = renderer->CastRay(X_WC.translation(), d_W, &t);
+      ASSERT_EQ(view.ids.at<int>(v, u), id) << u << "," << v;
+      // the single ray's direction is rounded from double: float round-off, ~1e-6 relative
+      EXPECT_NEAR(view.depth_C.at<float>(v, u), t, 1e-5) << u << "," << v;
+    }
+  }
+}
+
 TEST(RendererTest, WorldPointAppearsWhereProjectPointsPredictsWithDistortion) {
   // small spheres at known points: the centroid of a sphere's pixels is the projection of its
   // centre up to perspective and distortion bias of order f (r / z)^2 (< 0.1 px here) plus the
