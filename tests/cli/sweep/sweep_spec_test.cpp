@@ -88,6 +88,24 @@ parameters:
   EXPECT_NE(err.find("rejected by the scenario"), std::string::npos) << err;
 }
 
+// The shipped sweeps (the acceptance, ranking and policy runs the README quotes) load; the
+// 200-episode policy sweep's global episodes are the acceptance run's, draw for draw.
+TEST(ShippedSweepsTest, EveryShippedSweepLoadsAndThePolicySweepExtendsTheAcceptanceRun) {
+  const fs::path dir = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/sweeps";
+  int loaded = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_NO_THROW(LoadSweepSpec(entry.path())) << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 4);
+  const SweepSpec acceptance = LoadSweepSpec(dir / "default_acceptance.yaml");
+  const SweepSpec policies = LoadSweepSpec(dir / "default_policies.yaml");
+  EXPECT_EQ(policies.scenario, acceptance.scenario);
+  EXPECT_EQ(policies.seed, acceptance.seed);
+  EXPECT_GE(policies.episodes, acceptance.episodes);
+  EXPECT_TRUE(policies.parameters.empty() && acceptance.parameters.empty());
+}
+
 TEST(ParameterPathTest, ParsesKeysAndIndices) {
   const auto p = ParseParameterPath("disturbances[0].drop.pose.xyz[2]");
   ASSERT_TRUE(p);
