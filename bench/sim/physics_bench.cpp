@@ -1,6 +1,9 @@
 // Physics benchmark: our PhysicsWorld stepping the default kitchen (pose sync, impact
 // detection) against a bare Bullet world stepping the same bodies, built here directly with
-// Bullet calls. Prints the ratio of the medians and the physics-only real-time factor.
+// Bullet calls; and the kitchen with its robot (issue 3): our step with what an episode reads
+// every step (impacts, the arm's contacts, the pads) against Bullet alone stepping the same
+// multibody and bodies (built by sim/, then stepped with nothing around it). Prints the ratios
+// of the medians and the physics-only real-time factors.
 //
 //   build/bench/sim/physics_bench [--benchmark_repetitions=N]
 
@@ -8,12 +11,15 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "bench/common/ratio_reporter.h"
 #include "sim/physics/bullet_conversions.h"
 #include "sim/physics/bullet_world.h"
 #include "sim/physics/collision_shapes.h"
 #include "sim/physics/physics_world.h"
+#include "sim/robot/robot_articulation.h"
 #include "sim/scene/scene_loader.h"
 
 namespace kitchensim::bench {
@@ -126,8 +132,59 @@ void BM_KitchenWorld(benchmark::State& state) {
   state.counters["sim_s"] = 1.0;
 }
 
+// The kitchen's world with its robot, held in its zero configuration by the joint motors as an
+// episode starts.
+struct KitchenWithRobot {
+  sim::PhysicsWorld world{Kitchen(), sim::PhysicsConfig{}};
+  std::vector<std::unique_ptr<sim::RobotArticulation>> robots;
+  KitchenWithRobot() {
+    for (int r = 0; r < static_cast<int>(Kitchen().robots().size()); ++r) {
+      sim::ArticulationConfig config;
+      config.prefix = Kitchen().robots()[r].prefix;
+      robots.push_back(std::make_unique<sim::RobotArticulation>(
+          world, r, *Kitchen().robots()[r].description, config));
+      robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
+    }
+  }
+};
+
+void BM_BareBulletWithRobot(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    KitchenWithRobot k;
+    auto& bullet = k.world.bullet().world();
+    state.ResumeTiming();
+    for (int i = 0; i < kStepsPerIteration; ++i) bullet.stepSimulation(1.0 / 240.0, 0);
+  }
+  state.counters["sim_s"] = 1.0;
+}
+
+void BM_KitchenWorldWithRobot(benchmark::State& state) {
+  std::size_t seen = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    KitchenWithRobot k;
+    state.ResumeTiming();
+    for (int i = 0; i < kStepsPerIteration; ++i) {
+      k.world.Step();
+      seen += k.world.TakeImpacts().size();
+      for (const auto& robot : k.robots) seen += robot->Contacts().size() + robot->Pads().size();
+    }
+  }
+  benchmark::DoNotOptimize(seen);
+  state.counters["sim_s"] = 1.0;
+}
+
 BENCHMARK(BM_BareBullet)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK(BM_KitchenWorld)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_BareBulletWithRobot)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_KitchenWorldWithRobot)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
@@ -146,6 +203,15 @@ int main(int argc, char** argv) {
           std::printf("  kitchensim world    %8.2f ms\n", ours);
           std::printf("  ratio ours / bare   %8.3f  (target <= 1.15)\n", ours / bare);
           std::printf("  physics-only real-time factor on one core: %.1fx\n", 1000.0 / ours);
+        }
+        const double bare_robot = reporter.Median("BM_BareBulletWithRobot");
+        const double ours_robot = reporter.Median("BM_KitchenWorldWithRobot");
+        if (bare_robot > 0 && ours_robot > 0) {
+          std::printf("\nthe kitchen with its robot (multibody held by its motors), same steps:\n");
+          std::printf("  bare Bullet world   %8.2f ms\n", bare_robot);
+          std::printf("  kitchensim world    %8.2f ms (impacts, arm contacts, pads)\n", ours_robot);
+          std::printf("  ratio ours / bare   %8.3f  (target <= 1.15)\n", ours_robot / bare_robot);
+          std::printf("  physics-only real-time factor on one core: %.1fx\n", 1000.0 / ours_robot);
         }
       });
 }
