@@ -311,7 +311,9 @@ Every mount is a massless link on a fixed joint, so that it is a named frame of 
     </collision>
   </link>
 
-  <!-- parallel-jaw fingers: opening = left + right position, 0 (closed) to 0.08 m -->
+  <!-- parallel-jaw fingers: opening = left + right position, 0 (closed) to 0.08 m;
+       one drive moves both (the right finger mimics the left), so a held
+       object stays centred between them -->
   <joint name="left_finger_joint" type="prismatic">
     <parent link="hand"/>
     <child link="left_finger"/>
@@ -364,6 +366,7 @@ Every mount is a massless link on a fixed joint, so that it is a named frame of 
     <axis xyz="0 -1 0"/>
     <limit lower="0" upper="0.04" velocity="0.1" effort="70"/>
     <dynamics damping="1" friction="0"/>
+    <mimic joint="left_finger_joint" multiplier="1" offset="0"/>
   </joint>
   <link name="right_finger">
     <inertial>

@@ -1,11 +1,13 @@
 #include "sim/robot/robot_articulation.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -21,6 +23,10 @@ namespace {
 // real link, keeps the articulated-body inertia invertible.
 constexpr double kMasslessLinkMass = 1e-3;
 constexpr double kMasslessLinkInertia = 1e-7;
+// A mimic joint's coupling to its leader carries up to this many times the follower's effort
+// limit: a linkage is far stiffer than a drive, yet a bound keeps a jammed finger from
+// launching the solver.
+constexpr double kMimicCouplingEffortFactor = 20.0;
 
 // The Bullet frame of a link: centre of mass with principal axes, in the URDF link frame L.
 struct LinkFrame {
@@ -58,13 +64,17 @@ struct RobotArticulation::Impl {
   std::unique_ptr<btMultiBody> multibody;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<btMultiBodyJointMotor*> motors;  ///< per moving joint
+  std::vector<btMultiBodyJointMotor*> motors;  ///< per moving joint; null for a mimic joint
   std::vector<int> joint_link;                 ///< per moving joint: multibody link index
   std::vector<double> joint_effort;            ///< per moving joint [N m or N]
-  std::map<std::string, int> link_index;       ///< URDF link -> multibody link (-1 base)
-  std::map<std::string, int> link_node;        ///< URDF link -> scene node
-  std::vector<LinkFrame> frames;               ///< per multibody link + 1 (base first)
-  std::vector<int> distal;                     ///< multibody links beyond the F/T sensor
+  /// Per moving joint: the joint index it mimics (-1 for an independent joint), and
+  /// q = multiplier * q_leader + offset.
+  std::vector<int> leader;
+  std::vector<double> mimic_multiplier, mimic_offset;
+  std::map<std::string, int> link_index;  ///< URDF link -> multibody link (-1 base)
+  std::map<std::string, int> link_node;   ///< URDF link -> scene node
+  std::vector<LinkFrame> frames;          ///< per multibody link + 1 (base first)
+  std::vector<int> distal;                ///< multibody links beyond the F/T sensor
   std::vector<int> pad_links;
   int ft_frame_node = -1;
   std::vector<int> fingers;  ///< moving-joint indices of the finger joints
@@ -258,16 +268,21 @@ RobotArticulation::RobotArticulation(PhysicsWorld& world, int robot_index,
     m.colliders.push_back(std::move(collider));
   }
 
-  // motors and limits for the moving joints, in URDF document order
+  // motors and limits for the moving joints, in URDF document order; a mimic joint has no
+  // motor of its own: a gear constraint couples it to its leader, as a linkage or a cable does
   for (const auto& joint : description.joints) {
     if (joint.type == JointType::kFixed) continue;
     const int link = m.link_index.at(joint.child_link);
     double effort = joint.limits.effort;
     if (!(effort > 0) || !std::isfinite(effort)) effort = m.config.default_effort;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, link, 0.0, effort * world.dt());
-    m.motors.push_back(motor.get());
-    bullet.world().addMultiBodyConstraint(motor.get());
-    m.constraints.push_back(std::move(motor));
+    if (joint.mimic_joint.empty()) {
+      auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, link, 0.0, effort * world.dt());
+      m.motors.push_back(motor.get());
+      bullet.world().addMultiBodyConstraint(motor.get());
+      m.constraints.push_back(std::move(motor));
+    } else {
+      m.motors.push_back(nullptr);
+    }
     if (joint.type != JointType::kContinuous && std::isfinite(joint.limits.lower) &&
         std::isfinite(joint.limits.upper)) {
       auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, link, joint.limits.lower,
@@ -277,7 +292,28 @@ RobotArticulation::RobotArticulation(PhysicsWorld& world, int robot_index,
     }
     m.joint_link.push_back(link);
     m.joint_effort.push_back(effort);
+    m.mimic_multiplier.push_back(joint.mimic_multiplier);
+    m.mimic_offset.push_back(joint.mimic_offset);
     joint_names_.push_back(joint.name);
+  }
+  for (const auto& joint : description.joints) {
+    if (joint.type == JointType::kFixed) continue;
+    const int follower = *JointIndex(joint.name);
+    m.leader.push_back(joint.mimic_joint.empty() ? -1 : *JointIndex(joint.mimic_joint));
+    if (m.leader.back() < 0) continue;
+    // the row is qdot_A + ratio * qdot_B = 0 with A the follower and B the leader; its position
+    // error q_A + ratio * q_B - offset is corrected at the solver's ERP
+    const int leader_link = m.joint_link[m.leader.back()];
+    auto gear = std::make_unique<btMultiBodyGearConstraint>(
+        &mb, m.joint_link[follower], &mb, leader_link, btVector3(0, 0, 0), btVector3(0, 0, 0),
+        btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+    gear->setGearRatio(-joint.mimic_multiplier);
+    gear->setRelativePositionTarget(joint.mimic_offset);
+    gear->setErp(1.0);
+    // a rigid linkage: it may carry far more than either joint's drive
+    gear->setMaxAppliedImpulse(kMimicCouplingEffortFactor * m.joint_effort[follower] * world.dt());
+    bullet.world().addMultiBodyConstraint(gear.get());
+    m.constraints.push_back(std::move(gear));
   }
 
   // scene nodes follow their links
@@ -353,17 +389,24 @@ Eigen::VectorXd RobotArticulation::velocities() const {
 
 void RobotArticulation::ResetPositions(const Eigen::VectorXd& q) {
   if (q.size() != num_joints()) throw std::invalid_argument("ResetPositions: wrong size");
+  const Impl& m = *impl_;
+  Eigen::VectorXd q_at = q;
   for (int i = 0; i < num_joints(); ++i) {
-    impl_->multibody->setJointPos(impl_->joint_link[i], q[i]);
-    impl_->multibody->setJointVel(impl_->joint_link[i], 0.0);
+    if (m.leader[i] >= 0) q_at[i] = m.mimic_multiplier[i] * q[m.leader[i]] + m.mimic_offset[i];
+    m.multibody->setJointPos(m.joint_link[i], q_at[i]);
+    m.multibody->setJointVel(m.joint_link[i], 0.0);
   }
   impl_->RefreshTransforms();
   impl_->world->SyncWorldPoses();
-  CommandPositions(q, Eigen::VectorXd::Zero(num_joints()));
+  CommandPositions(q_at, Eigen::VectorXd::Zero(num_joints()));
 }
 
 void RobotArticulation::CommandJoint(int joint, double q, double v, double max_effort) {
   btMultiBodyJointMotor* motor = impl_->motors.at(joint);
+  if (!motor) {
+    throw std::invalid_argument("CommandJoint: joint '" + joint_names_[joint] + "' mimics '" +
+                                joint_names_[impl_->leader[joint]] + "': command that joint");
+  }
   motor->setPositionTarget(q, impl_->config.position_gain);
   motor->setVelocityTarget(v, impl_->config.velocity_gain);
   motor->setMaxAppliedImpulse(std::min(max_effort, impl_->joint_effort[joint]) *
@@ -371,12 +414,15 @@ void RobotArticulation::CommandJoint(int joint, double q, double v, double max_e
 }
 
 void RobotArticulation::CommandPositions(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  for (int i = 0; i < num_joints(); ++i) CommandJoint(i, q[i], v[i], impl_->joint_effort[i]);
+  for (int i = 0; i < num_joints(); ++i) {
+    if (impl_->motors[i]) CommandJoint(i, q[i], v[i], impl_->joint_effort[i]);
+  }
 }
 
 void RobotArticulation::CommandVelocities(const Eigen::VectorXd& v) {
   for (int i = 0; i < num_joints(); ++i) {
     btMultiBodyJointMotor* motor = impl_->motors[i];
+    if (!motor) continue;
     motor->setPositionTarget(0.0, 0.0);
     motor->setVelocityTarget(v[i], impl_->config.velocity_gain);
     motor->setMaxAppliedImpulse(impl_->joint_effort[i] * impl_->world->dt());
@@ -384,7 +430,17 @@ void RobotArticulation::CommandVelocities(const Eigen::VectorXd& v) {
 }
 
 void RobotArticulation::CommandGripper(double width_m, double max_force_N) {
-  for (const int f : impl_->fingers) CommandJoint(f, 0.5 * width_m, 0.0, max_force_N);
+  const Impl& m = *impl_;
+  for (const int f : m.fingers) {
+    if (m.leader[f] >= 0) continue;
+    // by virtual work, a drive that also moves coupled fingers needs (1 + their multipliers)
+    // times the force each pad is to press with
+    double share = 1.0;
+    for (const int g : m.fingers) {
+      if (m.leader[g] == f) share += std::abs(m.mimic_multiplier[g]);
+    }
+    CommandJoint(f, 0.5 * width_m, 0.0, share * max_force_N);
+  }
 }
 
 double RobotArticulation::gripper_width() const {

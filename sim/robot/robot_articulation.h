@@ -75,7 +75,8 @@ class RobotArticulation {
 
   Eigen::VectorXd positions() const;   ///< [rad or m]
   Eigen::VectorXd velocities() const;  ///< [rad/s or m/s]
-  /// Places the robot in a configuration at rest (no dynamics), e.g. at the start.
+  /// Places the robot in a configuration at rest (no dynamics), e.g. at the start. A mimic
+  /// joint (URDF `<mimic>`) takes multiplier * q[leader] + offset, whatever q holds for it.
   void ResetPositions(const Eigen::VectorXd& q);
 
   /// Joint motor targets: positions with feed-forward velocities. The motors apply at most each
@@ -84,9 +85,14 @@ class RobotArticulation {
   /// Velocity control of every joint (position gain 0).
   void CommandVelocities(const Eigen::VectorXd& v);
   /// One joint: position target, feed-forward velocity and force limit [N or N m].
+  /// Mimic joints have no drive of their own (a coupling makes them follow their leader);
+  /// CommandPositions and CommandVelocities skip them.
+  /// @throws std::invalid_argument for a mimic joint.
   void CommandJoint(int joint, double q, double v, double max_effort);
 
-  /// Gripper: both fingers to half of `width_m` each, squeezing with at most `max_force_N`.
+  /// Gripper: both fingers to half of `width_m` each, each pad squeezing with at most
+  /// `max_force_N`. Fingers coupled by `<mimic>` are moved by their leader's drive, which then
+  /// pushes with the force of every finger it moves.
   void CommandGripper(double width_m, double max_force_N);
   double gripper_width() const;
 

@@ -62,13 +62,13 @@ TEST(InverseKinematicsTest, OnlyTheChainMovesAndOtherJointsKeepTheSeed) {
   const int tcp = model.LinkIndex("tcp");
   const InverseKinematics ik(model, 0, tcp);
   Eigen::VectorXd seed = model.MidRangePositions();
-  seed[9] = 0.3;   // head pan
-  seed[7] = 0.02;  // left finger
+  seed[8] = 0.3;   // head pan
+  seed[7] = 0.02;  // gripper
   Eigen::VectorXd q_true = seed;
   q_true.head<7>() << 0.3, 0.6, -0.2, -1.2, 0.4, 0.9, 0.1;
   const IkResult result = ik.Solve(model.FramePose(q_true, tcp), seed);
   ASSERT_TRUE(result.converged);
-  EXPECT_EQ(result.q.tail<4>(), seed.tail<4>());
+  EXPECT_EQ(result.q.tail<3>(), seed.tail<3>());
 }
 
 TEST(InverseKinematicsTest, UnreachablePoseIsReportedNotConverged) {

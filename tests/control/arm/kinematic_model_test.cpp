@@ -91,10 +91,10 @@ class DefaultRobotTest : public ::testing::Test {
 const KinematicModel* DefaultRobotTest::model_ = nullptr;
 
 TEST_F(DefaultRobotTest, HasTheArmGripperAndHeadJointsInDepthFirstOrder) {
+  // the right finger mimics the left: it has no entry of its own in q
   const std::vector<std::string> expected = {
-      "arm_joint1",         "arm_joint2",     "arm_joint3",     "arm_joint4",
-      "arm_joint5",         "arm_joint6",     "arm_joint7",     "left_finger_joint",
-      "right_finger_joint", "head_pan_joint", "head_tilt_joint"};
+      "arm_joint1", "arm_joint2", "arm_joint3",        "arm_joint4",     "arm_joint5",
+      "arm_joint6", "arm_joint7", "left_finger_joint", "head_pan_joint", "head_tilt_joint"};
   EXPECT_EQ(model_->position_names(), expected);
   EXPECT_EQ(model_->links()[0].name, "base_link");
   for (const char* frame : {"wrist_ft", "palm", "tcp", "head_left", "head_right", "head_mics"}) {
@@ -111,11 +111,11 @@ TEST_F(DefaultRobotTest, ChainsFromTheBaseCrossTheExpectedJoints) {
   const KinematicChain arm = model_->Chain(base, model_->LinkIndex("tcp"));
   EXPECT_EQ(arm.position_indices, (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
   const KinematicChain head = model_->Chain(base, model_->LinkIndex("head_left"));
-  EXPECT_EQ(head.position_indices, (std::vector<int>{9, 10}));
-  // from one pad to the other: up through both fingers
+  EXPECT_EQ(head.position_indices, (std::vector<int>{8, 9}));
+  // from one pad to the other: up through both fingers, which share the drive's entry
   const KinematicChain pads =
       model_->Chain(model_->LinkIndex("left_pad"), model_->LinkIndex("right_pad"));
-  EXPECT_EQ(pads.position_indices, (std::vector<int>{7, 8}));
+  EXPECT_EQ(pads.position_indices, (std::vector<int>{7}));
   EXPECT_EQ(model_->links()[pads.links[pads.links.size() / 2]].name, "hand");
 }
 
@@ -181,15 +181,14 @@ TEST_F(DefaultRobotTest, RandomConfigurationsMatchTheArmComposedByHand) {
 
 TEST_F(DefaultRobotTest, FingersOpenSymmetricallyAlongTheHandsY) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model_->num_positions());
-  q[7] = 0.03;  // left finger
-  q[8] = 0.01;  // right finger
+  q[7] = 0.03;  // the gripper drive: the left finger, and the right one mimics it
   const Eigen::Isometry3d X_HL =
       model_->RelativePose(q, model_->LinkIndex("hand"), model_->LinkIndex("left_pad"));
   const Eigen::Isometry3d X_HR =
       model_->RelativePose(q, model_->LinkIndex("hand"), model_->LinkIndex("right_pad"));
   // pad centres sit half a pad thickness (2 mm) out of the fingers' inner faces
   EXPECT_NEAR(X_HL.translation().y(), 0.03 + 0.002, 1e-12);
-  EXPECT_NEAR(X_HR.translation().y(), -0.01 - 0.002, 1e-12);
+  EXPECT_NEAR(X_HR.translation().y(), -0.03 - 0.002, 1e-12);
 }
 
 TEST_F(DefaultRobotTest, MassIsThatOfALightweightArmOnATorso) {

@@ -32,7 +32,7 @@ TEST(LookAtControllerTest, PointsEitherStereoCameraAtRandomTargets) {
   for (const char* camera_name : {"head_left", "head_right"}) {
     const int camera = model.LinkIndex(camera_name);
     const LookAtController look(model, camera);
-    EXPECT_EQ(look.chain().position_indices, (std::vector<int>{9, 10}));
+    EXPECT_EQ(look.chain().position_indices, (std::vector<int>{8, 9}));
     double worst = 0.0;
     for (int trial = 0; trial < 100; ++trial) {
       const double azimuth = random.Uniform(-130, 130) * kDeg;
@@ -50,7 +50,7 @@ TEST(LookAtControllerTest, PointsEitherStereoCameraAtRandomTargets) {
       EXPECT_LT(angle, 0.5 * kDeg) << camera_name << " trial " << trial;
       EXPECT_TRUE(model.IsWithinLimits(result.q));
       // only the head moved
-      EXPECT_EQ(result.q.head<9>(), q0.head<9>());
+      EXPECT_EQ(result.q.head<8>(), q0.head<8>());
     }
     std::cout << camera_name << ": worst pointing error " << worst / kDeg << " deg\n";
   }

@@ -55,7 +55,9 @@ TEST(RobotCommandTest, DescribesTheBananaProp) {
 TEST(RobotCommandTest, DescribesTheDefaultRobotsMounts) {
   std::string out, err;
   ASSERT_EQ(RunCli({"robot", kDefaultRobot}, &out, &err), 0) << err;
-  EXPECT_TRUE(Contains(out, "moving_joints 11\n"));
+  // seven arm joints, the gripper drive and the head's two: the right finger mimics the left
+  EXPECT_TRUE(Contains(out, "moving_joints 10\n"));
+  EXPECT_TRUE(Contains(out, "mimics left_finger_joint x1 + 0\n")) << out;
   EXPECT_TRUE(Contains(out, "frames 6 "));
   for (const char* frame : {"wrist_ft", "palm", "tcp", "head_left", "head_right", "head_mics"}) {
     EXPECT_TRUE(Contains(out, std::string("\n  ") + frame + " ")) << frame;

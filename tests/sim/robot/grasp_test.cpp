@@ -159,8 +159,16 @@ void ExpectSuccess(const GraspOutcome& o, std::uint64_t seed) {
   EXPECT_TRUE(Succeeded(o)) << "seed " << seed;
 }
 
+// Seed 102 let the cup drift 8.6 mm during the hold while the fingers had a drive each (the
+// pair was free to translate along the closing axis); with one coupled drive it must not move.
 TEST(GraspTest, ScriptedPickHoldAndPlaceWithFrictionOnly) {
-  for (const std::uint64_t seed : {1, 2, 3}) ExpectSuccess(RunScriptedGrasp(seed), seed);
+  for (const std::uint64_t seed : {1, 2, 3, 102}) {
+    const GraspOutcome o = RunScriptedGrasp(seed);
+    ExpectSuccess(o, seed);
+    // static friction holds the cup: 2 pads x 0.9 x 20 N = 36 N against its 2.5 N weight, so
+    // anything above solver noise (well under a millimetre) is creep
+    EXPECT_LT(o.slip_during_hold_m, 1e-3) << "seed " << seed;
+  }
 }
 
 #else
@@ -171,9 +179,10 @@ TEST(GraspAcceptance, TwentySeeds) {
     const GraspOutcome o = RunScriptedGrasp(seed);
     const bool ok = Succeeded(o);
     successes += ok;
-    std::printf("seed %llu: lift %.3f m, hold slip %.4f m, place error %.4f m, tilt %.3f rad %s\n",
-                static_cast<unsigned long long>(seed), o.lift_m, o.slip_during_hold_m,
-                o.place_error_m, o.tilt_rad, ok ? "ok" : "FAILED");
+    std::printf(
+        "seed %llu: lift %.4f m, hold slip %.3f mm, place error %.3f mm, tilt %.4f rad %s\n",
+        static_cast<unsigned long long>(seed), o.lift_m, 1e3 * o.slip_during_hold_m,
+        1e3 * o.place_error_m, o.tilt_rad, ok ? "ok" : "FAILED");
   }
   std::printf("grasp acceptance: %d of 20 succeeded\n", successes);
   EXPECT_GE(successes, 19);

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "common/random.h"
 #include "control/arm/kinematic_model.h"
@@ -41,7 +44,8 @@ void ExpectForwardKinematicsAgree(const fs::path& urdf) {
   const auto& placement = scene.robots().front();
   RobotArticulation robot(world, 0, *placement.description);
   const control::KinematicModel model = control::KinematicModel::FromUrdfFile(urdf);
-  ASSERT_EQ(robot.num_joints(), model.num_positions());
+  // the articulation has every joint; the model's q leaves out mimic joints (they follow)
+  ASSERT_GE(robot.num_joints(), model.num_positions());
   RandomStream random(11);
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::VectorXd q(model.num_positions());
@@ -76,6 +80,33 @@ TEST(RobotArticulationTest, ForwardKinematicsMatchesTheControlModelDefaultRobot)
 
 TEST(RobotArticulationTest, ForwardKinematicsMatchesTheControlModelIiwa) {
   ExpectForwardKinematicsAgree(kIiwa);
+}
+
+// The default gripper's right finger mimics the left (one drive, as in a real parallel-jaw
+// gripper). Two independent finger drives squeezing an object leave it in neutral equilibrium
+// between them: held cups drifted sideways at up to 1.7 mm/s.
+TEST(RobotArticulationTest, AMimicJointFollowsItsLeaderAndHasNoDriveOfItsOwn) {
+  const Scene scene = RobotScene(kRobot);
+  PhysicsWorld world(scene, PhysicsConfig{});
+  RobotArticulation robot(world, 0, *scene.robots().front().description);
+  const int left = *robot.JointIndex("left_finger_joint");
+  const int right = *robot.JointIndex("right_finger_joint");
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_joints());
+  q[left] = 0.03;
+  q[right] = 0.01;  // overridden: the follower takes its leader's position
+  robot.ResetPositions(q);
+  EXPECT_DOUBLE_EQ(robot.positions()[right], 0.03);
+  EXPECT_THROW(robot.CommandJoint(right, 0.0, 0.0, 10.0), std::invalid_argument);
+
+  robot.CommandGripper(0.05, 20.0);
+  double worst_m = 0.0;
+  for (int i = 0; i < 240; ++i) {
+    world.Step();
+    worst_m = std::max(worst_m, std::abs(robot.positions()[right] - robot.positions()[left]));
+  }
+  // the drive closes both fingers from 0.06 to 0.05 m; the coupling keeps them within 0.1 mm
+  EXPECT_NEAR(robot.gripper_width(), 0.05, 5e-4);
+  EXPECT_LT(worst_m, 1e-4);
 }
 
 TEST(RobotArticulationTest, MotorsHoldAPostureAgainstGravity) {
