@@ -12,6 +12,10 @@ namespace {
 
 constexpr double kNaN = perception::VisualEstimate::kNaN;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// How far above the grasp height the tcp must be for the fingers to clear the object's top:
+// the pads reach 15 mm below the tcp, the case study's objects (a 12.2 cm can grasped 8.7 cm
+// up) stand 3.5 cm above it, and 1 cm is margin.
+constexpr double kFingersClearAboveGrasp_m = 0.06;
 
 // The hybrid-motion controllers the executive knows (assets/skills name them).
 const std::set<std::string>& KnownControllers() {
@@ -639,6 +643,12 @@ TaskCommand TaskExecutive::Move(const TaskObservation& o, double dt) {
       speed_scale = std::max(E, 0.25) * Param(hm.gains, "max_speed_mps", 0.15) / 0.3;
     } else if (c == "vertical_correction" || c == "lateral_correction") {
       X_WD.translation() = p_W_correction_;
+      // with the fingers still around the object, rise straight up first: the diagonal from
+      // beside it swept a pad into it (a 0.3 m/s knock, heard as a fall)
+      if (c == "lateral_correction" &&
+          p_WE.z() < spec_.surface_z_m + spec_.grasp_height_m + kFingersClearAboveGrasp_m) {
+        X_WD.translation().head<2>() = p_W_entry_.head<2>();
+      }
       if (IsFinite(p_W_target_)) look_at = p_W_target_;
     } else if (c == "grasp") {
       X_WD = X_WE_hold_;

@@ -120,6 +120,8 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const PhysicsConfig& config)
     bullet_->bodies.push_back(std::move(b));
   }
   X_WN_ = scene.initial_world_poses();
+  X_WN_step_start_ = X_WN_;
+  X_WN_last_step_start_ = X_WN_;
   SyncWorldPoses();
 }
 
@@ -133,14 +135,27 @@ void PhysicsWorld::Step() {
     const btRigidBody& body = *bullet_->bodies[k].body;
     pre[k] = {ToEigen(body.getLinearVelocity()), ToEigen(body.getAngularVelocity())};
   }
+  X_WN_last_step_start_.swap(X_WN_step_start_);
+  X_WN_step_start_ = X_WN_;
   // one fixed step of exactly dt: maxSubSteps = 0 makes Bullet step by the given time
   bullet_->world().stepSimulation(dt(), 0);
   time_s_ = static_cast<double>(++steps_) / config_.rate_hz;
-  SyncWorldPoses();
+  UpdateWorldPoses();
   DetectImpacts();
 }
 
 void PhysicsWorld::SyncWorldPoses() {
+  const std::vector<Eigen::Isometry3d> before = X_WN_;
+  UpdateWorldPoses();
+  for (std::size_t i = 0; i < X_WN_.size(); ++i) {
+    if (X_WN_[i].matrix() != before[i].matrix()) {
+      X_WN_step_start_[i] = X_WN_[i];
+      X_WN_last_step_start_[i] = X_WN_[i];
+    }
+  }
+}
+
+void PhysicsWorld::UpdateWorldPoses() {
   // parents come before children: one forward pass; nodes moved by Bullet take its pose
   const auto& drivers = bullet_->node_driver;
   for (std::size_t i = 0; i < X_WN_.size(); ++i) {
@@ -202,6 +217,13 @@ void PhysicsWorld::DetectImpacts() {
   };
   auto velocity_at = [this](int node, const Eigen::Vector3d& p_W) -> Eigen::Vector3d {
     const int k = node >= 0 ? bullet_->body_of_node[node] : -1;
+    if (k < 0 && node >= 0 && bullet_->node_driver[node].multibody) {
+      // a robot link: the velocity over the step before this one of the point of the link at
+      // p_W (a held object moves with the hand; only what closes on it strikes it)
+      const Eigen::Vector3d p_before =
+          X_WN_last_step_start_[node] * (X_WN_step_start_[node].inverse() * p_W);
+      return (p_W - p_before) / dt();
+    }
     if (k < 0) return Eigen::Vector3d::Zero();
     const auto& [v, w] = bullet_->pre_step_velocity[k];
     const Eigen::Vector3d p_WC = ToEigen(bullet_->bodies[k].body->getCenterOfMassPosition());

@@ -60,16 +60,22 @@ class PhysicsWorld {
   BulletWorld& bullet() { return *bullet_; }
   const BulletWorld& bullet() const { return *bullet_; }
 
-  /// Recomputes node world poses after bodies were changed from outside (sim/robot).
+  /// Recomputes node world poses after bodies were changed from outside (sim/robot). A node
+  /// moved so (a reset, a teleport) has not moved through space: it had no velocity.
   void SyncWorldPoses();
 
  private:
+  void UpdateWorldPoses();
   void DetectImpacts();
 
   const Scene& scene_;
   PhysicsConfig config_;
   std::unique_ptr<BulletWorld> bullet_;
   std::vector<Eigen::Isometry3d> X_WN_;
+  // node poses at the start of this step and of the one before: the velocity of robot links
+  // (which Bullet keeps as joint rates) before the step, for the approach speed of impacts
+  std::vector<Eigen::Isometry3d> X_WN_step_start_;
+  std::vector<Eigen::Isometry3d> X_WN_last_step_start_;
   std::vector<ImpactEvent> impacts_;
   double time_s_ = 0.0;
   long steps_ = 0;

@@ -109,6 +109,63 @@ TEST(RobotArticulationTest, AMimicJointFollowsItsLeaderAndHasNoDriveOfItsOwn) {
   EXPECT_LT(worst_m, 1e-4);
 }
 
+// A robot link striking a resting box: the impact's approach speed is the link's. Bullet keeps a
+// link's motion as joint rates, not as a body velocity; read as a body, the link stood still and
+// the strike went unheard (below impact_min_speed_mps).
+TEST(RobotArticulationTest, ALinkStrikingABodyIsAnImpactAtTheLinksSpeed) {
+  const fs::path urdf = fs::temp_directory_path() / "kitchensim_paddle.urdf";
+  std::ofstream(urdf) << R"(<?xml version="1.0"?>
+<robot name="paddle_robot">
+  <link name="base_link"/>
+  <joint name="slide" type="prismatic">
+    <parent link="base_link"/>
+    <child link="paddle"/>
+    <origin xyz="0 0 0.05"/>
+    <axis xyz="1 0 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="200"/>
+  </joint>
+  <link name="paddle">
+    <inertial><mass value="1"/><inertia ixx="3e-4" iyy="3e-4" izz="3e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><geometry><box size="0.04 0.04 0.04"/></geometry></collision>
+  </link>
+</robot>
+)";
+  MeshCache meshes;
+  const Scene scene = LoadSceneFromString(R"(
+nodes:
+  - name: floor
+    pose: {xyz: [0, 0, -0.05]}
+    shape: {box: [4, 4, 0.1]}
+  - name: box
+    pose: {xyz: [0.3, 0, 0.05]}
+    shape: {box: [0.1, 0.1, 0.1]}
+    body: {type: dynamic, mass: 0.2, friction: 0.5}
+robots:
+  - {name: robot, urdf: )" + urdf.string() + R"(}
+)",
+                                          "paddle_scene.yaml", meshes);
+  PhysicsWorld world(scene, PhysicsConfig{});
+  RobotArticulation robot(world, 0, *scene.robots().front().description);
+  robot.ResetPositions(Eigen::VectorXd::Zero(1));
+  for (int i = 0; i < 24; ++i) world.Step();  // the box settles on the floor, silently
+  world.TakeImpacts();
+  constexpr double kSpeed = 0.5;
+  robot.CommandVelocities(Eigen::VectorXd::Constant(1, kSpeed));
+  std::vector<ImpactEvent> strikes;
+  for (int i = 0; i < 240 && strikes.empty(); ++i) {
+    world.Step();
+    for (const ImpactEvent& e : world.TakeImpacts()) {
+      const bool paddle = e.node_a.find("paddle") != std::string::npos ||
+                          e.node_b.find("paddle") != std::string::npos;
+      if (paddle && (e.node_a == "box" || e.node_b == "box")) strikes.push_back(e);
+    }
+  }
+  ASSERT_FALSE(strikes.empty()) << "the paddle's strike on the box was not heard";
+  // the 1 kg paddle at its servoed 0.5 m/s against a box at rest: the approach speed is the
+  // paddle's (the motor holds it within a few per cent of the target)
+  EXPECT_NEAR(strikes.front().normal_speed_mps, kSpeed, 0.05 * kSpeed);
+}
+
 TEST(RobotArticulationTest, MotorsHoldAPostureAgainstGravity) {
   const Scene scene = RobotScene(kRobot);
   PhysicsWorld world(scene, PhysicsConfig{});
