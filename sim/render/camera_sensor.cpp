@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
 #include "common/random.h"
@@ -9,25 +10,22 @@
 namespace kitchensim::sim {
 
 cv::Mat ExposeImage(const cv::Mat& radiance_rgb, const CameraSpec& spec, std::uint64_t seed) {
-  RandomStream random(seed);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  const float gain = static_cast<float>(255.0 * spec.exposure);
-  const float shot = static_cast<float>(spec.shot_noise);
-  const float read2 = static_cast<float>(spec.read_noise * spec.read_noise);
-  cv::Mat bgr(radiance_rgb.rows, radiance_rgb.cols, CV_8UC3);
-  for (int v = 0; v < radiance_rgb.rows; ++v) {
-    const auto* in = radiance_rgb.ptr<cv::Vec3f>(v);
-    auto* px = bgr.ptr<cv::Vec3b>(v);
-    for (int u = 0; u < radiance_rgb.cols; ++u) {
-      for (int c = 0; c < 3; ++c) {
-        const float signal = gain * in[u][c];
-        const float sigma = std::sqrt(shot * std::max(signal, 0.0f) + read2);
-        const float dn = signal + sigma * normal(random.engine());
-        // RGB in, BGR out
-        px[u][2 - c] = static_cast<unsigned char>(std::clamp(std::lround(dn), 0L, 255L));
-      }
-    }
-  }
+  CV_Assert(radiance_rgb.type() == CV_32FC3);
+  // whole-image array operations (OpenCV vectorises them) and OpenCV's ziggurat normal
+  // sampler: drawing each pixel's noise through std::normal_distribution took as long as
+  // rendering the frame
+  // one channel of rows x 3 cols: OpenCV's scalar expressions act on the first channel only
+  const cv::Mat signal = radiance_rgb.reshape(1) * (255.0 * spec.exposure);
+  cv::Mat sigma = cv::max(signal, 0.0) * spec.shot_noise + spec.read_noise * spec.read_noise;
+  cv::sqrt(sigma, sigma);
+  cv::Mat noise(signal.size(), CV_32F);
+  cv::RNG random(seed);
+  random.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat rgb;
+  // clipped and rounded to 8 bits by the conversion
+  cv::Mat(signal + sigma.mul(noise)).convertTo(rgb, CV_8U);
+  cv::Mat bgr;
+  cv::cvtColor(rgb.reshape(3), bgr, cv::COLOR_RGB2BGR);
   return bgr;
 }
 
