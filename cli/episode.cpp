@@ -111,14 +111,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
 
   // every robot of the scene stands in its zero configuration, held by its joint motors, until
   // a controller drives it
-  std::vector<std::unique_ptr<sim::RobotArticulation>> robots;
-  for (int r = 0; r < static_cast<int>(scene.robots().size()); ++r) {
-    sim::ArticulationConfig config;
-    config.prefix = scene.robots()[r].prefix;
-    robots.push_back(
-        std::make_unique<sim::RobotArticulation>(world, r, *scene.robots()[r].description, config));
-    robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
-  }
+  const std::vector<std::unique_ptr<sim::RobotArticulation>> robots = sim::PlaceSceneRobots(world);
 
   TraceRecorder trace;
   const int time_column = trace.AddColumn("time_s");

@@ -37,16 +37,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 // The physics floor: the episode's bodies (robot held in its zero configuration by its motors, as
 // an episode starts) stepped `steps` times by Bullet alone.
 double BareBulletSeconds(const cli::Scenario& scenario, long steps) {
-  const sim::Scene& scene = *scenario.scene;
-  sim::PhysicsWorld world(scene, scenario.physics);
-  std::vector<std::unique_ptr<sim::RobotArticulation>> robots;
-  for (int r = 0; r < static_cast<int>(scene.robots().size()); ++r) {
-    sim::ArticulationConfig config;
-    config.prefix = scene.robots()[r].prefix;
-    robots.push_back(
-        std::make_unique<sim::RobotArticulation>(world, r, *scene.robots()[r].description, config));
-    robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
-  }
+  sim::PhysicsWorld world(*scenario.scene, scenario.physics);
+  const auto robots = sim::PlaceSceneRobots(world);
   auto& bullet = world.bullet().world();
   const double dt = world.dt();
   const auto start = std::chrono::steady_clock::now();

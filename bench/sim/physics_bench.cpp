@@ -136,16 +136,7 @@ void BM_KitchenWorld(benchmark::State& state) {
 // episode starts.
 struct KitchenWithRobot {
   sim::PhysicsWorld world{Kitchen(), sim::PhysicsConfig{}};
-  std::vector<std::unique_ptr<sim::RobotArticulation>> robots;
-  KitchenWithRobot() {
-    for (int r = 0; r < static_cast<int>(Kitchen().robots().size()); ++r) {
-      sim::ArticulationConfig config;
-      config.prefix = Kitchen().robots()[r].prefix;
-      robots.push_back(std::make_unique<sim::RobotArticulation>(
-          world, r, *Kitchen().robots()[r].description, config));
-      robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
-    }
-  }
+  std::vector<std::unique_ptr<sim::RobotArticulation>> robots = sim::PlaceSceneRobots(world);
 };
 
 void BM_BareBulletWithRobot(benchmark::State& state) {

@@ -573,4 +573,17 @@ std::vector<RobotContact> RobotArticulation::Contacts() const {
   return out;
 }
 
+std::vector<std::unique_ptr<RobotArticulation>> PlaceSceneRobots(PhysicsWorld& world) {
+  const Scene& scene = world.scene();
+  std::vector<std::unique_ptr<RobotArticulation>> robots;
+  for (int r = 0; r < static_cast<int>(scene.robots().size()); ++r) {
+    ArticulationConfig config;
+    config.prefix = scene.robots()[r].prefix;
+    robots.push_back(
+        std::make_unique<RobotArticulation>(world, r, *scene.robots()[r].description, config));
+    robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
+  }
+  return robots;
+}
+
 }  // namespace kitchensim::sim

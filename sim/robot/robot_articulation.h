@@ -115,4 +115,8 @@ class RobotArticulation {
   std::vector<std::string> joint_names_;
 };
 
+/// Every robot the world's scene places, as an episode starts: each in its zero configuration,
+/// held there by its joint motors, its nodes under the placement's prefix. In scene order.
+std::vector<std::unique_ptr<RobotArticulation>> PlaceSceneRobots(PhysicsWorld& world);
+
 }  // namespace kitchensim::sim
