@@ -27,7 +27,9 @@ namespace {
 namespace fs = std::filesystem;
 using cli::SweepSpec;
 
-constexpr int kEpisodes = 16;
+// Short episodes (1.5 to 2.5 s of the case study), enough of them that the serial parts (loading,
+// the aggregate) and the last episode running alone are a small share, as in a real sweep.
+constexpr int kEpisodes = 32;
 
 fs::path BenchDir() { return fs::temp_directory_path() / "kitchensim_sweep_bench"; }
 

@@ -4,12 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <stdexcept>
 
 #include "common/random.h"
+#include "control/arm/inverse_kinematics.h"
 #include "control/arm/kinematic_model.h"
+#include "control/arm/resolved_rate_controller.h"
 #include "sim/scene/scene_loader.h"
 
 namespace kitchensim::sim {
@@ -164,6 +168,78 @@ robots:
   // the 1 kg paddle at its servoed 0.5 m/s against a box at rest: the approach speed is the
   // paddle's (the motor holds it within a few per cent of the target)
   EXPECT_NEAR(strikes.front().normal_speed_mps, kSpeed, 0.05 * kSpeed);
+}
+
+// The Cartesian resolved-rate controller closing the loop on Bullet's joint state: the tcp goes
+// 0.3 m along a straight line in 2 s (quintic timing, peak 0.28 m/s) over the counter, the
+// motors servoing on the integrated command. The issue bounds the deviation at 5 mm.
+TEST(RobotArticulationTest, TheCartesianControllerDrivesTheSimulatedTcpAlongALine) {
+  const Scene scene = RobotScene(kRobot);
+  PhysicsWorld world(scene, PhysicsConfig{});
+  const auto& placement = scene.robots().front();
+  RobotArticulation robot(world, 0, *placement.description);
+  const control::KinematicModel model = control::KinematicModel::FromUrdfFile(kRobot);
+  const int tcp = model.LinkIndex("tcp");
+  const int tcp_node = *robot.LinkNode("tcp");
+  std::vector<int> to_sim(model.num_positions());
+  for (int i = 0; i < model.num_positions(); ++i) {
+    to_sim[i] = *robot.JointIndex(model.position_names()[i]);
+  }
+
+  // the gripper pointing down, 0.35 m in front of the shoulder, in the robot's base frame B
+  Eigen::Isometry3d X_start = Eigen::Isometry3d::Identity();
+  X_start.linear() =
+      Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X_start.translation() = Eigen::Vector3d(0.55, -0.33, 1.00);
+  const Eigen::Vector3d p_start = X_start.translation();
+  const Eigen::Vector3d direction = Eigen::Vector3d(0.3, 1.0, 0.2).normalized();
+  const Eigen::Vector3d p_end = p_start + 0.3 * direction;
+  const control::IkResult ik =
+      control::InverseKinematics(model, 0, tcp).Solve(X_start, model.MidRangePositions());
+  ASSERT_TRUE(ik.converged);
+  Eigen::VectorXd q_sim = Eigen::VectorXd::Zero(robot.num_joints());
+  for (int i = 0; i < model.num_positions(); ++i) q_sim[to_sim[i]] = ik.q[i];
+  robot.ResetPositions(q_sim);
+
+  control::ResolvedRateController controller(model, 0, tcp);
+  const int steps_per_tick = 2;  // control at 120 Hz under 240 Hz physics
+  const double dt = steps_per_tick * world.dt();
+  constexpr double kDuration = 2.0;
+  Eigen::VectorXd q_cmd = ik.q;
+  double max_deviation = 0.0;
+  for (int tick = 0; tick * dt <= kDuration + 0.5; ++tick) {
+    const double t = tick * dt;
+    const double tau = std::min(t / kDuration, 1.0);
+    const double s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+    const double ds = t < kDuration ? 30 * tau * tau * (1 - tau) * (1 - tau) / kDuration : 0.0;
+    Eigen::Isometry3d X_BD = X_start;
+    X_BD.translation() = p_start + s * (p_end - p_start);
+    control::Vector6d V_ff = control::Vector6d::Zero();
+    V_ff.tail<3>() = ds * (p_end - p_start);
+    Eigen::VectorXd q(model.num_positions());
+    for (int i = 0; i < model.num_positions(); ++i) q[i] = robot.positions()[to_sim[i]];
+    const Eigen::VectorXd qdot = controller.Step(q, X_BD, V_ff, dt);
+    q_cmd += qdot * dt;
+    for (const int i : controller.chain().position_indices) {
+      robot.CommandJoint(to_sim[i], q_cmd[i], qdot[i], model.effort_limits()[i]);
+    }
+    for (int k = 0; k < steps_per_tick; ++k) world.Step();
+
+    const Eigen::Vector3d p_BE =
+        (placement.X_WB.inverse() * world.world_pose(tcp_node)).translation();
+    const Eigen::Vector3d from_start = p_BE - p_start;
+    const double along = from_start.dot(direction);
+    const double deviation = along < 0.0   ? from_start.norm()
+                             : along > 0.3 ? (p_BE - p_end).norm()
+                                           : (from_start - along * direction).norm();
+    max_deviation = std::max(max_deviation, deviation);
+  }
+  const Eigen::Vector3d p_BE =
+      (placement.X_WB.inverse() * world.world_pose(tcp_node)).translation();
+  std::printf("simulated line: max deviation %.3f mm, final error %.3f mm\n", 1e3 * max_deviation,
+              1e3 * (p_BE - p_end).norm());
+  EXPECT_LT(max_deviation, 0.005);
+  EXPECT_LT((p_BE - p_end).norm(), 0.002);
 }
 
 TEST(RobotArticulationTest, MotorsHoldAPostureAgainstGravity) {
