@@ -134,20 +134,13 @@ TEST(RobotArticulationTest, ALinkStrikingABodyIsAnImpactAtTheLinksSpeed) {
   </link>
 </robot>
 )";
-  MeshCache meshes;
-  const Scene scene = LoadSceneFromString(R"(
-nodes:
-  - name: floor
-    pose: {xyz: [0, 0, -0.05]}
-    shape: {box: [4, 4, 0.1]}
-  - name: box
-    pose: {xyz: [0.3, 0, 0.05]}
+  // the box 0.3 m ahead of the paddle along the slide, square to it, in RobotScene's placement
+  // of the robot (at (0.1, -0.2) turned 30 degrees)
+  const Scene scene = RobotScene(urdf, R"(  - name: box
+    pose: {xyz: [0.359808, -0.05, 0.05], rpy_deg: [0, 0, 30]}
     shape: {box: [0.1, 0.1, 0.1]}
     body: {type: dynamic, mass: 0.2, friction: 0.5}
-robots:
-  - {name: robot, urdf: )" + urdf.string() + R"(}
-)",
-                                          "paddle_scene.yaml", meshes);
+)");
   PhysicsWorld world(scene, PhysicsConfig{});
   RobotArticulation robot(world, 0, *scene.robots().front().description);
   robot.ResetPositions(Eigen::VectorXd::Zero(1));
