@@ -16,6 +16,14 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // the pads reach 15 mm below the tcp, the case study's objects (a 12.2 cm can grasped 8.7 cm
 // up) stand 3.5 cm above it, and 1 cm is margin.
 constexpr double kFingersClearAboveGrasp_m = 0.06;
+// Audio-visual consistency holds only on a sighting that stays put over this many stereo frames
+// in a row (0.2 s at 10 Hz): one frame of a can half hidden by an occluder sliding in was
+// matched 6 cm off the can's place, outside the "the task's object did not fall" guard, and
+// fired T2 on the task's own can (ranking sweep, episode 56).
+constexpr int kConsistentFrames = 3;
+// ... within this distance of the first of them [m]: well above the stereo estimate's frame to
+// frame spread at the counter (about 1 mm), well below an occlusion's jump
+constexpr double kConsistentSpread_m = 0.02;
 
 // The hybrid-motion controllers the executive knows (assets/skills name them).
 const std::set<std::string>& KnownControllers() {
@@ -376,7 +384,21 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
     // the object in the hand is seen where the tcp is: while it is held it explains no fall
     const Eigen::Vector3d p_WE = (o.X_WB * model_.FramePose(o.q, tcp_link_)).translation();
     if (sighted && gripper_.holding() && (s.p_WO - p_WE).norm() < 0.1) consistent = false;
-    if (consistent) {
+    // count the frames in a row with a consistent sighting in one place
+    if (s.last_detection_s != fall_sighting_.frame_s) {
+      fall_sighting_.frame_s = s.last_detection_s;
+      if (!consistent) {
+        fall_sighting_.frames = 0;
+      } else if (fall_sighting_.frames > 0 &&
+                 (s.p_WO - fall_sighting_.p_WO).norm() < kConsistentSpread_m) {
+        ++fall_sighting_.frames;
+      } else {
+        fall_sighting_.frames = 1;
+        fall_sighting_.p_WO = s.p_WO;
+      }
+    }
+    if (!sighted) fall_sighting_.frames = 0;
+    if (consistent && fall_sighting_.frames >= kConsistentFrames) {
       p_W_fallen_ = s.p_WO;
       // the shoulder: the child link of the arm chain's first moving joint
       const int shoulder =
@@ -390,7 +412,7 @@ petri::NetSignals TaskExecutive::Signals(const TaskObservation& o) {
       } else {
         signals.conditions.insert("other_object_fell");
       }
-    } else if (o.time_s - entered_s_[search] > 2.5) {
+    } else if (!consistent && o.time_s - entered_s_[search] > 2.5) {
       // T3 widens the search once; a widened search that finds nothing gives up and the
       // primary task resumes
       signals.conditions.insert(widened_searches_ > 0 ? "search_exhausted" : "nothing_found");
@@ -457,6 +479,7 @@ std::vector<decision::PlaceScore> TaskExecutive::PolicyScores(
 
 void TaskExecutive::OnEnter(int place, const TaskObservation& o) {
   entered_s_[place] = o.time_s;
+  if (net_.places()[place].name == "search") fall_sighting_ = {};
   const Eigen::Isometry3d X_WE = o.X_WB * model_.FramePose(o.q, tcp_link_);
   p_W_entry_ = X_WE.translation();
   const int s = skill_of_place_[place];

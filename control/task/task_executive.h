@@ -167,7 +167,15 @@ class TaskExecutive {
   std::vector<Eigen::Vector3d> places_;   // B of each object taken on
   std::vector<Eigen::Vector3d> pending_;  // fallen objects to pick after this one (T2)
   Eigen::Vector3d p_W_fallen_ = Eigen::Vector3d::Zero();  // the last consistent sighting
-  int widened_searches_ = 0;                              // since the last sound
+  // the search's consistent sightings in a row: where the first was, how many frames, and the
+  // newest frame's time
+  struct FallSighting {
+    Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();
+    int frames = 0;
+    double frame_s = -1e300;
+  };
+  FallSighting fall_sighting_;
+  int widened_searches_ = 0;  // since the last sound
   bool started_ = false;
   bool carrying_ = false;           // grasped and not yet put down
   double last_contact_s_ = -1e300;  // the hand's last own contact (grasp, put down)

@@ -157,5 +157,59 @@ TEST(TaskExecutiveTest, AnObjectTheStereoCameraCannotFindIsSearchedByTouch) {
   EXPECT_EQ(executive.main_skill(), "localise_touch");
 }
 
+// Audio-visual consistency (sec. 5.2) on the sighting of a fallen object: the head has turned to
+// an impact heard from F, and the stereo camera, which sees the task's can at A in every other
+// frame, sees an object at F in n frames in a row. One or two frames are what an occluder
+// sliding over the can makes of it (episode 56 of the ranking sweep: one frame 6 cm off the
+// can fired T2 on the task's own can); three frames in one place are a fallen object.
+TEST(TaskExecutiveTest, AFallIsConfirmedOnlyByASightingThatHoldsForThreeFrames) {
+  const Shipped s;
+  const Eigen::Vector3d p_WA(0.72, 0.08, 0.96), p_WF(0.85, 0.35, 0.95), p_WM(0.1, 0.0, 1.4);
+  for (const int n : {1, 2, 3}) {
+    TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
+    TaskObservation o;
+    o.q = s.model.MidRangePositions();
+    o.gripper_width_m = 0.08;
+    const double dt = 0.01;
+    double search_s = -1.0;
+    std::vector<std::string> after_search;
+    for (int tick = 0; tick < 1000; ++tick) {
+      o.time_s = tick * dt;
+      // the stereo pair's newest frame (10 Hz): F in the n frames from 1.2 s into the search
+      const int frame = tick / 10;
+      const double frame_s = 0.1 * frame;
+      const bool at_f = search_s >= 0 && frame_s >= search_s + 1.2 - 1e-9 &&
+                        frame_s < search_s + 1.2 + 0.1 * n - 1e-9;
+      o.head_stereo = Seen(at_f ? p_WF : p_WA, 0.4, 0.001);
+      o.head_stereo.last_detection_s = frame_s;
+      o.sounds.clear();
+      if (tick == 50) {
+        HeardSound impact;
+        impact.time_s = 0.3;
+        impact.sound_class = "impact";
+        impact.confidence = 1.0;
+        impact.u_W = (p_WF - p_WM).normalized();
+        impact.p_WM = p_WM;
+        impact.snr_db = 40.0;
+        impact.peak_sharpness = 0.8;
+        o.sounds.push_back(impact);
+      }
+      executive.Tick(o, dt);
+      for (const auto& f : executive.fired()) {
+        if (f.to == "search" && search_s < 0) search_s = o.time_s;
+        if (f.from == "search") after_search.push_back(f.transition);
+      }
+      if (!after_search.empty()) break;
+    }
+    ASSERT_GE(search_s, 0.0) << n << " frames: the impact started no search";
+    ASSERT_FALSE(after_search.empty()) << n;
+    if (n < 3) {
+      EXPECT_EQ(after_search.front(), "T3_nothing_found") << n << " frames";
+    } else {
+      EXPECT_EQ(after_search.front(), "T2_other_object_fell") << n << " frames";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace kitchensim::control
