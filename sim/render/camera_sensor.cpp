@@ -72,8 +72,9 @@ bool CameraSensor::Capture(const Renderer& renderer, const Eigen::Isometry3d& X_
   frame.delivery_time_s = t + spec_.latency_s;
   frame.X_WC = X_WC;
   frame.bgr = ExposeImage(view_.radiance_rgb, spec_, CameraFrameSeed(episode_seed_, spec_.name, k));
-  frame.depth_C = view_.depth_C.clone();
-  frame.ids = view_.ids.clone();
+  // the frame takes the rendered buffers; the next Render allocates new ones
+  frame.depth_C = std::move(view_.depth_C);
+  frame.ids = std::move(view_.ids);
   in_flight_.push_back(std::move(frame));
   return true;
 }

@@ -227,22 +227,32 @@ void InitRay(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, fl
   ray->flags = 0;
 }
 
-// Lane i of a packet of 16 rays, as InitRay sets one ray.
+// Every lane of a packet of 16 rays from o along d, over [tnear, tfar]. Embree changes only
+// tfar (and the hit) of a ray it casts, so the fields set here hold for the whole frame and a
+// tile sets only what differs between its rays.
 template <typename Packet>
-void SetLane(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar, int i,
-             Packet* ray) {
-  ray->org_x[i] = o.x();
-  ray->org_y[i] = o.y();
-  ray->org_z[i] = o.z();
+void InitPacket(const Eigen::Vector3f& o, float tnear, float tfar, Packet* ray) {
+  for (int i = 0; i < 16; ++i) {
+    ray->org_x[i] = o.x();
+    ray->org_y[i] = o.y();
+    ray->org_z[i] = o.z();
+    ray->dir_x[i] = 0.0f;
+    ray->dir_y[i] = 0.0f;
+    ray->dir_z[i] = 1.0f;
+    ray->tnear[i] = tnear;
+    ray->tfar[i] = tfar;
+    ray->time[i] = 0.0f;
+    ray->mask[i] = 0xFFFFFFFFu;
+    ray->id[i] = 0;
+    ray->flags[i] = 0;
+  }
+}
+
+template <typename Packet>
+void SetDirection(const Eigen::Vector3f& d, int i, Packet* ray) {
   ray->dir_x[i] = d.x();
   ray->dir_y[i] = d.y();
   ray->dir_z[i] = d.z();
-  ray->tnear[i] = tnear;
-  ray->tfar[i] = tfar;
-  ray->time[i] = 0.0f;
-  ray->mask[i] = 0xFFFFFFFFu;
-  ray->id[i] = 0;
-  ray->flags[i] = 0;
 }
 
 }  // namespace
@@ -291,16 +301,20 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   constexpr int kTile = 4;
   constexpr int kLanes = kTile * kTile;
   static_assert(kLanes == 16, "RTCRayHit16 packets");
+  RTCRayHit16 rh;
+  InitPacket(p_WC, kCameraNearClip_m, inf, &rh.ray);
+  RTCRay16 shadow;
+  InitPacket(p_WC, 0.0f, 0.0f, &shadow);
   for (int v0 = 0; v0 < h; v0 += kTile) {
     for (int u0 = 0; u0 < w; u0 += kTile) {
       alignas(64) int valid[kLanes];
-      RTCRayHit16 rh;
       Eigen::Vector3f d_W[kLanes];
       for (int i = 0; i < kLanes; ++i) {
         const int u = u0 + i % kTile, v = v0 + i / kTile;
         valid[i] = u < w && v < h ? -1 : 0;
         d_W[i] = valid[i] ? Eigen::Vector3f(R_WC * rays.d_C(u, v)) : Eigen::Vector3f::UnitZ();
-        SetLane(p_WC, d_W[i], kCameraNearClip_m, inf, i, &rh.ray);
+        SetDirection(d_W[i], i, &rh.ray);
+        rh.ray.tfar[i] = inf;
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
       }
@@ -309,10 +323,12 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
       // the hit points, their normals in W turned towards the camera, and the ambient light
       const NodeGeometry* node[kLanes] = {};
       Eigen::Vector3f n_W[kLanes], p_shadow[kLanes], light[kLanes];
+      bool any_hit = false;
       for (int i = 0; i < kLanes; ++i) {
         if (!valid[i] || rh.hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID) continue;
         const std::size_t k = rh.hit.instID[0][i];
         node[i] = &g.shaped[k];
+        any_hit = true;
         const Eigen::Vector3f p_W = p_WC + rh.ray.tfar[i] * d_W[i];
         n_W[i] = node[i]->sphere ? Eigen::Vector3f((p_W - s.p_WN[k]).normalized())
                                  : Eigen::Vector3f(s.R_WN[k] * node[i]->n_N[rh.hit.primID[i]]);
@@ -322,40 +338,44 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
       }
 
       // Lambert from each light that a surface faces and sees: one packet of shadow rays per
-      // light
+      // light (none for a tile that sees only the void)
       for (const WorldLight& l : s.lights) {
+        if (!any_hit) break;
         alignas(64) int shadow_valid[kLanes];
-        RTCRay16 shadow;
         float weight[kLanes];
         bool lit[kLanes];
+        bool any_shadow_ray = false;
         for (int i = 0; i < kLanes; ++i) {
           shadow_valid[i] = 0;
           lit[i] = false;
-          Eigen::Vector3f to_light = Eigen::Vector3f::UnitZ();
-          float tfar = 0.0f;
-          if (node[i]) {
-            float falloff = 1.0f;
-            if (l.directional) {
-              to_light = l.l_W;
-              tfar = std::max(0.0f, (l.p_WL - p_shadow[i]).dot(l.l_W));
-            } else {
-              to_light = l.p_WL - p_shadow[i];
-              const float d2 = to_light.squaredNorm();
-              const float d = std::sqrt(d2);
-              to_light /= d;
-              tfar = d;
-              falloff = 1.0f / d2;
-            }
-            const float cosine = n_W[i].dot(to_light);
-            if (cosine > 0.0f) {
-              lit[i] = true;
-              weight[i] = level * cosine * falloff;
-              shadow_valid[i] = tfar > 0.0f ? -1 : 0;
-            }
+          if (!node[i]) continue;
+          Eigen::Vector3f to_light;
+          float tfar = 0.0f, falloff = 1.0f;
+          if (l.directional) {
+            to_light = l.l_W;
+            tfar = std::max(0.0f, (l.p_WL - p_shadow[i]).dot(l.l_W));
+          } else {
+            to_light = l.p_WL - p_shadow[i];
+            const float d2 = to_light.squaredNorm();
+            const float d = std::sqrt(d2);
+            to_light /= d;
+            tfar = d;
+            falloff = 1.0f / d2;
           }
-          SetLane(node[i] ? p_shadow[i] : p_WC, to_light, 0.0f, tfar, i, &shadow);
+          const float cosine = n_W[i].dot(to_light);
+          if (cosine <= 0.0f) continue;
+          lit[i] = true;
+          weight[i] = level * cosine * falloff;
+          if (tfar <= 0.0f) continue;  // beyond a directional light's plane: lit, unshadowed
+          shadow_valid[i] = -1;
+          any_shadow_ray = true;
+          shadow.org_x[i] = p_shadow[i].x();
+          shadow.org_y[i] = p_shadow[i].y();
+          shadow.org_z[i] = p_shadow[i].z();
+          SetDirection(to_light, i, &shadow);
+          shadow.tfar[i] = tfar;
         }
-        rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
+        if (any_shadow_ray) rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
         for (int i = 0; i < kLanes; ++i) {
           // Embree marks an occluded ray with tfar = -inf
           if (!lit[i] || (shadow_valid[i] && shadow.tfar[i] < 0.0f)) continue;
@@ -363,20 +383,25 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
         }
       }
 
-      for (int i = 0; i < kLanes; ++i) {
-        if (!valid[i]) continue;
-        const int u = u0 + i % kTile, v = v0 + i / kTile;
-        if (!node[i]) {
-          out->radiance_rgb.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, 0);
-          out->depth_C.at<float>(v, u) = 0.0f;
-          out->ids.at<int>(v, u) = -1;
-          continue;
+      for (int dv = 0; dv < kTile && v0 + dv < h; ++dv) {
+        const int v = v0 + dv;
+        auto* radiance = out->radiance_rgb.ptr<cv::Vec3f>(v);
+        auto* depth = out->depth_C.ptr<float>(v);
+        auto* ids = out->ids.ptr<int>(v);
+        for (int du = 0; du < kTile && u0 + du < w; ++du) {
+          const int i = dv * kTile + du, u = u0 + du;
+          if (!node[i]) {
+            radiance[u] = cv::Vec3f(0, 0, 0);
+            depth[u] = 0.0f;
+            ids[u] = -1;
+            continue;
+          }
+          // d_C has z = 1: the ray parameter is the depth along the optical axis
+          depth[u] = rh.ray.tfar[i];
+          ids[u] = node[i]->node;
+          const Eigen::Vector3f rgb = light[i].cwiseProduct(node[i]->albedo);
+          radiance[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
         }
-        // d_C has z = 1: the ray parameter is the depth along the optical axis
-        out->depth_C.at<float>(v, u) = rh.ray.tfar[i];
-        out->ids.at<int>(v, u) = node[i]->node;
-        const Eigen::Vector3f rgb = light[i].cwiseProduct(node[i]->albedo);
-        out->radiance_rgb.at<cv::Vec3f>(v, u) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
       }
     }
   }
