@@ -8,6 +8,8 @@
 // impacts, no sensors) as many steps as the episode took, plus a bare Embree loop casting as many
 // primary rays at the same geometry (bench/common/bare_embree_kitchen.h). The ratio total/floor
 // is what our code adds to the two libraries that do the work.
+// A second configuration, the same episode with all three cameras at 160x120 (a quarter of the
+// rays), shows what the factor owes to the camera settings.
 //
 //   build/bench/cli/episode_bench [--benchmark_repetitions=N]   (default 3 repetitions)
 
@@ -22,6 +24,7 @@
 #include "bench/common/ratio_reporter.h"
 #include "cli/episode.h"
 #include "cli/scenario.h"
+#include "common/yaml_node.h"
 #include "sim/physics/bullet_world.h"
 #include "sim/physics/physics_world.h"
 #include "sim/render/camera_config.h"
@@ -61,30 +64,15 @@ double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets,
   return SecondsSince(start);
 }
 
-void BM_DefaultEpisode(benchmark::State& state) {
-  static sim::MeshCache meshes;
-  static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
-  cli::EpisodeProfile p;
-  double sim_s = 0.0;
-  double floor_physics_s = 0.0;
-  double floor_render_s = 0.0;
-  double floor_packets_s = 0.0;
-  long hits = 0;
-  for (auto _ : state) {
-    p = cli::EpisodeProfile{};
-    cli::EpisodeOverrides overrides;
-    overrides.profile = &p;
-    const cli::EpisodeSummary s = cli::RunEpisode(scenario, overrides, cli::EpisodeOutputs{});
-    sim_s = s.sim_time_s;
-    benchmark::DoNotOptimize(s.impacts);
-    floor_physics_s = BareBulletSeconds(scenario, p.physics_steps);
-    floor_render_s = BareEmbreeSeconds(scenario, p.camera_rays, false, &hits);
-    floor_packets_s = BareEmbreeSeconds(scenario, p.camera_rays, true, &hits);
-  }
-  benchmark::DoNotOptimize(hits);
-  state.counters["floor_physics_s"] = floor_physics_s;
-  state.counters["floor_render_s"] = floor_render_s;
-  state.counters["floor_packets_s"] = floor_packets_s;
+// The stage times of one run of the episode, as benchmark counters.
+cli::EpisodeSummary RunProfiled(const cli::Scenario& scenario, cli::EpisodeProfile* p) {
+  *p = cli::EpisodeProfile{};
+  cli::EpisodeOverrides overrides;
+  overrides.profile = p;
+  return cli::RunEpisode(scenario, overrides, cli::EpisodeOutputs{});
+}
+
+void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::State& state) {
   state.counters["sim_s"] = sim_s;
   state.counters["total_s"] = p.total_s;
   state.counters["physics_s"] = p.physics_s;
@@ -95,7 +83,55 @@ void BM_DefaultEpisode(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(p.physics_steps);
   state.counters["rays"] = static_cast<double>(p.camera_rays);
 }
+
+void BM_DefaultEpisode(benchmark::State& state) {
+  static sim::MeshCache meshes;
+  static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
+  cli::EpisodeProfile p;
+  double sim_s = 0.0;
+  double floor_physics_s = 0.0;
+  double floor_render_s = 0.0;
+  double floor_packets_s = 0.0;
+  long hits = 0;
+  for (auto _ : state) {
+    const cli::EpisodeSummary s = RunProfiled(scenario, &p);
+    sim_s = s.sim_time_s;
+    benchmark::DoNotOptimize(s.impacts);
+    floor_physics_s = BareBulletSeconds(scenario, p.physics_steps);
+    floor_render_s = BareEmbreeSeconds(scenario, p.camera_rays, false, &hits);
+    floor_packets_s = BareEmbreeSeconds(scenario, p.camera_rays, true, &hits);
+  }
+  benchmark::DoNotOptimize(hits);
+  state.counters["floor_physics_s"] = floor_physics_s;
+  state.counters["floor_render_s"] = floor_render_s;
+  state.counters["floor_packets_s"] = floor_packets_s;
+  SetStageCounters(p, sim_s, state);
+}
+
+// The default scenario with head_left, head_right and palm at 160x120, each keeping its rate,
+// field of view and distortion.
+void BM_QuarterRaysEpisode(benchmark::State& state) {
+  static sim::MeshCache meshes;
+  static const cli::Scenario scenario = [] {
+    const YamlNode root = YamlNode::LoadFile(cli::DefaultScenarioPath());
+    YAML::Node cameras = root.raw()["cameras"];
+    for (const char* name : {"head_left", "head_right", "palm"}) {
+      cameras[name]["width_px"] = 160;
+      cameras[name]["height_px"] = 120;
+    }
+    return cli::LoadScenario(root, meshes);
+  }();
+  cli::EpisodeProfile p;
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const cli::EpisodeSummary s = RunProfiled(scenario, &p);
+    sim_s = s.sim_time_s;
+    benchmark::DoNotOptimize(s.impacts);
+  }
+  SetStageCounters(p, sim_s, state);
+}
 BENCHMARK(BM_DefaultEpisode)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_QuarterRaysEpisode)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace kitchensim::bench
@@ -107,17 +143,22 @@ int main(int argc, char** argv) {
         auto c = [&](const char* name) { return r.Counter("BM_DefaultEpisode", name); };
         const double total = c("total_s");
         if (total <= 0) return;
+        // the factor and the stages of one configuration
+        auto stages = [&](const char* benchmark) {
+          auto k = [&](const char* name) { return r.Counter(benchmark, name); };
+          const double t = k("total_s");
+          std::printf("  simulated %.2f s in %.2f s wall: real-time factor %.2fx (target 20x)\n",
+                      k("sim_s"), t, k("sim_s") / t);
+          const double staged = k("physics_s") + k("render_s") + k("perception_s") +
+                                k("acoustics_s") + k("decision_s");
+          for (const char* stage :
+               {"physics_s", "render_s", "perception_s", "acoustics_s", "decision_s"}) {
+            std::printf("  %-13s %7.2f s  %5.1f %%\n", stage, k(stage), 100.0 * k(stage) / t);
+          }
+          std::printf("  %-13s %7.2f s  %5.1f %%\n", "other", t - staged, 100.0 * (t - staged) / t);
+        };
         std::printf("\ndefault scenario, full sensing, one core (medians of the repetitions):\n");
-        std::printf("  simulated %.2f s in %.2f s wall: real-time factor %.2fx (target 20x)\n",
-                    c("sim_s"), total, c("sim_s") / total);
-        const double staged =
-            c("physics_s") + c("render_s") + c("perception_s") + c("acoustics_s") + c("decision_s");
-        for (const char* stage :
-             {"physics_s", "render_s", "perception_s", "acoustics_s", "decision_s"}) {
-          std::printf("  %-13s %7.2f s  %5.1f %%\n", stage, c(stage), 100.0 * c(stage) / total);
-        }
-        std::printf("  %-13s %7.2f s  %5.1f %%\n", "other", total - staged,
-                    100.0 * (total - staged) / total);
+        stages("BM_DefaultEpisode");
         const double floor = c("floor_physics_s") + c("floor_render_s");
         std::printf("  floor: bare Bullet %.2f s + bare Embree %.2f s = %.2f s\n",
                     c("floor_physics_s"), c("floor_render_s"), floor);
@@ -128,6 +169,12 @@ int main(int argc, char** argv) {
         std::printf("  %.0f physics steps (%.1f us each), %.2f M camera rays (%.1f ns each)\n",
                     c("steps"), 1e6 * c("physics_s") / c("steps"), 1e-6 * c("rays"),
                     1e9 * c("render_s") / c("rays"));
+        const double quarter = r.Counter("BM_QuarterRaysEpisode", "total_s");
+        if (quarter <= 0) return;
+        std::printf("\nthe same episode with every camera at 160x120 (%.2f M rays):\n",
+                    1e-6 * r.Counter("BM_QuarterRaysEpisode", "rays"));
+        stages("BM_QuarterRaysEpisode");
+        std::printf("  default / quarter rays: %.2fx the wall time\n", total / quarter);
       },
       3);
 }
