@@ -2,10 +2,12 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <opencv2/core/hal/intrin.hpp>
 #include <stdexcept>
 
 namespace kitchensim::sim {
@@ -255,6 +257,103 @@ void SetDirection(const Eigen::Vector3f& d, int i, Packet* ray) {
   ray->dir_z[i] = d.z();
 }
 
+// The surface points of a tile's 16 lanes, structure of arrays: where shadow rays start and the
+// normals there (W); lanes that hit nothing hold finite placeholders and hit = 0.
+struct TileSurfaces {
+  alignas(16) float p_x[16], p_y[16], p_z[16];
+  alignas(16) float n_x[16], n_y[16], n_z[16];
+  alignas(16) int hit[16];  // -1 or 0
+};
+
+// One light's Lambert weight for every lane of a tile and the shadow rays to test it, four
+// lanes at a time (OpenCV's SIMD intrinsics). The arithmetic is that of the scalar Eigen
+// expressions in the same order (Eigen sums three terms as a0 + (a1 + a2)), so every pixel is
+// what one ray at a time gives, to the bit. Sets `lit` (-1: the surface faces the light),
+// `weight` (level * cos * falloff where lit) and, for the lit lanes that need one, the shadow
+// ray (`valid` -1); a directional light's surfaces beyond its plane are lit unshadowed.
+// Returns whether any lane needs a shadow ray.
+bool LightLanes(const WorldLight& l, float level, const TileSurfaces& t, RTCRay16* shadow,
+                int valid[16], float weight[16], int lit[16]) {
+  using cv::v_float32x4;
+  const v_float32x4 zero = cv::v_setzero_f32(), one = cv::v_setall_f32(1.0f);
+  const v_float32x4 L_x = cv::v_setall_f32(l.p_WL.x()), L_y = cv::v_setall_f32(l.p_WL.y()),
+                    L_z = cv::v_setall_f32(l.p_WL.z());
+  bool any = false;
+  for (int j = 0; j < 16; j += 4) {
+    const v_float32x4 p_x = cv::v_load(t.p_x + j), p_y = cv::v_load(t.p_y + j),
+                      p_z = cv::v_load(t.p_z + j);
+    v_float32x4 d_x, d_y, d_z, tfar, falloff;
+    if (l.directional) {
+      d_x = cv::v_setall_f32(l.l_W.x());
+      d_y = cv::v_setall_f32(l.l_W.y());
+      d_z = cv::v_setall_f32(l.l_W.z());
+      tfar = cv::v_max(zero, (L_x - p_x) * d_x + ((L_y - p_y) * d_y + (L_z - p_z) * d_z));
+      falloff = one;
+    } else {
+      d_x = L_x - p_x;
+      d_y = L_y - p_y;
+      d_z = L_z - p_z;
+      const v_float32x4 d2 = d_x * d_x + (d_y * d_y + d_z * d_z);
+      tfar = cv::v_sqrt(d2);
+      d_x = d_x / tfar;
+      d_y = d_y / tfar;
+      d_z = d_z / tfar;
+      falloff = one / d2;
+    }
+    const v_float32x4 cosine =
+        cv::v_load(t.n_x + j) * d_x + (cv::v_load(t.n_y + j) * d_y + cv::v_load(t.n_z + j) * d_z);
+    const v_float32x4 faces = cv::v_reinterpret_as_f32(cv::v_load(t.hit + j)) & (cosine > zero);
+    const v_float32x4 needs_ray = faces & (tfar > zero);
+    cv::v_store(weight + j, cv::v_setall_f32(level) * cosine * falloff);
+    cv::v_store(lit + j, cv::v_reinterpret_as_s32(faces));
+    cv::v_store(valid + j, cv::v_reinterpret_as_s32(needs_ray));
+    cv::v_store(shadow->org_x + j, p_x);
+    cv::v_store(shadow->org_y + j, p_y);
+    cv::v_store(shadow->org_z + j, p_z);
+    cv::v_store(shadow->dir_x + j, d_x);
+    cv::v_store(shadow->dir_y + j, d_y);
+    cv::v_store(shadow->dir_z + j, d_z);
+    cv::v_store(shadow->tfar + j, tfar);
+    any = any || cv::v_check_any(needs_ray);
+  }
+  return any;
+}
+
+// The light that reaches a tile's 16 surface points, per colour channel.
+struct TileLight {
+  alignas(16) float r[16], g[16], b[16];
+
+  // Adds a light's power times its Lambert weight where the surface faces the light and the
+  // shadow ray (if it needed one) was not blocked; Embree marks a blocked ray with tfar = -inf.
+  // Elsewhere it adds 0, which changes no value.
+  void Add(const Eigen::Vector3f& power, const float weight[16], const int lit[16],
+           const int valid[16], const RTCRay16& shadow) {
+    using cv::v_float32x4;
+    const v_float32x4 zero = cv::v_setzero_f32();
+    for (int j = 0; j < 16; j += 4) {
+      const v_float32x4 blocked =
+          cv::v_reinterpret_as_f32(cv::v_load(valid + j)) & (cv::v_load(shadow.tfar + j) < zero);
+      const v_float32x4 adds = cv::v_reinterpret_as_f32(cv::v_load(lit + j)) & ~blocked;
+      const v_float32x4 w = cv::v_select(adds, cv::v_load(weight + j), zero);
+      cv::v_store(r + j, cv::v_load(r + j) + w * cv::v_setall_f32(power.x()));
+      cv::v_store(g + j, cv::v_load(g + j) + w * cv::v_setall_f32(power.y()));
+      cv::v_store(b + j, cv::v_load(b + j) + w * cv::v_setall_f32(power.z()));
+    }
+  }
+};
+
+// Four consecutive pixel directions d_C (x, y, z interleaved) turned into W, into lanes
+// first .. first + 3 of a packet: R_WC * d_C with Eigen's order of the sums.
+void RotateRays(const Eigen::Matrix3f& R_WC, const float* d_C, int first, RTCRay16* ray) {
+  cv::v_float32x4 x, y, z;
+  cv::v_load_deinterleave(d_C, x, y, z);
+  float* out[3] = {ray->dir_x + first, ray->dir_y + first, ray->dir_z + first};
+  for (int r = 0; r < 3; ++r) {
+    cv::v_store(out[r], cv::v_setall_f32(R_WC(r, 0)) * x +
+                            (cv::v_setall_f32(R_WC(r, 1)) * y + cv::v_setall_f32(R_WC(r, 2)) * z));
+  }
+}
+
 }  // namespace
 
 int Renderer::CastRay(const Eigen::Vector3d& p_W, const Eigen::Vector3d& d_W, double* t) const {
@@ -308,12 +407,21 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   for (int v0 = 0; v0 < h; v0 += kTile) {
     for (int u0 = 0; u0 < w; u0 += kTile) {
       alignas(64) int valid[kLanes];
-      Eigen::Vector3f d_W[kLanes];
+      if (u0 + kTile <= w && v0 + kTile <= h) {
+        // a whole tile: four rows of four directions at a time
+        for (int dv = 0; dv < kTile; ++dv) {
+          RotateRays(R_WC, rays.d_C(u0, v0 + dv).data(), kTile * dv, &rh.ray);
+        }
+        std::fill(valid, valid + kLanes, -1);
+      } else {
+        for (int i = 0; i < kLanes; ++i) {
+          const int u = u0 + i % kTile, v = v0 + i / kTile;
+          valid[i] = u < w && v < h ? -1 : 0;
+          SetDirection(valid[i] ? Eigen::Vector3f(R_WC * rays.d_C(u, v)) : Eigen::Vector3f::UnitZ(),
+                       i, &rh.ray);
+        }
+      }
       for (int i = 0; i < kLanes; ++i) {
-        const int u = u0 + i % kTile, v = v0 + i / kTile;
-        valid[i] = u < w && v < h ? -1 : 0;
-        d_W[i] = valid[i] ? Eigen::Vector3f(R_WC * rays.d_C(u, v)) : Eigen::Vector3f::UnitZ();
-        SetDirection(d_W[i], i, &rh.ray);
         rh.ray.tfar[i] = inf;
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
@@ -322,19 +430,31 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
 
       // the hit points, their normals in W turned towards the camera, and the ambient light
       const NodeGeometry* node[kLanes] = {};
-      Eigen::Vector3f n_W[kLanes], p_shadow[kLanes], light[kLanes];
+      TileLight light;
+      TileSurfaces surfaces;
       bool any_hit = false;
       for (int i = 0; i < kLanes; ++i) {
-        if (!valid[i] || rh.hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID) continue;
-        const std::size_t k = rh.hit.instID[0][i];
-        node[i] = &g.shaped[k];
-        any_hit = true;
-        const Eigen::Vector3f p_W = p_WC + rh.ray.tfar[i] * d_W[i];
-        n_W[i] = node[i]->sphere ? Eigen::Vector3f((p_W - s.p_WN[k]).normalized())
-                                 : Eigen::Vector3f(s.R_WN[k] * node[i]->n_N[rh.hit.primID[i]]);
-        if (n_W[i].dot(d_W[i]) > 0.0f) n_W[i] = -n_W[i];
-        p_shadow[i] = p_W + offset * n_W[i];
-        light[i] = Eigen::Vector3f::Constant(ambient);
+        surfaces.hit[i] = 0;
+        light.r[i] = light.g[i] = light.b[i] = ambient;
+        Eigen::Vector3f n_W = Eigen::Vector3f::UnitZ(), p_shadow = p_WC;
+        if (valid[i] && rh.hit.instID[0][i] != RTC_INVALID_GEOMETRY_ID) {
+          const Eigen::Vector3f d_W(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+          const std::size_t k = rh.hit.instID[0][i];
+          node[i] = &g.shaped[k];
+          any_hit = true;
+          surfaces.hit[i] = -1;
+          const Eigen::Vector3f p_W = p_WC + rh.ray.tfar[i] * d_W;
+          n_W = node[i]->sphere ? Eigen::Vector3f((p_W - s.p_WN[k]).normalized())
+                                : Eigen::Vector3f(s.R_WN[k] * node[i]->n_N[rh.hit.primID[i]]);
+          if (n_W.dot(d_W) > 0.0f) n_W = -n_W;
+          p_shadow = p_W + offset * n_W;
+        }
+        surfaces.p_x[i] = p_shadow.x();
+        surfaces.p_y[i] = p_shadow.y();
+        surfaces.p_z[i] = p_shadow.z();
+        surfaces.n_x[i] = n_W.x();
+        surfaces.n_y[i] = n_W.y();
+        surfaces.n_z[i] = n_W.z();
       }
 
       // Lambert from each light that a surface faces and sees: one packet of shadow rays per
@@ -342,45 +462,12 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
       for (const WorldLight& l : s.lights) {
         if (!any_hit) break;
         alignas(64) int shadow_valid[kLanes];
-        float weight[kLanes];
-        bool lit[kLanes];
-        bool any_shadow_ray = false;
-        for (int i = 0; i < kLanes; ++i) {
-          shadow_valid[i] = 0;
-          lit[i] = false;
-          if (!node[i]) continue;
-          Eigen::Vector3f to_light;
-          float tfar = 0.0f, falloff = 1.0f;
-          if (l.directional) {
-            to_light = l.l_W;
-            tfar = std::max(0.0f, (l.p_WL - p_shadow[i]).dot(l.l_W));
-          } else {
-            to_light = l.p_WL - p_shadow[i];
-            const float d2 = to_light.squaredNorm();
-            const float d = std::sqrt(d2);
-            to_light /= d;
-            tfar = d;
-            falloff = 1.0f / d2;
-          }
-          const float cosine = n_W[i].dot(to_light);
-          if (cosine <= 0.0f) continue;
-          lit[i] = true;
-          weight[i] = level * cosine * falloff;
-          if (tfar <= 0.0f) continue;  // beyond a directional light's plane: lit, unshadowed
-          shadow_valid[i] = -1;
-          any_shadow_ray = true;
-          shadow.org_x[i] = p_shadow[i].x();
-          shadow.org_y[i] = p_shadow[i].y();
-          shadow.org_z[i] = p_shadow[i].z();
-          SetDirection(to_light, i, &shadow);
-          shadow.tfar[i] = tfar;
+        alignas(16) float weight[kLanes];
+        alignas(16) int lit[kLanes];
+        if (LightLanes(l, level, surfaces, &shadow, shadow_valid, weight, lit)) {
+          rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
         }
-        if (any_shadow_ray) rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
-        for (int i = 0; i < kLanes; ++i) {
-          // Embree marks an occluded ray with tfar = -inf
-          if (!lit[i] || (shadow_valid[i] && shadow.tfar[i] < 0.0f)) continue;
-          light[i] += weight[i] * l.power;
-        }
+        light.Add(l.power, weight, lit, shadow_valid, shadow);
       }
 
       for (int dv = 0; dv < kTile && v0 + dv < h; ++dv) {
@@ -399,8 +486,9 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
           // d_C has z = 1: the ray parameter is the depth along the optical axis
           depth[u] = rh.ray.tfar[i];
           ids[u] = node[i]->node;
-          const Eigen::Vector3f rgb = light[i].cwiseProduct(node[i]->albedo);
-          radiance[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+          const Eigen::Vector3f& albedo = node[i]->albedo;
+          radiance[u] =
+              cv::Vec3f(light.r[i] * albedo.x(), light.g[i] * albedo.y(), light.b[i] * albedo.z());
         }
       }
     }
