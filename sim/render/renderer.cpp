@@ -258,7 +258,8 @@ void SetDirection(const Eigen::Vector3f& d, int i, Packet* ray) {
 }
 
 // The surface points of a tile's 16 lanes, structure of arrays: where shadow rays start and the
-// normals there (W); lanes that hit nothing hold finite placeholders and hit = 0.
+// normals there (W). A lane that hits nothing has hit = 0 and holds the camera's position and +z:
+// LightLanes computes on all 16 lanes, so its values must be finite, and hit = 0 masks them out.
 struct TileSurfaces {
   alignas(16) float p_x[16], p_y[16], p_z[16];
   alignas(16) float n_x[16], n_y[16], n_z[16];
