@@ -16,6 +16,7 @@
 #include <map>
 
 #include "bench/common/ratio_reporter.h"
+#include "cli/episode.h"
 #include "cli/scenario.h"
 #include "cli/sweep/episode_draw.h"
 #include "cli/sweep/sweep_runner.h"
@@ -94,6 +95,25 @@ void BM_LoadScenarioWithScene(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadScenarioWithScene)->Repetitions(3)->Unit(benchmark::kMicrosecond);
 
+// What one sweep episode costs before its first control tick: its scenario instantiated from
+// the template, the world, the sensors and the task built, the robot placed, and one tick run
+// (10 ms of simulated time: a handful of physics steps and each camera's first frame). The rest
+// of an episode is stepping; this is the share a sweep pays per episode for setup.
+void BM_EpisodeSetup(benchmark::State& state) {
+  const SweepSpec spec = BenchSpec();
+  sim::MeshCache meshes;
+  const cli::ScenarioTemplate base(spec.scenario, meshes);
+  const cli::EpisodeDraw draw = cli::DrawEpisode(spec, 0);
+  cli::EpisodeOverrides overrides;
+  overrides.duration_s = 0.01;
+  const cli::EpisodeOutputs outputs{};
+  for (auto _ : state) {
+    const cli::Scenario scenario = base.Instantiate(spec, draw.values, meshes);
+    benchmark::DoNotOptimize(cli::RunEpisode(scenario, overrides, outputs));
+  }
+}
+BENCHMARK(BM_EpisodeSetup)->Repetitions(5)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace kitchensim::bench
 
@@ -117,5 +137,8 @@ int main(int argc, char** argv) {
             "sweep: per-episode scenario instantiation %.0f us vs full load with scene %.0f us "
             "(%.2fx)\n",
             instantiate, load, load > 0 ? instantiate / load : 0.0);
+        std::printf(
+            "sweep: per-episode setup (scenario, world, sensors, task, first tick) %.1f ms\n",
+            reporter.Median("BM_EpisodeSetup"));
       });
 }
