@@ -10,7 +10,9 @@ add_library(kitchensim_experiment
   scenario.cpp
   scenario_audio.cpp
   task_config.cpp
-  task_runner.cpp
+  perception_stage.cpp
+  task_episode.cpp
+  task_recorder.cpp
   trace_recorder.cpp
   commands/commands.cpp
   commands/export_command.cpp
@@ -26,6 +28,7 @@ add_library(kitchensim_experiment
   commands/sweep_command.cpp
   commands/merge_command.cpp
   commands/replay_command.cpp
+  commands/vocabulary_command.cpp
   sweep/aggregate.cpp
   sweep/episode_draw.cpp
   sweep/episode_journal.cpp

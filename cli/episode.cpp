@@ -1,5 +1,6 @@
 #include "cli/episode.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -7,7 +8,7 @@
 #include "cli/episode_audio.h"
 #include "cli/event_log.h"
 #include "cli/run_manifest.h"
-#include "cli/task_runner.h"
+#include "cli/task_episode.h"
 #include "cli/trace_recorder.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
@@ -56,7 +57,8 @@ struct RobotColumns {
 };
 
 RobotColumns DeclareRobotColumns(const sim::Scene& scene, int robot_index,
-                                 const sim::RobotArticulation& robot, TraceRecorder& trace) {
+                                 const sim::RobotArticulation& robot, TraceRecorder& trace,
+                                 const std::string& tcp_link) {
   const sim::RobotPlacement& placement = scene.robots()[robot_index];
   const std::string p = placement.name + "_";
   RobotColumns c;
@@ -64,7 +66,7 @@ RobotColumns DeclareRobotColumns(const sim::Scene& scene, int robot_index,
     const int col = trace.AddColumn(p + joint + "_q");
     if (c.first_joint < 0) c.first_joint = col;
   }
-  if (auto tcp = scene.Find(placement.prefix + "tcp")) {
+  if (auto tcp = tcp_link.empty() ? std::nullopt : scene.Find(placement.prefix + tcp_link)) {
     c.tcp_node = *tcp;
     c.first_tcp = trace.AddColumn(p + "tcp_x_m");
     for (const char* suffix : {"tcp_y_m", "tcp_z_m", "tcp_qw", "tcp_qx", "tcp_qy", "tcp_qz"}) {
@@ -84,205 +86,324 @@ void RecordPose(const Eigen::Isometry3d& X, int first_column, TraceRecorder& tra
   for (int k = 0; k < 7; ++k) trace.Set(first_column + k, values[k]);
 }
 
+std::vector<control::HeardSound> Heard(const std::vector<SoundEventRecord>& sound_events) {
+  std::vector<control::HeardSound> heard;
+  for (const SoundEventRecord& e : sound_events) {
+    heard.push_back({e.event.time_s,
+                     std::string(perception::SoundClassName(e.event.classification.sound_class)),
+                     e.event.classification.confidence, e.world.u_W, e.X_WM.translation(),
+                     e.event.snr_db, e.event.peak_sharpness});
+  }
+  return heard;
+}
+
+// One episode's state: the world, its disturbances, robots, sensors and the task's stages, the
+// recorders. The stages of a control tick are its methods; RunEpisode calls them in order.
+class Episode {
+ public:
+  Episode(const Scenario& scenario, const EpisodeOverrides& overrides,
+          const EpisodeOutputs& outputs)
+      : scenario_(scenario),
+        overrides_(overrides),
+        profile_(overrides.profile),
+        random_(overrides.seed.value_or(scenario.seed)),
+        world_(*scenario.scene, scenario.physics),
+        disturbances_(scenario.disturbances, random_.Derive("disturbances")) {
+    summary_.seed = overrides.seed.value_or(scenario.seed);
+    summary_.sampled = disturbances_.sampled();
+    disturbances_.Begin(world_);
+    // every robot of the scene stands in its zero configuration, held by its joint motors, until
+    // a controller drives it
+    robots_ = sim::PlaceSceneRobots(world_);
+    SetUpTask();
+    DeclareColumns();
+    audio_ = EpisodeAudio::Create(scenario, summary_.seed, !outputs.wav.empty());
+    if (!outputs.wav.empty() && !audio_) {
+      throw InputError(scenario.file.string(), 0, "audio", "no microphone array to record");
+    }
+  }
+
+  EpisodeSummary& summary() { return summary_; }
+
+  /// The cooperative limits: a wall-time deadline or a cancellation ends the episode.
+  bool Interrupted() {
+    const char* reason = nullptr;
+    if (overrides_.deadline && std::chrono::steady_clock::now() > *overrides_.deadline) {
+      reason = "wall-time limit";
+    } else if (overrides_.cancel && overrides_.cancel->load(std::memory_order_relaxed)) {
+      reason = "cancelled";
+    }
+    if (!reason) return false;
+    summary_.outcome = "failed";
+    summary_.failure_reason = reason;
+    return true;
+  }
+
+  /// Starts this tick's trace row.
+  void BeginRow(double t_s) {
+    trace_.BeginRow();
+    trace_.Set(time_column_, t_s);
+  }
+  long rays_cast() const { return task_ ? task_->sensors().rays_cast() : 0; }
+
+  /// Physics substeps up to t: disturbances fire, contacts become impacts (and sounds), the
+  /// robot's collisions are watched.
+  void StepPhysics(double t_s);
+  /// The microphones hear up to t; the sound events they detected.
+  std::vector<SoundEventRecord> Listen(double t_s);
+  /// The task's four stages at t (DESIGN.md "One control tick").
+  void TickTask(double t_s, double dt, const std::vector<SoundEventRecord>& sounds);
+  /// This tick's trace row: time, light, every moving node's pose, the robots. False when a
+  /// pose stopped being finite (the episode has failed).
+  bool RecordRow(double t_s);
+  /// The task's goal was reached half a second ago (the object settled).
+  bool TaskFinished(double t_s) const { return task_done_s_ && t_s >= *task_done_s_ + 0.5; }
+  /// The outcome, the counts, the last sound events, the outputs.
+  void Finish(double duration_s, const EpisodeOutputs& outputs);
+
+ private:
+  void SetUpTask();
+  void DeclareColumns();
+  void JudgeTask();
+
+  const Scenario& scenario_;
+  const EpisodeOverrides& overrides_;
+  EpisodeProfile* profile_;
+  EpisodeSummary summary_;
+  RandomStream random_;
+  sim::PhysicsWorld world_;
+  sim::DisturbanceSchedule disturbances_;
+  std::vector<std::unique_ptr<sim::RobotArticulation>> robots_;
+  std::unique_ptr<TaskEpisode> task_;
+  std::unique_ptr<EpisodeAudio> audio_;
+  std::optional<CollisionMonitor> collisions_;
+  std::string first_collision_;
+  std::optional<double> task_done_s_;
+  TraceRecorder trace_;
+  EventLog events_;
+  int time_column_ = -1, light_column_ = -1;
+  std::vector<PoseColumns> pose_columns_;
+  std::vector<RobotColumns> robot_columns_;
+};
+
+void Episode::SetUpTask() {
+  if (!scenario_.task || robots_.empty()) return;
+  const std::string policy = overrides_.policy == "none" || overrides_.policy.empty()
+                                 ? scenario_.task->policy
+                                 : overrides_.policy;
+  task_ = std::make_unique<TaskEpisode>(scenario_, world_, *robots_.front(), summary_.seed, policy,
+                                        overrides_.memory);
+  task_->Begin();
+  // collisions of the task's robot with props, furniture and walls
+  collisions_.emplace(scenario_.task->collision_force_N, scenario_.task->object_node);
+}
+
+void Episode::DeclareColumns() {
+  const sim::Scene& scene = *scenario_.scene;
+  time_column_ = trace_.AddColumn("time_s");
+  light_column_ = trace_.AddColumn("light_level");
+  pose_columns_ = DeclarePoseColumns(scene, trace_);
+  const std::string tcp = task_ ? task_->model().robot_names().tcp : std::string();
+  for (std::size_t r = 0; r < robots_.size(); ++r) {
+    robot_columns_.push_back(
+        DeclareRobotColumns(scene, static_cast<int>(r), *robots_[r], trace_, r == 0 ? tcp : ""));
+  }
+  if (task_) task_->recorder().DeclareColumns(trace_);
+}
+
+void Episode::StepPhysics(double t_s) {
+  while (world_.time() < t_s - 1e-9) {
+    std::vector<sim::ImpactEvent> impacts;
+    {
+      const StageTimer physics_timer(profile_ ? &profile_->physics_s : nullptr);
+      const double t_next = world_.time() + world_.dt();
+      for (const auto& d : disturbances_.BeforeStep(world_, t_next)) {
+        events_.Add({d.time_s, "disturbance", d.kind, d.subject, "", d.value, d.p_W, ""});
+        ++summary_.disturbances;
+      }
+      world_.Step();
+      if (profile_) ++profile_->physics_steps;
+      impacts = world_.TakeImpacts();
+      if (collisions_) {
+        for (const Collision& c : collisions_->Update(world_.time(), robots_.front()->Contacts(),
+                                                      robots_.front()->Pads())) {
+          events_.Add(
+              {c.time_s, "collision", c.link, c.node, "", c.force_N, Eigen::Vector3d::Zero(), ""});
+          if (first_collision_.empty()) first_collision_ = c.link + " with " + c.node;
+        }
+      }
+    }
+    const StageTimer acoustics_timer(profile_ ? &profile_->acoustics_s : nullptr);
+    for (const auto& impact : impacts) {
+      std::ostringstream detail;
+      detail << "speed_mps=" << impact.normal_speed_mps << ";materials=" << MaterialPair(impact);
+      events_.Add({impact.time_s, "impact", "contact", impact.node_a, impact.node_b,
+                   impact.impulse_Ns, impact.p_W, detail.str()});
+      ++summary_.impacts;
+      if (audio_) audio_->AddImpact(impact);
+    }
+  }
+}
+
+std::vector<SoundEventRecord> Episode::Listen(double t_s) {
+  std::vector<SoundEventRecord> sound_events;
+  if (audio_) {
+    const StageTimer acoustics_timer(profile_ ? &profile_->acoustics_s : nullptr);
+    sound_events = audio_->Advance(t_s, world_.world_pose(audio_->array_node()));
+  }
+  for (const auto& e : sound_events) events_.Add(SoundEventRow(e, audio_->array_node_name()));
+  return sound_events;
+}
+
+void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord>& sounds) {
+  if (!task_) return;
+  TaskEpisode& task = *task_;
+  // 1. sense: the sensors sample
+  sim::SensorSample sample;
+  {
+    const StageTimer timer(profile_ ? &profile_->render_s : nullptr);
+    sample = task.sensors().Sample(t_s, disturbances_);
+  }
+  // 2. perceive: frames and sounds to measurements, for the object the executive is after
+  control::TaskObservation observation;
+  {
+    const StageTimer timer(profile_ ? &profile_->perception_s : nullptr);
+    observation =
+        task.perception().Perceive(sample, Heard(sounds), task.executive().expected_object());
+  }
+  // 3. decide: the executive and the decision unit
+  control::TaskCommand command;
+  {
+    const StageTimer timer(profile_ ? &profile_->decision_s : nullptr);
+    command = task.executive().Tick(observation, dt);
+  }
+  // 4. act: the commands to the joint motors and the gripper's drive
+  task.drive().Apply(task.DriveCommandOf(command), disturbances_.faults(), t_s, dt);
+  task.recorder().Record(t_s, task.executive(), observation, world_, trace_, events_);
+  // the episode ends half a second after the task's goal (the object settles)
+  if (task.executive().done() && !task_done_s_) task_done_s_ = t_s;
+}
+
+bool Episode::RecordRow(double t_s) {
+  trace_.Set(light_column_, disturbances_.LightLevel(t_s));
+  for (const PoseColumns& pc : pose_columns_) {
+    const Eigen::Isometry3d& X_WN = world_.world_pose(pc.node);
+    if (!Finite(X_WN)) {
+      summary_.outcome = "failed";
+      summary_.failure_reason =
+          "physics diverged: non-finite pose of " + scenario_.scene->node(pc.node).name;
+      return false;
+    }
+    RecordPose(X_WN, pc.first_column, trace_);
+  }
+  for (std::size_t r = 0; r < robots_.size(); ++r) {
+    const RobotColumns& c = robot_columns_[r];
+    const Eigen::VectorXd q = robots_[r]->positions();
+    for (int j = 0; j < q.size(); ++j) trace_.Set(c.first_joint + j, q[j]);
+    if (c.tcp_node >= 0) RecordPose(world_.world_pose(c.tcp_node), c.first_tcp, trace_);
+    trace_.Set(c.gripper, robots_[r]->gripper_width());
+    const auto pads = robots_[r]->Pads();
+    for (std::size_t k = 0; k < pads.size() && k < 2; ++k) {
+      trace_.Set(c.first_pad + static_cast<int>(k), pads[k].normal_force_N);
+    }
+  }
+  return true;
+}
+
+void Episode::JudgeTask() {
+  const TaskCounts& c = task_->recorder().counts();
+  summary_.switches = c.switches;
+  summary_.corrections = c.corrections;
+  summary_.transitions = c.transitions;
+  summary_.place_error_m = c.placed_error_m;
+  summary_.task_time_s = task_done_s_.value_or(std::nan(""));
+  summary_.collisions = collisions_->count();
+  const control::TaskExecutive& executive = task_->executive();
+  const auto memory = executive.memory_factors();
+  for (std::size_t s = 0; s < memory.size(); ++s) {
+    summary_.memory.emplace_back(task_->model().library().skills()[s].name, memory[s]);
+  }
+  // success: the goal reached without a collision, the object standing within 3 cm of B
+  if (summary_.outcome != "completed") return;
+  // (a collision first: it is often why the task ran out of time)
+  if (!first_collision_.empty()) {
+    summary_.outcome = "failed";
+    summary_.failure_reason = "collision: " + first_collision_;
+  } else if (!executive.failure().empty()) {
+    summary_.outcome = "failed";
+    summary_.failure_reason = executive.failure();
+  } else if (!task_done_s_) {
+    summary_.outcome = "failed";
+    summary_.failure_reason = "time limit in " + executive.process_skill(0);
+  } else if (c.placed_error_m > 0.03) {
+    summary_.outcome = "failed";
+    summary_.failure_reason = "object not at B";
+  }
+}
+
+void Episode::Finish(double duration_s, const EpisodeOutputs& outputs) {
+  if (task_) JudgeTask();
+  if (audio_) {
+    for (const auto& e : audio_->Finish()) events_.Add(SoundEventRow(e, audio_->array_node_name()));
+    if (!outputs.wav.empty()) {
+      WriteRecordingWav(outputs.wav, audio_->Recording(), outputs.wav_format);
+    }
+  }
+  summary_.sim_time_s = world_.time();
+  summary_.physics_steps = world_.step_count();
+  if (outputs.dir.empty()) return;
+  if (outputs.trace) WriteFileAtomically(outputs.dir / "trace.csv", trace_.ToCsv());
+  if (outputs.events) WriteFileAtomically(outputs.dir / "events.csv", events_.ToCsv());
+  if (outputs.run_json) {
+    WriteFileAtomically(outputs.dir / "run.json", RunManifest(scenario_, summary_, duration_s));
+  }
+}
+
 }  // namespace
 
-const std::vector<std::string>& KnownPolicies() {
-  // none: the scenario's own policy (its task's, or no controller at all)
-  static const std::vector<std::string> kPolicies = {"none",      "global",    "local",
-                                                     "head-only", "hand-only", "random"};
-  return kPolicies;
+std::vector<std::string> PolicyNames(const Scenario& scenario) {
+  std::vector<std::string> names = {"none"};
+  if (scenario.task) {
+    for (const std::string& n : scenario.task->model->definition().policy_names()) {
+      names.push_back(n);
+    }
+  }
+  return names;
+}
+
+void CheckPolicy(const Scenario& scenario, const std::string& policy) {
+  const std::vector<std::string> known = PolicyNames(scenario);
+  if (std::find(known.begin(), known.end(), policy) != known.end()) return;
+  std::string list;
+  for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+  throw InputError("<command line>", 0, "--policy",
+                   "unknown policy '" + policy + "' for " + scenario.file.string() +
+                       " (expected one of " + list + ")");
 }
 
 EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& overrides,
                           const EpisodeOutputs& outputs) {
   EpisodeProfile* const profile = overrides.profile;
   const StageTimer total_timer(profile ? &profile->total_s : nullptr);
-  const sim::Scene& scene = *scenario.scene;
-  EpisodeSummary summary;
-  summary.seed = overrides.seed.value_or(scenario.seed);
+  Episode episode(scenario, overrides, outputs);
   const double duration = overrides.duration_s.value_or(scenario.duration_s);
-  RandomStream random(summary.seed);
-
-  // the world and this episode's draws of the disturbances
-  sim::PhysicsWorld world(scene, scenario.physics);
-  sim::DisturbanceSchedule disturbances(scenario.disturbances, random.Derive("disturbances"));
-  summary.sampled = disturbances.sampled();
-  disturbances.Begin(world);
-
-  // every robot of the scene stands in its zero configuration, held by its joint motors, until
-  // a controller drives it
-  const std::vector<std::unique_ptr<sim::RobotArticulation>> robots = sim::PlaceSceneRobots(world);
-
-  TraceRecorder trace;
-  const int time_column = trace.AddColumn("time_s");
-  const int light_column = trace.AddColumn("light_level");
-  const auto pose_columns = DeclarePoseColumns(scene, trace);
-  std::vector<RobotColumns> robot_columns;
-  for (std::size_t r = 0; r < robots.size(); ++r) {
-    robot_columns.push_back(DeclareRobotColumns(scene, static_cast<int>(r), *robots[r], trace));
-  }
-  EventLog events;
-  // the case study's task on the first robot, when the scenario has one
-  std::unique_ptr<TaskRunner> task;
-  if (scenario.task && !robots.empty()) {
-    const std::string policy = overrides.policy == "none" || overrides.policy.empty()
-                                   ? scenario.task->policy
-                                   : overrides.policy;
-    task = std::make_unique<TaskRunner>(*scenario.task, scenario.cameras, world, *robots.front(),
-                                        summary.seed, *control::TaskPolicyFromName(policy));
-    task->set_profile(profile);
-    task->Begin();
-    task->DeclareColumns(trace);
-  }
-  // the microphone array's pipeline, when the scene has one
-  const std::unique_ptr<EpisodeAudio> audio =
-      EpisodeAudio::Create(scenario, summary.seed, !outputs.wav.empty());
-  if (!outputs.wav.empty() && !audio) {
-    throw InputError(scenario.file.string(), 0, "audio", "no microphone array to record");
-  }
-
-  // collisions of the task's robot with props, furniture and walls
-  std::optional<CollisionMonitor> collisions;
-  std::string first_collision;
-  if (task) collisions.emplace(scenario.task->collision_force_N, scenario.task->object_node);
-
-  std::optional<double> task_done_s;
   const double control_dt = 1.0 / scenario.control_rate_hz;
   const long n_ticks = std::lround(duration * scenario.control_rate_hz);
-  summary.outcome = "completed";
+  episode.summary().outcome = "completed";
   for (long tick = 1; tick <= n_ticks; ++tick) {
-    const double t_tick = tick * control_dt;
-    if (overrides.deadline && std::chrono::steady_clock::now() > *overrides.deadline) {
-      summary.outcome = "failed";
-      summary.failure_reason = "wall-time limit";
-      break;
-    }
-    if (overrides.cancel && overrides.cancel->load(std::memory_order_relaxed)) {
-      summary.outcome = "failed";
-      summary.failure_reason = "cancelled";
-      break;
-    }
-    // physics substeps up to this tick; contacts -> impacts; disturbances fire
-    while (world.time() < t_tick - 1e-9) {
-      std::vector<sim::ImpactEvent> impacts;
-      {
-        const StageTimer physics_timer(profile ? &profile->physics_s : nullptr);
-        const double t_next = world.time() + world.dt();
-        for (const auto& d : disturbances.BeforeStep(world, t_next)) {
-          events.Add({d.time_s, "disturbance", d.kind, d.subject, "", d.value, d.p_W, ""});
-          ++summary.disturbances;
-        }
-        world.Step();
-        if (profile) ++profile->physics_steps;
-        impacts = world.TakeImpacts();
-        if (collisions) {
-          for (const Collision& c : collisions->Update(world.time(), robots.front()->Contacts(),
-                                                       robots.front()->Pads())) {
-            events.Add({c.time_s, "collision", c.link, c.node, "", c.force_N,
-                        Eigen::Vector3d::Zero(), ""});
-            if (first_collision.empty()) first_collision = c.link + " with " + c.node;
-          }
-        }
-      }
-      const StageTimer acoustics_timer(profile ? &profile->acoustics_s : nullptr);
-      for (const auto& impact : impacts) {
-        std::ostringstream detail;
-        detail << "speed_mps=" << impact.normal_speed_mps << ";materials=" << MaterialPair(impact);
-        events.Add({impact.time_s, "impact", "contact", impact.node_a, impact.node_b,
-                    impact.impulse_Ns, impact.p_W, detail.str()});
-        ++summary.impacts;
-        if (audio) audio->AddImpact(impact);
-      }
-    }
-    ++summary.control_ticks;
-
-    // the microphones hear up to this tick; the sound events that ended in it
-    std::vector<SoundEventRecord> sound_events;
-    if (audio) {
-      const StageTimer acoustics_timer(profile ? &profile->acoustics_s : nullptr);
-      sound_events = audio->Advance(t_tick, world.world_pose(audio->array_node()));
-    }
-    for (const auto& e : sound_events) events.Add(SoundEventRow(e, audio->array_node_name()));
-
-    // one trace row per control tick
-    trace.BeginRow();
-    trace.Set(time_column, t_tick);
-    if (task) {
-      std::vector<control::HeardSound> heard;
-      for (const SoundEventRecord& e : sound_events) {
-        heard.push_back(
-            {e.event.time_s,
-             std::string(perception::SoundClassName(e.event.classification.sound_class)),
-             e.event.classification.confidence, e.world.u_W, e.X_WM.translation(), e.event.snr_db,
-             e.event.peak_sharpness});
-      }
-      task->Tick(t_tick, control_dt, disturbances, heard, trace, events);
-      // the episode ends half a second after the task's goal (the object settles)
-      if (task->done() && !task_done_s) task_done_s = t_tick;
-    }
-    trace.Set(light_column, disturbances.LightLevel(t_tick));
-    for (const PoseColumns& pc : pose_columns) {
-      const Eigen::Isometry3d& X_WN = world.world_pose(pc.node);
-      if (!Finite(X_WN)) {
-        summary.outcome = "failed";
-        summary.failure_reason = "physics diverged: non-finite pose of " + scene.node(pc.node).name;
-        break;
-      }
-      RecordPose(X_WN, pc.first_column, trace);
-    }
-    for (std::size_t r = 0; r < robots.size(); ++r) {
-      const RobotColumns& c = robot_columns[r];
-      const Eigen::VectorXd q = robots[r]->positions();
-      for (int j = 0; j < q.size(); ++j) trace.Set(c.first_joint + j, q[j]);
-      if (c.tcp_node >= 0) RecordPose(world.world_pose(c.tcp_node), c.first_tcp, trace);
-      trace.Set(c.gripper, robots[r]->gripper_width());
-      const auto pads = robots[r]->Pads();
-      for (std::size_t k = 0; k < pads.size() && k < 2; ++k) {
-        trace.Set(c.first_pad + static_cast<int>(k), pads[k].normal_force_N);
-      }
-    }
-    if (summary.outcome == "failed") break;
-    if (task_done_s && t_tick >= *task_done_s + 0.5) break;
+    const double t = tick * control_dt;
+    if (episode.Interrupted()) break;
+    episode.StepPhysics(t);
+    ++episode.summary().control_ticks;
+    const std::vector<SoundEventRecord> sounds = episode.Listen(t);
+    episode.BeginRow(t);
+    episode.TickTask(t, control_dt, sounds);
+    if (!episode.RecordRow(t)) break;
+    if (episode.TaskFinished(t)) break;
   }
-  if (task) {
-    const TaskCounts& c = task->counts();
-    summary.switches = c.switches;
-    summary.corrections = c.corrections;
-    summary.transitions = c.transitions;
-    summary.place_error_m = c.placed_error_m;
-    summary.task_time_s = task_done_s.value_or(std::nan(""));
-    summary.collisions = collisions->count();
-    // success: the goal reached without a collision, the object standing within 3 cm of B
-    if (summary.outcome == "completed") {
-      // (a collision first: it is often why the task ran out of time)
-      if (!first_collision.empty()) {
-        summary.outcome = "failed";
-        summary.failure_reason = "collision: " + first_collision;
-      } else if (!task_done_s) {
-        summary.outcome = "failed";
-        summary.failure_reason = "time limit in " + task->executive().main_skill();
-      } else if (c.placed_error_m > 0.03) {
-        summary.outcome = "failed";
-        summary.failure_reason = "object not at B";
-      }
-    }
-  }
-  if (audio) {
-    for (const auto& e : audio->Finish()) events.Add(SoundEventRow(e, audio->array_node_name()));
-    if (!outputs.wav.empty())
-      WriteRecordingWav(outputs.wav, audio->Recording(), outputs.wav_format);
-  }
-  summary.sim_time_s = world.time();
-  summary.physics_steps = world.step_count();
-
-  if (!outputs.dir.empty()) {
-    if (outputs.trace) WriteFileAtomically(outputs.dir / "trace.csv", trace.ToCsv());
-    if (outputs.events) WriteFileAtomically(outputs.dir / "events.csv", events.ToCsv());
-    if (outputs.run_json) {
-      WriteFileAtomically(outputs.dir / "run.json", RunManifest(scenario, summary, duration));
-    }
-  }
-  return summary;
+  episode.Finish(duration, outputs);
+  if (profile) profile->camera_rays += episode.rays_cast();
+  return episode.summary();
 }
 
 }  // namespace kitchensim::cli

@@ -28,15 +28,20 @@ struct EpisodeOutputs {
   perception::WavSampleFormat wav_format = perception::WavSampleFormat::kFloat32;
 };
 
-/// The decision policies an episode can run under (today only `none`: the case study adds its
-/// policies here, one line each; sweeps validate their policy lists against this).
-const std::vector<std::string>& KnownPolicies();
+/// The decision policies an episode of `scenario` can run under: `none` (the scenario's own), and
+/// with a task, the task's (global, local, random and the task file's fixed-sensor baselines).
+std::vector<std::string> PolicyNames(const Scenario& scenario);
+/// @throws InputError ("--policy") when `policy` is not one of PolicyNames(scenario).
+void CheckPolicy(const Scenario& scenario, const std::string& policy);
 
 /// One episode's overrides of the scenario.
 struct EpisodeOverrides {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
-  std::string policy = "none";  ///< one of KnownPolicies()
+  std::string policy = "none";  ///< one of PolicyNames(scenario)
+  /// Initial memory factor per skill, carried over from an earlier episode (empty: the skills'
+  /// configured initial values; sweep episodes stay independent).
+  std::vector<double> memory;
   /// Cooperative limits, checked once per control tick: past the deadline (steady clock) or once
   /// `*cancel` is true the episode stops and is reported failed with the reason.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
@@ -63,6 +68,8 @@ struct EpisodeSummary {
   double place_error_m = std::nan("");  ///< the object's horizontal distance from B at the end
   double task_time_s = std::nan("");    ///< when the task's goal was reached
   std::vector<std::pair<std::string, double>> sampled;  ///< every random draw of the scenario
+  /// Every skill's memory factor at the end, by name (a task's; for --memory-out).
+  std::vector<std::pair<std::string, double>> memory;
 };
 
 /// Runs one episode of a scenario: owns the loop and its time (see DESIGN.md "One control

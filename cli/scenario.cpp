@@ -83,7 +83,9 @@ Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenar
   }
   const std::optional<YamlNode> cameras = root.Find("cameras");
   s.cameras = sim::ReadCameraSpecs(cameras ? &*cameras : nullptr, *s.scene);
-  if (const auto task = root.Find("task")) s.task = ReadTaskConfig(*task, *s.scene);
+  if (const auto task = root.Find("task")) {
+    s.task = ReadTaskConfig(*task, *s.scene, base && base->task ? &*base->task : nullptr);
+  }
   const std::optional<YamlNode> audio = root.Find("audio");
   s.audio = ReadScenarioAudio(audio ? &*audio : nullptr, *s.scene, base ? &base->audio : nullptr);
   return s;

@@ -10,6 +10,7 @@ scene: ../scenes/kitchen.yaml
 seed: 1
 duration_s: 40
 task:
+  file: ../tasks/case_study.yaml
   object: green_can
   start: {xyz: [0.72, 0.08, 0.961]}
   place: [0.72, -0.22]

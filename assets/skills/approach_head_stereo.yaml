@@ -15,9 +15,11 @@ resources:
 hybrid_motion:
   controller: cartesian_servo
   control_frame: W
-  target: object_estimate
-  set_points: {standoff_m: 0.02, approach_direction: [0.0, 0.0, -1.0]}
-  gains: {position_gain: 1.5, max_speed_mps: 0.25}
+  # a funnel over the object: the tcp descends from hover_m as it comes within
+  # funnel_width_m + funnel_start_m of the object's axis
+  set_points: {hover_m: 0.25, funnel_start_m: 0.005, funnel_width_m: 0.03}
+  # v = max(E, min_speed_fraction) * max_speed_mps: slower when the measurement is poor
+  gains: {max_speed_mps: 0.25, min_speed_fraction: 0.25, position_gain: 4.0, orientation_gain: 4.0}
 leave_condition: {condition: target_reached, parameters: {tolerance_m: 0.01}}
 commands:
   - {command: activate, resource: head_stereo_camera}

@@ -12,6 +12,7 @@ hybrid_motion:
   controller: grasp
   control_frame: E
   gains: {grip_force_n: 40.0}
-leave_condition: {condition: holding}
+# the pads hold it (by stall or force) and 0.4 s have passed
+leave_condition: {condition: holding, parameters: {min_held_s: 0.4}}
 commands:
   - {command: close, resource: gripper}

@@ -11,6 +11,6 @@ resources:
 hybrid_motion:
   controller: hold
   control_frame: B
-leave_condition: {condition: sound_detected}
+leave_condition: {condition: sound_heard}
 commands:
-  - {command: start, resource: microphone_array}
+  - {command: activate, resource: microphone_array}

@@ -11,7 +11,8 @@ resources:
 hybrid_motion:
   controller: look_for_object
   control_frame: H
-  target: search_region
-leave_condition: {condition: object_localised}
+  gains: {head_gain: 5.0}
+# the camera's first frames take 0.2 s
+leave_condition: {condition: object_localised, parameters: {min_held_s: 0.2}}
 commands:
   - {command: activate, resource: head_stereo_camera}

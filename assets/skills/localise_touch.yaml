@@ -19,14 +19,14 @@ resources:
       - {resource: arm, quality: 1.0}
 hybrid_motion:
   controller: touch_probe
-  control_frame: E
-  target: search_region
+  control_frame: W
   # the grid: `grid_step_m` apart along the closing axis (the fingers clear a can by 7 mm a
   # side), twice that across it, `grid_size` points a side; the last 10 cm down are guarded;
   # fingers stopped within `width_tolerance_m` of the object's width hold it; its axis is then
   # within the pads' half width (1.8 cm pads) of the tcp across the fingers
   set_points: {grid_step_m: 0.012, grid_size: 5, descent_m: 0.1, approach_speed_mps: 0.05,
                contact_force_n: 3.0, width_tolerance_m: 0.003, pad_half_width_m: 0.009}
+  gains: {speed_fraction: 0.6}
 leave_condition: {condition: object_touched}
 commands:
   - {command: open, resource: gripper}

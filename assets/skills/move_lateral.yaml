@@ -13,7 +13,11 @@ resources:
 hybrid_motion:
   controller: lateral_correction
   control_frame: W
-  set_points: {distance_m: 0.08}
-leave_condition: {condition: occlusion_cleared}
+  # 8 cm beside the object, at least 10 cm above the grasp height; below 6 cm above it the hand
+  # first rises straight up, clear of the object
+  set_points: {distance_m: 0.08, clearance_m: 0.1, fingers_clear_m: 0.06}
+# ends when the stereo camera sees the object again, or at the goal point (1 cm), or after 3 s
+leave_condition: {condition: occlusion_cleared,
+                  parameters: {min_held_s: 0.3, tolerance_m: 0.01, timeout_s: 3.0}}
 commands:
   - {command: activate, resource: head_stereo_camera}

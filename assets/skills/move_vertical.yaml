@@ -14,6 +14,8 @@ hybrid_motion:
   controller: vertical_correction
   control_frame: W
   set_points: {distance_m: 0.08}
-leave_condition: {condition: occlusion_cleared}
+# ends when the palm camera sees the object again, or at the goal point (1 cm), or after 3 s
+leave_condition: {condition: occlusion_cleared,
+                  parameters: {min_held_s: 0.3, tolerance_m: 0.01, timeout_s: 3.0}}
 commands:
   - {command: activate, resource: palm_camera}

@@ -16,10 +16,10 @@ resources:
       - {resource: wrist_force_torque, rule_base: ../fuzzy/force_torque_quality.fll}
 hybrid_motion:
   controller: guarded_move
-  control_frame: E
-  target: place_point
-  set_points: {contact_force_n: 3.0, approach_speed_mps: 0.03}
-  gains: {force_gain: 0.002}
-leave_condition: {condition: contact_established, parameters: {force_n: 3.0}}
+  control_frame: W
+  # lower at 3 cm/s (the set-point leads the tcp by 0.25 s, at most 2 cm below the grasp height)
+  # until the support takes 3 N of the object's weight off the wrist
+  set_points: {contact_force_n: 3.0, approach_speed_mps: 0.03, lead_s: 0.25, undershoot_m: 0.02}
+leave_condition: {condition: released}
 commands:
   - {command: activate, resource: wrist_force_torque}

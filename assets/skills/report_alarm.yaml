@@ -11,5 +11,5 @@ resources:
 hybrid_motion:
   controller: report
   control_frame: H
-  target: sound_direction
-leave_condition: {condition: reported, parameters: {duration_s: 1.0}}
+  gains: {head_gain: 5.0}
+leave_condition: {condition: elapsed, parameters: {duration_s: 1.0}}

@@ -10,4 +10,6 @@ resources:
 hybrid_motion:
   controller: retreat
   control_frame: W
-leave_condition: {condition: retreated}
+  gains: {speed_fraction: 1.0}
+# back at the carrying height (within 1 cm), after at least 0.3 s
+leave_condition: {condition: retreated, parameters: {min_held_s: 0.3, tolerance_m: 0.01}}

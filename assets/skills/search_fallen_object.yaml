@@ -15,9 +15,15 @@ resources:
 hybrid_motion:
   controller: head_look_at
   control_frame: H
-  target: sound_direction
-  gains: {pan_gain: 3.0, tilt_gain: 3.0}
-leave_condition: {condition: search_finished, parameters: {timeout_s: 4.0}}
+  # where the sound's ray meets the counter (a direction more than 0.05 down; 0.2 to 3 m away),
+  # else 1.5 m along it; audio-visual consistency: sightings count after 1 s, a fallen object is
+  # found after 3 frames in one place (within 2 cm); sightings within 6 cm of a known object or
+  # 10 cm of the holding hand are that object; a widened search accepts twice the angle
+  set_points: {down_threshold: 0.05, default_range_m: 1.5, min_range_m: 0.2, max_range_m: 3.0,
+               settle_s: 1.0, consistent_frames: 3, consistent_spread_m: 0.02,
+               known_object_radius_m: 0.06, hand_radius_m: 0.1, widened_factor: 2.0}
+  gains: {head_gain: 5.0}
+leave_condition: {condition: elapsed, parameters: {duration_s: 4.0}}
 commands:
   - {command: activate, resource: head_stereo_camera}
   - {command: activate, resource: microphone_array}

@@ -11,5 +11,6 @@ resources:
 hybrid_motion:
   controller: head_scan
   control_frame: H
-  target: sound_direction
-leave_condition: {condition: search_finished, parameters: {timeout_s: 4.0}}
+  set_points: {scan_amplitude_deg: 25.0, scan_period_s: 2.0}
+  gains: {head_gain: 5.0}
+leave_condition: {condition: elapsed, parameters: {duration_s: 4.0}}

@@ -10,5 +10,8 @@ resources:
 hybrid_motion:
   controller: transport
   control_frame: W
-  target: place_point
+  # lift straight up to within 3 cm of the carrying height (unless already within 5 cm above
+  # the place), then across, at 0.6 of the tcp speed limit
+  set_points: {lift_tolerance_m: 0.03, place_radius_m: 0.05}
+  gains: {speed_fraction: 0.6}
 leave_condition: {condition: at_place, parameters: {tolerance_m: 0.015}}

@@ -77,8 +77,7 @@ void RunDecision(benchmark::State& state, decision::DecisionPolicy policy) {
   const auto scores = RandomScores(net.places().size());
   decision::DecisionUnit unit(net, {policy, 0.0, 0.0});
   const petri::Marking marking = net.InitialMarking();
-  petri::NetSignals signals;
-  signals.left_skills = {"s"};
+  const petri::NetSignals signals = petri::SignalsFromNames(net, {}, {}, {"s"});
   for (auto _ : state) {
     decision::DecisionStep step = unit.Decide(marking, signals, scores, 0.0);
     benchmark::DoNotOptimize(step.fire.data());

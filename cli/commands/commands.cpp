@@ -13,6 +13,7 @@
 #include "cli/commands/run_command.h"
 #include "cli/commands/scene_command.h"
 #include "cli/commands/sweep_command.h"
+#include "cli/commands/vocabulary_command.h"
 
 namespace kitchensim::cli {
 
@@ -30,6 +31,7 @@ void AddAllCommands(CLI::App& app, CommandContext& context) {
   AddSweepCommand(app, context);
   AddMergeCommand(app, context);
   AddReplayCommand(app, context);
+  AddVocabularyCommand(app, context);
 }
 
 }  // namespace kitchensim::cli

@@ -7,6 +7,7 @@
 #include "common/input_error.h"
 #include "control/petri/net_export.h"
 #include "control/petri/net_loader.h"
+#include "control/task/task_definition.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -33,7 +34,13 @@ std::vector<std::string> Findings(const control::petri::PetriNet& net) {
 }
 
 void Run(const NetOptions& options, CommandContext& context) {
-  const control::petri::PetriNet net = control::petri::LoadNetFile(options.task);
+  // a task file (a net with skills) is checked whole: skills, resources, every vocabulary name
+  const YamlNode root = YamlNode::LoadFile(options.task);
+  std::shared_ptr<const control::TaskDefinition> task;
+  if (root.IsMap() && root.Has("skills")) {
+    task = control::TaskDefinition::Load(options.task, control::StandardVocabulary());
+  }
+  const control::petri::PetriNet net = task ? task->net() : control::petri::LoadNet(root);
   std::string text;
   if (options.format == "text") {
     text = control::petri::FormatNetText(net);
@@ -60,7 +67,9 @@ void Run(const NetOptions& options, CommandContext& context) {
 void AddNetCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<NetOptions>();
   CLI::App* command = app.add_subcommand(
-      "net", "Validate a Petri-net task and print it with its conflicts and dead ends");
+      "net",
+      "Validate a Petri-net task (a task file whole: its skills, resources and every vocabulary "
+      "name) and print it with its conflicts and dead ends");
   command->add_option("task", options->task, "the task net (YAML)")->required();
   command->add_option("--format", options->format, "text, dot (Graphviz) or pnml (ISO/IEC 15909-2)")
       ->check(CLI::IsMember({"text", "dot", "pnml"}))

@@ -31,9 +31,8 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "Output folder for trace.csv, events.csv, run.json")
       ->capture_default_str();
   cmd->add_option("--policy", options->policy,
-                  "Decision policy of the task: global, local, head-only, hand-only, random "
-                  "(none: the scenario's)")
-      ->check(CLI::IsMember(KnownPolicies()))
+                  "Decision policy of the task: global, local, random, or one of the task file's "
+                  "policies such as head-only, hand-only (none: the scenario's)")
       ->capture_default_str();
   cmd->callback([options, &context] {
     const std::filesystem::path path = options->scenario.empty()
@@ -41,6 +40,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
                                            : std::filesystem::path(options->scenario);
     sim::MeshCache meshes;
     const Scenario scenario = LoadScenario(path, meshes);
+    CheckPolicy(scenario, options->policy);
     EpisodeOutputs outputs;
     outputs.dir = options->out;
     const auto start = std::chrono::steady_clock::now();
@@ -63,7 +63,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
                 << ", impacts: " << s.impacts << ", disturbances: " << s.disturbances << "\n";
     if (scenario.task) {
       std::snprintf(line, sizeof(line),
-                    "  task: %d transitions, %d camera switches, %d corrections, %d collisions, "
+                    "  task: %d transitions, %d switches, %d corrections, %d collisions, "
                     "object %.3f m from B\n",
                     s.transitions, s.switches, s.corrections, s.collisions, s.place_error_m);
       context.out << line;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cli/episode.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
@@ -79,6 +80,14 @@ Scenario ScenarioTemplate::Instantiate(const SweepSpec& spec,
 }
 
 void ScenarioTemplate::CheckRanges(const SweepSpec& spec, sim::MeshCache& meshes) const {
+  const std::vector<std::string> known = PolicyNames(base_);
+  for (std::size_t i = 0; i < spec.policies.size(); ++i) {
+    if (std::find(known.begin(), known.end(), spec.policies[i]) != known.end()) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw InputError(spec.file.string(), spec.policy_lines[i], "policies",
+                     "unknown policy '" + spec.policies[i] + "': the scenario's task has " + list);
+  }
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const SweepParameter& p = spec.parameters[i];
     std::vector<std::string> extremes = p.distribution.values;

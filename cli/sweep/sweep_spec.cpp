@@ -116,20 +116,18 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::filesystem::path& f
     spec.seed = static_cast<std::uint64_t>(v);
   }
   spec.policies = {"none"};
+  spec.policy_lines = {0};
   if (auto policies = root.Find("policies")) {
     spec.policies.clear();
-    const auto& known = KnownPolicies();
+    spec.policy_lines.clear();
+    // the names are checked against the scenario's task (ScenarioTemplate::CheckRanges)
     for (const YamlNode& p : policies->Elements()) {
       const std::string name = p.AsString();
-      if (std::find(known.begin(), known.end(), name) == known.end()) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        p.Fail("unknown policy '" + name + "': expected one of " + list);
-      }
       if (std::find(spec.policies.begin(), spec.policies.end(), name) != spec.policies.end()) {
         p.Fail("policy '" + name + "' is listed twice");
       }
       spec.policies.push_back(name);
+      spec.policy_lines.push_back(p.line());
     }
     if (spec.policies.empty()) policies->Fail("expected at least one policy");
   }

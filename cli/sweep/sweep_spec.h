@@ -36,7 +36,7 @@ struct SweepParameter {
 ///   seed: 1                                 the sweep seed; episode k's seed is
 ///                                           DeriveSeed(seed, k)
 ///   policies: [none]                        compared paired, on the same draws; see
-///                                           KnownPolicies()
+///                                           PolicyNames(scenario)
 ///   parameters:                             keyed by dotted path in the scenario, in file order
 ///     duration_s: {uniform: [0.5, 1.0]}
 ///     disturbances[0].drop.time: {normal: {mean: 1.5, stddev: 0.2, min: 1, max: 2}}
@@ -52,6 +52,7 @@ struct SweepSpec {
   std::int64_t episodes = 0;
   std::uint64_t seed = 1;
   std::vector<std::string> policies;
+  std::vector<int> policy_lines;  ///< where each policy is named (0 for the implied "none")
   std::vector<SweepParameter> parameters;
 };
 

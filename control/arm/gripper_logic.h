@@ -61,6 +61,8 @@ class GripperLogic {
   void Open();
   /// Start closing (from any state).
   void Close();
+  /// The force limit of every command from now on [N] (a skill's grip force).
+  void set_grip_force(double force_N) { options_.grip_force = force_N; }
   /// Advances the state with this tick's reading and returns the command for the next tick.
   GripperCommand Update(const GripperReading& reading);
 

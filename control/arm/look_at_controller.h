@@ -42,6 +42,9 @@ class LookAtController {
   /// model's velocity limits with one common scale; zero off the head chain. rad/s.
   Eigen::VectorXd Rate(const Eigen::VectorXd& q, const Eigen::VectorXd& goal) const;
 
+  /// The gain of the next Rate() calls [1/s].
+  void set_rate_gain(double gain) { options_.rate_gain = gain; }
+
   /// The angle between the camera's optical axis at q and the direction to p_BT, rad.
   double AngleTo(const Eigen::VectorXd& q, const Eigen::Vector3d& p_BT) const;
   const KinematicChain& chain() const { return chain_; }

@@ -54,6 +54,12 @@ class ResolvedRateController {
   Eigen::VectorXd Step(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_AD,
                        const Vector6d& V_AD_ff, double dt);
 
+  /// The gains of the next Steps (a skill's own) [1/s].
+  void set_gains(double position_gain, double orientation_gain) {
+    options_.position_gain = position_gain;
+    options_.orientation_gain = orientation_gain;
+  }
+
   /// The damping used in the last Step, m/rad (0 away from singularities).
   double last_damping() const { return last_damping_; }
   const KinematicChain& chain() const { return chain_; }

@@ -86,7 +86,7 @@ std::vector<double> DecisionUnit::CostToGoal(int process, const std::vector<Plac
     for (const auto& edge : net_->successors()[p]) {
       const petri::Guard& guard = net_->transitions()[edge.transition].guard;
       if (signals && guard.kind == petri::GuardKind::kCondition &&
-          signals->conditions.count(guard.name) == 0) {
+          !signals->holds(edge.transition)) {
         continue;
       }
       const double w = std::max(0.0, 1.0 - scores.at(edge.to).utility());
@@ -167,7 +167,17 @@ DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::Ne
     for (int t : group) {
       if (IsMandatory(net.transitions()[t])) mandatory.push_back(t);
     }
-    const std::vector<int>& choices = mandatory.empty() ? group : mandatory;
+    std::vector<int> choices = mandatory.empty() ? group : mandatory;
+    // a policy's excluded alternatives drop out while another remains
+    const auto excluded = [&](int t) {
+      for (const petri::Arc& out : net.transitions()[t].outputs) {
+        if (!IsPermit(net, out.place) && scores.at(out.place).excluded) return true;
+      }
+      return false;
+    };
+    if (std::any_of(choices.begin(), choices.end(), [&](int t) { return !excluded(t); })) {
+      choices.erase(std::remove_if(choices.begin(), choices.end(), excluded), choices.end());
+    }
     const int current = TaskInput(net, choices.front());
     if (choices.size() == 1 && !mandatory.empty()) {
       step.fire.push_back(choices.front());

@@ -14,6 +14,9 @@ namespace kitchensim::control::decision {
 struct PlaceScore {
   double efficiency = 1.0;
   double affinity = 1.0;
+  /// A policy rules the place out (a fixed-sensor baseline and a skill that needs the other
+  /// sensor): a transition into it is never chosen while another alternative remains.
+  bool excluded = false;
   double utility() const { return efficiency * affinity; }
 };
 

@@ -87,6 +87,7 @@ void PetriNet::Validate() const {
     }
     check_arcs(tr, tr.inputs);
     check_arcs(tr, tr.outputs);
+    check_arcs(tr, tr.inhibitors);
     const bool has_task_input = std::any_of(tr.inputs.begin(), tr.inputs.end(), [&](const Arc& a) {
       return !IsPermit(processes_, a.place);
     });
@@ -137,23 +138,47 @@ Marking PetriNet::InitialMarking() const {
 
 bool PetriNet::IsEnabled(const Marking& marking, int transition, const NetSignals& signals) const {
   const Transition& t = transitions_.at(transition);
+  if (!IsTokenEnabled(marking, transition)) return false;
+  return t.guard.kind == GuardKind::kAlways || signals.holds(transition);
+}
+
+bool PetriNet::IsTokenEnabled(const Marking& marking, int transition) const {
+  const Transition& t = transitions_.at(transition);
   for (const Arc& in : t.inputs) {
     if (marking.at(in.place) < in.weight) return false;
   }
-  switch (t.guard.kind) {
-    case GuardKind::kAlways:
-      return true;
-    case GuardKind::kEvent:
-      return signals.events.count(t.guard.name) > 0;
-    case GuardKind::kCondition:
-      return signals.conditions.count(t.guard.name) > 0;
-    case GuardKind::kLeave:
-      return std::any_of(t.inputs.begin(), t.inputs.end(), [&](const Arc& in) {
-        const std::string& skill = places_[in.place].skill;
-        return !skill.empty() && signals.left_skills.count(skill) > 0;
-      });
+  for (const Arc& inhibitor : t.inhibitors) {
+    if (marking.at(inhibitor.place) >= inhibitor.weight) return false;
   }
-  return false;
+  return true;
+}
+
+NetSignals SignalsFromNames(const PetriNet& net, const std::set<std::string>& events,
+                            const std::set<std::string>& conditions,
+                            const std::set<std::string>& left_skills) {
+  NetSignals signals;
+  for (const Transition& t : net.transitions()) {
+    bool holds = false;
+    switch (t.guard.kind) {
+      case GuardKind::kAlways:
+        holds = true;
+        break;
+      case GuardKind::kEvent:
+        holds = events.count(t.guard.name) > 0;
+        break;
+      case GuardKind::kCondition:
+        holds = conditions.count(t.guard.name) > 0;
+        break;
+      case GuardKind::kLeave:
+        holds = std::any_of(t.inputs.begin(), t.inputs.end(), [&](const Arc& in) {
+          const std::string& skill = net.places()[in.place].skill;
+          return !skill.empty() && left_skills.count(skill) > 0;
+        });
+        break;
+    }
+    signals.guard_holds.push_back(holds ? 1 : 0);
+  }
+  return signals;
 }
 
 std::vector<int> PetriNet::Enabled(const Marking& marking, const NetSignals& signals) const {

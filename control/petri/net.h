@@ -17,6 +17,7 @@ enum class GuardKind {
 struct Guard {
   GuardKind kind = GuardKind::kAlways;
   std::string name;  ///< the event or condition name; empty otherwise
+  int line = 0;      ///< where it is written
 };
 
 /// A weighted arc between a place and a transition.
@@ -43,6 +44,15 @@ struct Transition {
   /// An optional switch between alternatives: it may fire but need not, so the decision unit
   /// compares it with staying in the current place (the head/hand camera switch of sec. 5.2).
   bool optional_switch = false;
+  /// Inhibitor arcs: the transition is enabled only while each of these places holds fewer
+  /// tokens than the arc's weight.
+  std::vector<Arc> inhibitors;
+  /// Among enabled transitions competing for tokens, only those of the highest priority are
+  /// alternatives (a fixed priority the net states; 0 by default).
+  int priority = 0;
+  /// An optional switch is not an alternative before its input place has been held this long:
+  /// the skill's sensors get time for their first measurements [s].
+  double min_dwell_s = 0.0;
   int line = 0;
 };
 
@@ -59,11 +69,14 @@ struct Process {
   int line = 0;
 };
 
-/// Signals the episode runner gathers in one tick, for the guards.
+/// Which guards hold this tick: one entry per transition (indexed like PetriNet::transitions()),
+/// as the task layer evaluates its conditions, events and leave conditions. A missing entry is
+/// false; kAlways guards hold whatever it says.
 struct NetSignals {
-  std::set<std::string> events;
-  std::set<std::string> conditions;
-  std::set<std::string> left_skills;  ///< skills whose leave condition holds
+  std::vector<char> guard_holds;
+  bool holds(int transition) const {
+    return transition < static_cast<int>(guard_holds.size()) && guard_holds[transition] != 0;
+  }
 };
 
 using Marking = std::vector<int>;  ///< tokens per place, indexed like PetriNet::places()
@@ -89,6 +102,8 @@ class PetriNet {
   Marking InitialMarking() const;
   /// Token-enabled and guard satisfied.
   bool IsEnabled(const Marking& marking, int transition, const NetSignals& signals) const;
+  /// Its input places hold enough tokens and its inhibitor places few enough (guard aside).
+  bool IsTokenEnabled(const Marking& marking, int transition) const;
   /// Every enabled transition, in net order.
   std::vector<int> Enabled(const Marking& marking, const NetSignals& signals) const;
   /// Fires `transition`. @throws std::logic_error when it is not token-enabled.
@@ -132,6 +147,13 @@ class PetriNet {
   std::vector<Process> processes_;
   std::vector<std::vector<Edge>> successors_;
 };
+
+/// Signals from names, for tests and hand-driven nets: a leave guard holds when the skill of one
+/// of its inputs is in `left_skills`, an event guard when its name is in `events`, a condition
+/// guard when its name is in `conditions`.
+NetSignals SignalsFromNames(const PetriNet& net, const std::set<std::string>& events,
+                            const std::set<std::string>& conditions,
+                            const std::set<std::string>& left_skills);
 
 const char* ToString(GuardKind kind);
 /// "leave", "event sound_fell", "condition T1", "always".

@@ -32,17 +32,26 @@ int ProcessIndex(const std::vector<Process>& processes, const YamlNode& node) {
   node.Fail("unknown process '" + name + "' (the processes are: " + names + ")");
 }
 
+// A condition guard may carry the condition's parameters beside its name; the task layer
+// (control/task/task_definition.h) checks them against its vocabulary.
 Guard ParseGuard(const YamlNode& node) {
   if (node.IsScalar()) {
     const std::string s = node.AsString();
-    if (s == "always") return Guard{GuardKind::kAlways, ""};
-    if (s == "leave") return Guard{GuardKind::kLeave, ""};
-    node.Fail("expected 'always', 'leave', {event: NAME} or {condition: NAME}, found '" + s + "'");
+    if (s == "always") return Guard{GuardKind::kAlways, "", node.line()};
+    if (s == "leave") return Guard{GuardKind::kLeave, "", node.line()};
+    node.Fail("expected 'always', 'leave', {event: NAME} or {condition: NAME, ...}, found '" + s +
+              "'");
   }
-  node.ExpectKeys({"event", "condition"});
-  if (node.Keys().size() != 1) node.Fail("expected exactly one of 'event' or 'condition'");
-  if (auto e = node.Find("event")) return Guard{GuardKind::kEvent, Name(*e)};
-  return Guard{GuardKind::kCondition, Name(node.Get("condition"))};
+  if (!node.IsMap()) node.Fail("expected 'always', 'leave', {event: NAME} or {condition: NAME}");
+  const auto event = node.Find("event");
+  const auto condition = node.Find("condition");
+  if (event && condition) node.Fail("expected one of 'event' or 'condition', not both");
+  if (event) {
+    node.ExpectKeys({"event"});
+    return Guard{GuardKind::kEvent, Name(*event), node.line()};
+  }
+  if (!condition) node.Fail("expected 'event' or 'condition' in the guard");
+  return Guard{GuardKind::kCondition, Name(*condition), node.line()};
 }
 
 class NetReader {
@@ -50,7 +59,9 @@ class NetReader {
   explicit NetReader(const YamlNode& root) : root_(root) {}
 
   PetriNet Read() {
-    root_.ExpectKeys({"net", "description", "goal", "processes", "places", "transitions"});
+    // the task layer's sections (control/task/task_definition.h) stand beside the net's
+    root_.ExpectKeys({"net", "description", "goal", "processes", "places", "transitions", "skills",
+                      "resources", "robot", "hearing", "association", "policies", "conditions"});
     const std::string name = Name(root_.Get("net"));
     ReadProcesses();
     for (const YamlNode& node : root_.Get("places").Elements()) ReadPlace(node);
@@ -171,7 +182,8 @@ class NetReader {
   }
 
   void ReadTransition(const YamlNode& node) {
-    node.ExpectKeys({"name", "from", "to", "guard", "switch", "preempts", "resumes"});
+    node.ExpectKeys({"name", "from", "to", "guard", "switch", "preempts", "resumes", "inhibitors",
+                     "priority", "min_dwell_s", "effects"});
     Transition t;
     t.name = Name(node.Get("name"));
     t.line = node.line();
@@ -189,6 +201,16 @@ class NetReader {
     if (auto to = node.Find("to")) t.outputs = ReadArcs(*to);
     if (auto g = node.Find("guard")) t.guard = ParseGuard(*g);
     t.optional_switch = node.GetBool("switch", false);
+    if (auto i = node.Find("inhibitors")) t.inhibitors = ReadArcs(*i);
+    if (auto p = node.Find("priority")) {
+      const std::int64_t priority = p->AsInt();
+      if (priority < -1000 || priority > 1000) p->Fail("expected a priority from -1000 to 1000");
+      t.priority = static_cast<int>(priority);
+    }
+    if (auto d = node.Find("min_dwell_s")) {
+      if (!t.optional_switch) d->Fail("only an optional switch ('switch: true') has a dwell time");
+      t.min_dwell_s = d->AsDoubleIn(0.0, 3600.0);
+    }
 
     // a transition of a preemptible process reads that process's permit
     const int process = places_[t.inputs.front().place].process;
@@ -232,5 +254,7 @@ PetriNet LoadNetFile(const std::filesystem::path& path) {
 PetriNet LoadNetString(const std::string& text, const std::string& name) {
   return NetReader(YamlNode::LoadString(text, name)).Read();
 }
+
+PetriNet LoadNet(const YamlNode& root) { return NetReader(root).Read(); }
 
 }  // namespace kitchensim::control::petri

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "common/yaml_node.h"
 #include "control/petri/net.h"
 
 namespace kitchensim::control::petri {
@@ -25,9 +26,15 @@ namespace kitchensim::control::petri {
 ///       - {name: to_hand, from: [approach_head], to: [approach_hand], switch: true}
 ///       - {name: merge, from: [{place: a, weight: 2}], to: [b]}
 ///
-/// `guard` is `always` (the default), `leave`, `{event: NAME}` or `{condition: NAME}`.
-/// `switch: true` marks an optional switch between alternatives. `preempts: P` / `resumes: P`
-/// take / give back the permit of the preemptible process P (see petri::Process).
+/// `guard` is `always` (the default), `leave`, `{event: NAME}` or `{condition: NAME, ...}` (the
+/// condition's parameters beside its name). `switch: true` marks an optional switch between
+/// alternatives, `min_dwell_s` its dwell time. `preempts: P` / `resumes: P` take / give back the
+/// permit of the preemptible process P (see petri::Process). `inhibitors: [places]` are
+/// inhibitor arcs, `priority: N` a fixed priority among competing transitions.
+///
+/// A task file is a net with the task layer's sections beside it (skills, resources, robot,
+/// hearing, association, policies, conditions) and `effects` on transitions; this loader reads the
+/// net and leaves those to control/task/task_definition.h.
 ///
 /// @throws InputError naming file, line and key: unknown keys, an arc to an unknown place, a
 ///         transition without input, an unknown process, an unreachable goal, and what
@@ -35,5 +42,7 @@ namespace kitchensim::control::petri {
 PetriNet LoadNetFile(const std::filesystem::path& path);
 /// `name` stands in for the file name in messages.
 PetriNet LoadNetString(const std::string& text, const std::string& name);
+/// From a parsed file.
+PetriNet LoadNet(const YamlNode& root);
 
 }  // namespace kitchensim::control::petri

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+
 #include "control/skills/skill.h"
 
 namespace kitchensim::control {
@@ -25,6 +27,8 @@ class MemoryFactor {
   void OnAbort();
   void OnSuccess();
   void Reset() { value_ = config_.initial; }
+  /// A value carried over (clamped to [minimum, maximum]).
+  void Set(double value) { value_ = std::clamp(value, config_.minimum, config_.maximum); }
 
  private:
   MemoryFactorConfig config_;

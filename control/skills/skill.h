@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/yaml_node.h"
 #include "control/fuzzy/rule_base.h"
 
 namespace kitchensim::control {
@@ -32,6 +33,7 @@ struct SkillResource {
   std::shared_ptr<const fuzzy::RuleBase> rule_base;  ///< null: the quality is `quality`
   std::string rule_base_path;                        ///< as resolved, for messages and traces
   double quality = 1.0;                              ///< constant quality in [0, 1]
+  int line = 0;                                      ///< where it is written
 };
 
 /// One column of eq. (7): cooperative resources providing the same kind of measurement; the
@@ -41,25 +43,34 @@ struct ResourceColumn {
   std::vector<SkillResource> cooperative;
 };
 
-/// HM of eq. (1): what the continuous control needs to run the skill.
+/// HM of eq. (1): what the continuous control needs to run the skill. The controller is a name
+/// of the task vocabulary (control/task/vocabulary.h); its set-points and gains are typed
+/// parameters the vocabulary checks when a task binds the skill, so they are kept here as written.
 struct HybridMotion {
-  std::string controller;     ///< the control law by name (the arm module resolves it)
-  std::string control_frame;  ///< monogram frame letter(s) the set-points are expressed in
-  std::string target;         ///< optional symbolic target, e.g. "object_estimate"
-  std::map<std::string, std::vector<double>> set_points;  ///< SI units, names carry others
-  std::map<std::string, double> gains;
+  std::string controller;     ///< the control law by name
+  std::string control_frame;  ///< the frame the controller works in, as the file states it
+                              ///< (checked against the controller's own); empty when not stated
+  std::optional<YamlNode> set_points;  ///< `set_points:` as written (SI units, names carry others)
+  std::optional<YamlNode> gains;       ///< `gains:` as written
+  int line = 0;                        ///< of the controller's name
+  int control_frame_line = 0;
 };
 
-/// lambda of eq. (1): a named predicate the episode runner evaluates, with its parameters.
+/// lambda of eq. (1): a condition of the task vocabulary with its parameters as written.
 struct LeaveCondition {
   std::string condition;
-  std::map<std::string, double> parameters;
+  std::optional<YamlNode> parameters;
+  std::optional<YamlNode> node;  ///< the whole `leave_condition:` map, for messages
+  int line = 0;
 };
 
 /// One command of tau: a verb applied to a resource when the skill starts.
 struct SkillCommand {
-  std::string verb;  ///< activate, deactivate, open, close, start, stop, reset
+  /// activate: the skill reads the resource's measurements (a corrective move watches a camera);
+  /// open, close: the gripper opens or closes as the skill starts
+  std::string verb;
   std::string resource;
+  int line = 0;
 };
 
 /// Bounds and steps of the memory factor m of eq. (6). See MemoryFactor for the defaults and
@@ -84,6 +95,9 @@ struct Skill {
   LeaveCondition leave_condition;
   std::vector<SkillCommand> commands;
   MemoryFactorConfig memory;
+  /// A run held longer than this fails the task with "timeout in <skill>" (none: only the
+  /// episode's time limit ends it) [s].
+  std::optional<double> timeout_s;
   std::string file;  ///< where it was defined
   int line = 0;
 };

@@ -16,8 +16,7 @@ namespace kitchensim::control {
 namespace {
 
 const std::set<std::string> kFrames = {"W", "B", "E", "H", "C", "P", "M", "O"};
-const std::set<std::string> kVerbs = {"activate", "deactivate", "open", "close",
-                                      "start",    "stop",       "reset"};
+const std::set<std::string> kVerbs = {"activate", "open", "close"};
 
 bool IsIdentifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -63,7 +62,7 @@ class SkillLibraryBuilder {
  private:
   void AddSkill(const YamlNode& node) {
     node.ExpectKeys({"skill", "description", "goals", "comparison", "affinity", "resources",
-                     "hybrid_motion", "leave_condition", "commands", "memory"});
+                     "hybrid_motion", "leave_condition", "commands", "memory", "timeout_s"});
     Skill skill;
     skill.file = node.file();
     skill.line = node.line();
@@ -86,6 +85,7 @@ class SkillLibraryBuilder {
     ParseLeaveCondition(node.Get("leave_condition"), skill.leave_condition);
     if (auto c = node.Find("commands")) ParseCommands(*c, skill.commands);
     if (auto m = node.Find("memory")) ParseMemory(*m, skill.memory);
+    if (auto t = node.Find("timeout_s")) skill.timeout_s = t->AsDoubleIn(0.01, 1e6);
     library_.skills_.push_back(std::move(skill));
     comparison_lines_.push_back(node.Has("comparison") ? node.Get("comparison").line()
                                                        : node.line());
@@ -137,6 +137,7 @@ class SkillLibraryBuilder {
         SkillResource resource;
         const YamlNode id = r.Get("resource");
         resource.id = Identifier(id);
+        resource.line = id.line();
         if (!seen.insert(resource.id).second) id.Fail("resource listed twice in this skill");
         const auto rule_base = r.Find("rule_base");
         const auto quality = r.Find("quality");
@@ -166,50 +167,35 @@ class SkillLibraryBuilder {
   }
 
   static void ParseHybridMotion(const YamlNode& node, HybridMotion& hm) {
-    node.ExpectKeys({"controller", "control_frame", "target", "set_points", "gains"});
+    node.ExpectKeys({"controller", "control_frame", "set_points", "gains"});
     hm.controller = Identifier(node.Get("controller"));
-    const YamlNode frame = node.Get("control_frame");
-    hm.control_frame = frame.AsString();
-    if (!kFrames.count(hm.control_frame)) {
-      frame.Fail("expected one of the frames " + JoinSet(kFrames) + ", found '" + hm.control_frame +
-                 "'");
-    }
-    if (auto t = node.Find("target")) hm.target = Identifier(*t);
-    if (auto sp = node.Find("set_points")) {
-      for (const std::string& key : sp->Keys()) {
-        const YamlNode value = sp->Get(key);
-        if (!IsIdentifier(key)) value.Fail("expected a set-point name of letters, digits and '_'");
-        hm.set_points[key] =
-            value.IsSequence() ? value.AsDoubles() : std::vector<double>{value.AsDouble()};
-        if (hm.set_points[key].empty()) value.Fail("expected at least one number");
+    hm.line = node.Get("controller").line();
+    if (const auto frame = node.Find("control_frame")) {
+      hm.control_frame = frame->AsString();
+      hm.control_frame_line = frame->line();
+      if (!kFrames.count(hm.control_frame)) {
+        frame->Fail("expected one of the frames " + JoinSet(kFrames) + ", found '" +
+                    hm.control_frame + "'");
       }
     }
-    if (auto gains = node.Find("gains")) {
-      for (const std::string& key : gains->Keys()) {
-        const YamlNode value = gains->Get(key);
-        if (!IsIdentifier(key)) value.Fail("expected a gain name of letters, digits and '_'");
-        hm.gains[key] = value.AsDouble();
-      }
-    }
+    // the controller's typed parameters are checked by the task vocabulary
+    hm.set_points = node.Find("set_points");
+    hm.gains = node.Find("gains");
   }
 
   static void ParseLeaveCondition(const YamlNode& node, LeaveCondition& lambda) {
     node.ExpectKeys({"condition", "parameters"});
     lambda.condition = Identifier(node.Get("condition"));
-    if (auto p = node.Find("parameters")) {
-      for (const std::string& key : p->Keys()) {
-        const YamlNode value = p->Get(key);
-        if (!IsIdentifier(key)) value.Fail("expected a parameter name of letters, digits and '_'");
-        lambda.parameters[key] = value.AsDouble();
-      }
-    }
+    lambda.parameters = node.Find("parameters");
+    lambda.node = node;
+    lambda.line = node.line();
   }
 
   static void ParseCommands(const YamlNode& node, std::vector<SkillCommand>& commands) {
     for (const YamlNode& c : node.Elements()) {
       c.ExpectKeys({"command", "resource"});
       const YamlNode verb = c.Get("command");
-      SkillCommand command{verb.AsString(), Identifier(c.Get("resource"))};
+      SkillCommand command{verb.AsString(), Identifier(c.Get("resource")), c.line()};
       if (!kVerbs.count(command.verb)) {
         verb.Fail("expected one of " + JoinSet(kVerbs) + ", found '" + command.verb + "'");
       }

@@ -62,6 +62,10 @@ class SkillState {
   /// A run of the skill succeeded: its memory factor increases.
   void OnSuccess(std::size_t skill_index) { memory_.at(skill_index).OnSuccess(); }
   double memory_factor(std::size_t skill_index) const { return memory_.at(skill_index).value(); }
+  /// Sets a skill's memory factor (carried over from an earlier episode), clamped to its bounds.
+  void SetMemoryFactor(std::size_t skill_index, double value) {
+    memory_.at(skill_index).Set(value);
+  }
 
   const SkillLibrary& library() const { return *library_; }
 

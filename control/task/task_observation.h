@@ -33,11 +33,23 @@ struct ObjectSighting {
   /// the camera points where the object was. A camera that looks elsewhere (the head turned to
   /// a sound) has not lost the object to an occluder.
   bool expected_in_view = false;
+  /// Evidence of an occlusion: the camera works, saw the object and still points where it was,
+  /// but has missed it in its last frames (TaskResource::occlusion_frames), and it was not lost
+  /// below the near end of the working range (too close to see is no occlusion).
+  bool occluded = false;
 };
+
+/// Evidence of an occlusion in a sighting: the camera works, has seen the object and still points
+/// where it was, but has missed it in at least `frames` frames in a row, and it was not lost below
+/// the near end of the working range (too close to see is no occlusion).
+inline bool OcclusionEvidence(const ObjectSighting& s, int frames) {
+  return s.link_up && s.seen && s.expected_in_view && s.missed_frames >= frames &&
+         !(s.last_range_normalized < 0.0);
+}
 
 /// A sound event as the listening process receives it.
 struct HeardSound {
-  double time_s = 0.0;
+  double time_s = 0.0;      ///< onset [s]
   std::string sound_class;  ///< impact | alarm | unknown
   double confidence = 0.0;
   Eigen::Vector3d u_W = Eigen::Vector3d::UnitX();  ///< estimated direction from the array
@@ -53,8 +65,9 @@ struct TaskObservation {
   double time_s = 0.0;
   Eigen::VectorXd q;  ///< joint positions in the kinematic model's order [rad or m]
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the robot base in the world
-  ObjectSighting head_stereo;
-  ObjectSighting palm;
+  /// The newest sighting of each camera resource, indexed like the task's resources
+  /// (TaskResources); entries of other kinds stay default.
+  std::vector<ObjectSighting> sightings;
   std::vector<HeardSound> sounds;  ///< completed this tick
   bool microphones_up = true;
   double gripper_width_m = 0.0;

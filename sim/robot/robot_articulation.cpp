@@ -7,6 +7,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -584,6 +585,19 @@ std::vector<std::unique_ptr<RobotArticulation>> PlaceSceneRobots(PhysicsWorld& w
     robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
   }
   return robots;
+}
+
+}  // namespace kitchensim::sim
+
+namespace kitchensim::sim {
+
+bool RobotArticulation::IsFingerJoint(int joint) const {
+  return std::find(impl_->fingers.begin(), impl_->fingers.end(), joint) != impl_->fingers.end();
+}
+
+std::optional<Eigen::Isometry3d> RobotArticulation::ForceTorqueFramePose() const {
+  if (impl_->ft_frame_node < 0) return std::nullopt;
+  return impl_->world->world_pose(impl_->ft_frame_node);
 }
 
 }  // namespace kitchensim::sim

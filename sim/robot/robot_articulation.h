@@ -108,6 +108,10 @@ class RobotArticulation {
 
   /// Nodes of the robot's links, by link name.
   std::optional<int> LinkNode(const std::string& link) const;
+  /// Whether moving joint `joint` is one of the gripper's fingers (driven by CommandGripper).
+  bool IsFingerJoint(int joint) const;
+  /// The force-torque sensor frame S in the world, when the robot has one.
+  std::optional<Eigen::Isometry3d> ForceTorqueFramePose() const;
 
  private:
   struct Impl;

@@ -51,6 +51,8 @@ TEST(CaseStudyTest, BadPolicyAndBadTaskKeysAreInputErrors) {
             2);
   const std::string kitchen =
       (fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml").string();
+  const std::string case_study =
+      (fs::path(KITCHENSIM_SOURCE_DIR) / "assets/tasks/case_study.yaml").string();
   for (const auto& [task, expected] : std::vector<std::pair<std::string, std::string>>{
            {"  object: green_can\n  place: [0.7, -0.2]\n  speed: 3\n", "speed"},
            {"  object: no_such_node\n  place: [0.7, -0.2]\n", "no scene node"},
@@ -60,7 +62,9 @@ TEST(CaseStudyTest, BadPolicyAndBadTaskKeysAreInputErrors) {
            {"  object: green_can\n  place: [0.7, -0.2]\n  carry_height_m: 2\n", "carry_height_m"},
            {"  object: green_can\n  place: [0.7, -0.2]\n  collision_force_n: -1\n",
             "collision_force_n"}}) {
-    std::ofstream(dir / "bad.yaml") << "scene: " << kitchen << "\ntask:\n" << task;
+    std::ofstream(dir / "bad.yaml")
+        << "scene: " << kitchen << "\ntask:\n  file: " << case_study << "\n"
+        << task;
     err.clear();
     EXPECT_EQ(
         RunCli({"run", (dir / "bad.yaml").string(), "--out", (dir / "o").string()}, nullptr, &err),

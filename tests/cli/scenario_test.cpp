@@ -22,6 +22,20 @@ using testing_support::Transitions;
 
 const fs::path kScenarios = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios";
 
+// A numbered scenario's text made to work from another folder: its relative paths made absolute.
+std::string Relocated(const std::string& file) {
+  std::string scenario = ReadFile(kScenarios / file);
+  for (const std::string relative : {"../scenes/", "../tasks/"}) {
+    for (std::size_t at = scenario.find(relative); at != std::string::npos;
+         at = scenario.find(relative, at)) {
+      const std::string absolute = (kScenarios / relative).lexically_normal().string();
+      scenario.replace(at, relative.size(), absolute);
+      at += absolute.size();
+    }
+  }
+  return scenario;
+}
+
 // A column of the last row of trace.csv.
 double LastValue(const fs::path& trace_csv, const std::string& column) {
   std::istringstream in(ReadFile(trace_csv));
@@ -219,10 +233,7 @@ TEST(ScenarioTest, StereoDownTheObjectIsFoundByTouch) {
 // occlusion: the policy ranking sweep's global runs corrected sideways for ever.)
 TEST(ScenarioTest, DroppedStereoFramesAreNoOcclusion) {
   const fs::path dir = TestDir();
-  std::string scenario = ReadFile(kScenarios / "01_pick_and_place.yaml");
-  const std::string scene = "scene: ../scenes/kitchen.yaml";
-  scenario.replace(scenario.find(scene), scene.size(),
-                   "scene: " + (kScenarios / "../scenes/kitchen.yaml").string());
+  std::string scenario = Relocated("01_pick_and_place.yaml");
   scenario +=
       "disturbances:\n"
       "  - sensor_drop: {sensor: head_left, probability: 0.3}\n"
@@ -253,8 +264,9 @@ robots:
   - name: robot
     urdf: )" + (robots / "kitchen_robot.urdf").string() +
                           "\n    pose: {xyz: [0, 0, 0]}\n");
-  std::string scenario = ReadFile(kScenarios / "01_pick_and_place.yaml");
-  const std::string scene = "scene: ../scenes/kitchen.yaml";
+  std::string scenario = Relocated("01_pick_and_place.yaml");
+  const std::string scene =
+      "scene: " + (kScenarios / "../scenes/").lexically_normal().string() + "kitchen.yaml";
   scenario.replace(scenario.find(scene), scene.size(), "scene: scene.yaml");
   WriteFileAtomically(dir / "post.yaml", scenario);
   std::string out;

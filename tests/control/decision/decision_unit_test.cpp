@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <set>
 #include <string>
 
 #include "common/input_error.h"
@@ -32,11 +33,11 @@ std::vector<std::string> Walk(const PetriNet& net, const std::vector<PlaceScore>
   DecisionUnit unit(net, DecisionOptions{policy, 0.0, 0.0});
   std::vector<std::string> visited{"start"};
   for (int tick = 0; tick < 10; ++tick) {
-    NetSignals signals;
+    std::set<std::string> left;
     for (std::size_t p = 0; p < net.places().size(); ++p) {
-      if (marking[p] > 0 && scores[p].utility() > 0.0)
-        signals.left_skills.insert(net.places()[p].skill);
+      if (marking[p] > 0 && scores[p].utility() > 0.0) left.insert(net.places()[p].skill);
     }
+    const NetSignals signals = petri::SignalsFromNames(net, {}, {}, left);
     const DecisionStep step = unit.Decide(marking, signals, scores, 0.01 * tick);
     for (int t : step.fire) {
       net.Fire(marking, t);
@@ -79,8 +80,7 @@ TEST_F(GlobalVersusLocalTest, DijkstraCostsAreTheSumsOfOneMinusUtility) {
   EXPECT_NEAR(cost[net_.PlaceIndex("b")], 0.1, 1e-12);
   EXPECT_NEAR(cost[net_.PlaceIndex("start")], 0.4 + 0.1, 1e-12);
 
-  NetSignals left;
-  left.left_skills = {"start_skill"};
+  const NetSignals left = petri::SignalsFromNames(net_, {}, {}, {"start_skill"});
   const DecisionStep step = unit.Decide(net_.InitialMarking(), left, scores_, 0.0);
   ASSERT_EQ(step.records.size(), 1u);
   const DecisionRecord& r = step.records[0];
@@ -124,8 +124,7 @@ TEST(GlobalDecisionTest, AConditionGuardedExitIsAPathOnlyWhileItsConditionHolds)
   EXPECT_NEAR(unit.CostToGoal(0, scores)[sight], 0.0, 1e-12);  // every path counts
   const NetSignals none;
   EXPECT_NEAR(unit.CostToGoal(0, scores, &none)[sight], 0.7, 1e-12);  // seen, then the grasp
-  NetSignals given_up;
-  given_up.conditions = {"object_not_found"};
+  const NetSignals given_up = petri::SignalsFromNames(net, {}, {"object_not_found"}, {});
   EXPECT_NEAR(unit.CostToGoal(0, scores, &given_up)[sight], 0.0, 1e-12);
 
   // on touch, staying (0.417 + 0.7) beats switching back to sight (1 + 0.7); with the give-up
@@ -176,8 +175,7 @@ TEST(SwitchDecisionTest, LocalSwitchesOnlyWhenTheAlternativeHasHigherUtility) {
 TEST(SwitchDecisionTest, AMandatoryTransitionWinsOverAnOptionalSwitch) {
   const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
   DecisionUnit unit(net, {});
-  NetSignals left;
-  left.left_skills = {"approach_head_stereo"};
+  const NetSignals left = petri::SignalsFromNames(net, {}, {}, {"approach_head_stereo"});
   const DecisionStep step = unit.Decide(net.InitialMarking(), left, ApproachScores(1.0, 1.0), 0.0);
   EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("reached_head")});
 }
@@ -237,9 +235,7 @@ TEST(PreemptionTest, TheMainStepFiresBeforeTheListenerTakesThePermit) {
   DecisionUnit unit(net, {});
   Marking m = net.InitialMarking();
   // in the same tick the localisation finishes and an impact is heard
-  NetSignals signals;
-  signals.left_skills = {"localise_stereo"};
-  signals.events = {"sound"};
+  const NetSignals signals = petri::SignalsFromNames(net, {"sound"}, {}, {"localise_stereo"});
   std::vector<PlaceScore> scores(net.places().size());
   scores[net.PlaceIndex("approach_head")] = {1.0, 0.8};
   scores[net.PlaceIndex("approach_hand")] = {0.5, 1.0};

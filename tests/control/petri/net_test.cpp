@@ -42,11 +42,9 @@ class NetTest : public ::testing::Test {
 TEST_F(NetTest, GuardsDecideWhichTokenEnabledTransitionsAreEnabled) {
   const Marking m = net_.InitialMarking();
   EXPECT_TRUE(net_.Enabled(m, {}).empty());  // every transition waits for a guard
-  NetSignals left;
-  left.left_skills = {"localise_stereo"};
+  const NetSignals left = SignalsFromNames(net_, {}, {}, {"localise_stereo"});
   EXPECT_EQ(net_.Enabled(m, left), (std::vector<int>{T("to_head"), T("to_hand")}));
-  NetSignals impact;
-  impact.events = {"impact"};
+  const NetSignals impact = SignalsFromNames(net_, {"impact"}, {}, {});
   EXPECT_EQ(net_.Enabled(m, impact), std::vector<int>{T("heard")});
 }
 
@@ -63,8 +61,7 @@ TEST_F(NetTest, FiringMovesTokensByArcWeight) {
 
 TEST_F(NetTest, TwoTransitionsCompetingForOneTokenAreAConflict) {
   const Marking m = net_.InitialMarking();
-  NetSignals left;
-  left.left_skills = {"localise_stereo"};
+  const NetSignals left = SignalsFromNames(net_, {}, {}, {"localise_stereo"});
   const auto conflicts = net_.Conflicts(m, net_.Enabled(m, left));
   ASSERT_EQ(conflicts.size(), 1u);
   EXPECT_EQ(conflicts[0], (std::vector<int>{T("to_head"), T("to_hand")}));
@@ -81,8 +78,7 @@ TEST_F(NetTest, ListenerPreemptsTheMainTaskAndGivesItBack) {
   EXPECT_TRUE(net_.IsSuspended(m, 0));
   EXPECT_EQ(net_.ActiveSkillPlaces(m), std::vector<int>{P("react")});
   // main is frozen: its leave condition no longer moves it
-  NetSignals left;
-  left.left_skills = {"localise_stereo"};
+  const NetSignals left = SignalsFromNames(net_, {}, {}, {"localise_stereo"});
   EXPECT_TRUE(net_.Enabled(m, left).empty());
   net_.Fire(m, T("handled"));
   EXPECT_FALSE(net_.IsSuspended(m, 0));

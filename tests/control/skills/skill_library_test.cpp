@@ -75,8 +75,11 @@ TEST(SkillLibraryTest, ParsesEveryPartOfTheSkill) {
   EXPECT_EQ(s.comparison.value, 2.0);
   EXPECT_EQ(s.hybrid_motion.controller, "cartesian_servo");
   EXPECT_EQ(s.hybrid_motion.control_frame, "E");
-  EXPECT_EQ(s.hybrid_motion.set_points.at("standoff_m"), std::vector<double>{0.01});
-  EXPECT_EQ(s.hybrid_motion.gains.at("kp"), 1.0);
+  // the controller's parameters are the task vocabulary's to check: kept as written
+  ASSERT_TRUE(s.hybrid_motion.set_points);
+  EXPECT_EQ(s.hybrid_motion.set_points->Get("standoff_m").AsDouble(), 0.01);
+  ASSERT_TRUE(s.hybrid_motion.gains);
+  EXPECT_EQ(s.hybrid_motion.gains->Get("kp").AsDouble(), 1.0);
   EXPECT_EQ(s.leave_condition.condition, "touched");
   ASSERT_EQ(s.commands.size(), 1u);
   EXPECT_EQ(s.commands[0].verb, "activate");
@@ -108,8 +111,7 @@ TEST(SkillLibraryTest, EveryBadFieldIsAnInputErrorWithLineAndKey) {
       {"column: sensing", "column: 2sensing", "resources[0].column", 5},
       {"rule_base: ../fuzzy/camera_quality.fll", "rule_base: ../fuzzy/none.fll", "", 0},
       {"control_frame: E", "control_frame: Q", "hybrid_motion.control_frame", 10},
-      {"standoff_m: 0.01", "standoff_m: near", "hybrid_motion.set_points.standoff_m", 11},
-      {"kp: 1.0", "kp: .nan", "hybrid_motion.gains.kp", 12},
+      {"controller: cartesian_servo", "controller: 7servo", "hybrid_motion.controller", 9},
       {"condition: touched", "condiiton: touched", "leave_condition.condiiton", 13},
       {"command: activate", "command: explode", "commands[0].command", 14},
       {"goals: [touched]", "goals: [touched]\ncolour: red", "colour", 3},

@@ -7,17 +7,31 @@
 #include <filesystem>
 
 #include "common/input_error.h"
-#include "control/petri/net_loader.h"
+#include "control/task/vocabulary.h"
 
 namespace kitchensim::control {
 namespace {
 
 const std::filesystem::path kAssets = std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets";
 
+// The shipped case study on the default robot, with the local policy.
 struct Shipped {
-  petri::PetriNet net = petri::LoadNetFile(kAssets / "tasks/case_study.yaml");
-  SkillLibrary library = SkillLibrary::LoadDirectory(kAssets / "skills");
-  KinematicModel model = KinematicModel::FromUrdfFile(kAssets / "robots/kitchen_robot.urdf");
+  std::shared_ptr<const TaskDefinition> definition =
+      TaskDefinition::Load(kAssets / "tasks/case_study.yaml", StandardVocabulary());
+  std::shared_ptr<const KinematicModel> kinematics = std::make_shared<const KinematicModel>(
+      KinematicModel::FromUrdfFile(kAssets / "robots/kitchen_robot.urdf"));
+  TaskModel model{definition, kinematics, TaskSpec{}};
+  const TaskPolicy& local = *definition->FindPolicy("local");
+  int head = definition->resources().IndexOf("head_stereo_camera");
+  int palm = definition->resources().IndexOf("palm_camera");
+
+  TaskObservation Observation() const {
+    TaskObservation o;
+    o.q = kinematics->MidRangePositions();
+    o.sightings.resize(definition->resources().size());
+    return o;
+  }
+  TaskExecutive Executive() const { return TaskExecutive(model, local, 1); }
 };
 
 // A camera's sighting of the object at p_WO with the given range position and noise.
@@ -34,38 +48,12 @@ ObjectSighting Seen(const Eigen::Vector3d& p_WO, double range_normalized, double
   return s;
 }
 
-TEST(TaskPolicyTest, NamesRoundTripAndUnknownNamesAreRejected) {
-  for (const char* name : {"global", "local", "head-only", "hand-only", "random"}) {
-    const auto policy = TaskPolicyFromName(name);
-    ASSERT_TRUE(policy) << name;
-    EXPECT_STREQ(TaskPolicyName(*policy), name);
-  }
-  EXPECT_FALSE(TaskPolicyFromName("greedy"));
-}
-
-TEST(TaskExecutiveTest, EveryShippedSkillHasAController) {
+TEST(TaskExecutiveTest, TheShippedTaskHasItsPoliciesAndFixedSensorBaselines) {
   const Shipped s;
-  EXPECT_NO_THROW(TaskExecutive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1));
-}
-
-TEST(TaskExecutiveTest, AnUnknownControllerIsAnInputErrorNamingTheSkillFile) {
-  const Shipped s;
-  const SkillLibrary bad = SkillLibrary::LoadStrings(
-      {{"skill: teleport\ngoals: [anywhere]\naffinity: 1\nresources:\n  - {column: arm, "
-        "cooperative: [{resource: arm, quality: 1}]}\nhybrid_motion: {controller: warp, "
-        "control_frame: W}\nleave_condition: {condition: arrived}\n",
-        "teleport.yaml"}});
-  const petri::PetriNet net = petri::LoadNetString(
-      "net: t\nplaces:\n  - {name: a, skill: teleport, tokens: 1}\n  - b\ntransitions:\n"
-      "  - {name: go, from: [a], to: [b], guard: leave}\nprocesses:\n  - {name: main, goal: b}\n",
-      "t.yaml");
-  try {
-    TaskExecutive(net, bad, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "teleport.yaml");
-    EXPECT_EQ(e.key(), "hybrid_motion.controller");
-  }
+  EXPECT_EQ(s.definition->policy_names(),
+            (std::vector<std::string>{"global", "local", "random", "head-only", "hand-only"}));
+  EXPECT_EQ(s.definition->FindPolicy("head-only")->ignored_resources, std::vector<int>{s.palm});
+  EXPECT_FALSE(s.definition->FindPolicy("greedy"));
 }
 
 // The approach of sec. 5.2 on the decision unit's numbers: localised by stereo, the approach
@@ -73,26 +61,25 @@ TEST(TaskExecutiveTest, AnUnknownControllerIsAnInputErrorNamingTheSkillFile) {
 // the palm camera once that one sees the object well (E*a = 1 > 0.8).
 TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher) {
   const Shipped s;
-  TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
-  TaskObservation o;
-  o.q = s.model.MidRangePositions();
+  TaskExecutive executive = s.Executive();
+  TaskObservation o = s.Observation();
   const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
-  o.head_stereo = Seen(p_WO, 0.4, 0.001);
+  o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
   o.gripper_width_m = 0.08;
   const double dt = 0.01;
   std::vector<std::string> fired;
   for (int tick = 0; tick < 60; ++tick) {
     o.time_s = tick * dt;
-    if (tick == 40) o.palm = Seen(p_WO, 0.5, 0.001);
+    if (tick == 40) o.sightings[s.palm] = Seen(p_WO, 0.5, 0.001);
     const TaskCommand cmd = executive.Tick(o, dt);
     ASSERT_EQ(cmd.q.size(), o.q.size());
     ASSERT_TRUE(cmd.q.allFinite());
-    for (const auto& f : executive.fired()) fired.push_back(f.transition);
+    for (const auto& f : executive.fired()) fired.push_back(f.name);
   }
   ASSERT_GE(fired.size(), 2u);
   EXPECT_EQ(fired[0], "located_head");
   EXPECT_EQ(fired[1], "head_to_hand");
-  EXPECT_EQ(executive.main_skill(), "approach_palm_camera");
+  EXPECT_EQ(executive.process_skill(0), "approach_palm_camera");
 }
 
 // A camera that saw the object and has missed it for three frames since, its link up.
@@ -108,30 +95,22 @@ ObjectSighting LostSighting(double last_range_normalized, bool expected_in_view)
 
 // An object lost below the camera's near range is too close to see, not occluded; lost in the
 // middle of the range, it is occluded.
-TEST(TaskExecutiveTest, OcclusionNeedsTheObjectLostInsideTheWorkingRange) {
-  const Shipped s;
+TEST(OcclusionEvidenceTest, NeedsTheObjectLostInsideTheWorkingRange) {
   for (const double last_range : {-0.3, 0.5}) {
-    TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
-    TaskObservation o;
-    o.q = s.model.MidRangePositions();
-    o.palm = LostSighting(last_range, true);
-    executive.Tick(o, 0.01);
-    EXPECT_EQ(executive.camera_occluded("palm_camera"), last_range > 0) << last_range;
+    EXPECT_EQ(OcclusionEvidence(LostSighting(last_range, true), 2), last_range > 0) << last_range;
   }
 }
 
 // A camera that points elsewhere (the head turned to a sound) has not lost the object to an
-// occluder: no corrective move for it.
-TEST(TaskExecutiveTest, OcclusionNeedsTheCameraPointingAtTheObject) {
-  const Shipped s;
+// occluder: no corrective move for it. One missed frame is not yet evidence (with 2 required).
+TEST(OcclusionEvidenceTest, NeedsTheCameraPointingAtTheObjectForEnoughFrames) {
   for (const bool in_view : {false, true}) {
-    TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
-    TaskObservation o;
-    o.q = s.model.MidRangePositions();
-    o.head_stereo = LostSighting(0.5, in_view);
-    executive.Tick(o, 0.01);
-    EXPECT_EQ(executive.camera_occluded("head_stereo_camera"), in_view) << in_view;
+    EXPECT_EQ(OcclusionEvidence(LostSighting(0.5, in_view), 2), in_view) << in_view;
   }
+  ObjectSighting once = LostSighting(0.5, true);
+  once.missed_frames = 1;
+  EXPECT_FALSE(OcclusionEvidence(once, 2));
+  EXPECT_TRUE(OcclusionEvidence(once, 1));
 }
 
 // The stereo camera up but never seeing the object where the task says it stands: after 1.5 s
@@ -139,10 +118,9 @@ TEST(TaskExecutiveTest, OcclusionNeedsTheCameraPointingAtTheObject) {
 // not before.
 TEST(TaskExecutiveTest, AnObjectTheStereoCameraCannotFindIsSearchedByTouch) {
   const Shipped s;
-  TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
-  TaskObservation o;
-  o.q = s.model.MidRangePositions();
-  o.head_stereo.link_up = true;
+  TaskExecutive executive = s.Executive();
+  TaskObservation o = s.Observation();
+  o.sightings[s.head].link_up = true;
   o.gripper_width_m = 0.08;
   const double dt = 0.01;
   double switched_s = -1.0;
@@ -150,11 +128,11 @@ TEST(TaskExecutiveTest, AnObjectTheStereoCameraCannotFindIsSearchedByTouch) {
     o.time_s = tick * dt;
     executive.Tick(o, dt);
     for (const auto& f : executive.fired()) {
-      if (f.transition == "stereo_to_touch") switched_s = o.time_s;
+      if (f.name == "stereo_to_touch") switched_s = o.time_s;
     }
   }
   EXPECT_NEAR(switched_s, 1.5, 2.0 * dt);
-  EXPECT_EQ(executive.main_skill(), "localise_touch");
+  EXPECT_EQ(executive.process_skill(0), "localise_touch");
 }
 
 // Audio-visual consistency (sec. 5.2) on the sighting of a fallen object: the head has turned to
@@ -166,9 +144,8 @@ TEST(TaskExecutiveTest, AFallIsConfirmedOnlyByASightingThatHoldsForThreeFrames) 
   const Shipped s;
   const Eigen::Vector3d p_WA(0.72, 0.08, 0.96), p_WF(0.85, 0.35, 0.95), p_WM(0.1, 0.0, 1.4);
   for (const int n : {1, 2, 3}) {
-    TaskExecutive executive(s.net, s.library, s.model, TaskSpec{}, TaskPolicy::kLocal, 1);
-    TaskObservation o;
-    o.q = s.model.MidRangePositions();
+    TaskExecutive executive = s.Executive();
+    TaskObservation o = s.Observation();
     o.gripper_width_m = 0.08;
     const double dt = 0.01;
     double search_s = -1.0;
@@ -180,8 +157,8 @@ TEST(TaskExecutiveTest, AFallIsConfirmedOnlyByASightingThatHoldsForThreeFrames) 
       const double frame_s = 0.1 * frame;
       const bool at_f = search_s >= 0 && frame_s >= search_s + 1.2 - 1e-9 &&
                         frame_s < search_s + 1.2 + 0.1 * n - 1e-9;
-      o.head_stereo = Seen(at_f ? p_WF : p_WA, 0.4, 0.001);
-      o.head_stereo.last_detection_s = frame_s;
+      o.sightings[s.head] = Seen(at_f ? p_WF : p_WA, 0.4, 0.001);
+      o.sightings[s.head].last_detection_s = frame_s;
       o.sounds.clear();
       if (tick == 50) {
         HeardSound impact;
@@ -197,7 +174,7 @@ TEST(TaskExecutiveTest, AFallIsConfirmedOnlyByASightingThatHoldsForThreeFrames) 
       executive.Tick(o, dt);
       for (const auto& f : executive.fired()) {
         if (f.to == "search" && search_s < 0) search_s = o.time_s;
-        if (f.from == "search") after_search.push_back(f.transition);
+        if (f.from == "search") after_search.push_back(f.name);
       }
       if (!after_search.empty()) break;
     }

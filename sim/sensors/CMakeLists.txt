@@ -1,0 +1,3 @@
+target_sources(kitchensim_sim PRIVATE
+  sensor_suite.cpp
+)

@@ -1,0 +1,79 @@
+#include "sim/sensors/sensor_suite.h"
+
+#include <algorithm>
+
+#include "common/input_error.h"
+
+namespace kitchensim::sim {
+
+SensorSuite::SensorSuite(SensorSuiteSpec spec, const PhysicsWorld& world,
+                         const RobotArticulation& robot, std::uint64_t seed)
+    : spec_(std::move(spec)),
+      world_(world),
+      robot_(robot),
+      geometry_(std::make_shared<const RenderGeometry>(world.scene())),
+      renderer_(geometry_),
+      force_noise_(DeriveSeed(seed, "force_torque")) {
+  for (const CameraSpec& c : spec_.cameras) {
+    const auto mount = world.scene().Find(c.mount);
+    if (!mount) {
+      throw InputError("<cameras>", 0, c.name, "no scene node '" + c.mount + "' to mount on");
+    }
+    cameras_.emplace_back(c, seed);
+    mounts_.push_back(*mount);
+  }
+}
+
+SensorSuite::~SensorSuite() = default;
+
+Eigen::Isometry3d SensorSuite::CameraPose(int index) const {
+  return world_.world_pose(mounts_.at(index));
+}
+
+SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturbances) {
+  const SensorFaults& faults = disturbances.faults();
+  SensorSample s;
+  s.time_s = t_s;
+  // cameras: every frame due renders with the world as it is now
+  bool posed = false;
+  for (std::size_t i = 0; i < cameras_.size(); ++i) {
+    CameraSensor& camera = cameras_[i];
+    SensorSample::Camera out;
+    const std::uint64_t attempted_before = camera.frames_attempted();
+    while (camera.IsDue(t_s)) {
+      if (!posed) {
+        renderer_.SetPoses(world_.world_poses());
+        posed = true;
+      }
+      camera.Capture(renderer_, world_.world_pose(mounts_[i]), disturbances.LightLevel(t_s),
+                     faults);
+      rays_cast_ += static_cast<long>(camera.spec().model.width_px) * camera.spec().model.height_px;
+    }
+    out.delivered = camera.Deliver(t_s, faults);
+    out.slot = camera.frames_attempted() > attempted_before;
+    out.link_up = !faults.IsDown(camera.spec().name, t_s);
+    s.cameras.push_back(std::move(out));
+  }
+  // proprioception, touch and the wrist
+  s.q = robot_.positions();
+  s.X_WB = world_.scene().robots().front().X_WB;
+  s.gripper_width_m = robot_.gripper_width();
+  const std::vector<PadReading> pads = robot_.Pads();
+  s.pad_force_N = pads.empty() ? 0.0 : 1e300;
+  for (const PadReading& p : pads) {
+    s.pad_force_N = std::min(s.pad_force_N, p.normal_force_N);
+    s.slip_mps = std::max(s.slip_mps, p.slip_mps);
+  }
+  const Wrench wrench = robot_.ForceTorque();
+  const std::optional<Eigen::Isometry3d> X_WS = robot_.ForceTorqueFramePose();
+  const Eigen::Matrix3d R_WS = X_WS ? Eigen::Matrix3d(X_WS->linear()) : Eigen::Matrix3d::Identity();
+  const double sigma = spec_.force_noise_N;
+  const Eigen::Vector3d noise(force_noise_.Normal(0, sigma), force_noise_.Normal(0, sigma),
+                              force_noise_.Normal(0, sigma));
+  s.force_torque_up = spec_.force_torque.empty() || !faults.IsDown(spec_.force_torque, t_s);
+  s.f_W = R_WS * (wrench.force_S + noise);
+  s.microphones_up = spec_.microphones.empty() || !faults.IsDown(spec_.microphones, t_s);
+  return s;
+}
+
+}  // namespace kitchensim::sim

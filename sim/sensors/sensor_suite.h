@@ -1,0 +1,79 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/random.h"
+#include "sim/disturbances/disturbance_schedule.h"
+#include "sim/physics/physics_world.h"
+#include "sim/render/camera_sensor.h"
+#include "sim/render/renderer.h"
+#include "sim/robot/robot_articulation.h"
+
+namespace kitchensim::sim {
+
+/// Which sensors an episode samples, by the scenario's sensor names (the names faults use).
+struct SensorSuiteSpec {
+  std::vector<CameraSpec> cameras;  ///< each renders at its own rate
+  std::string force_torque;         ///< the wrist force-torque sensor; empty: none
+  double force_noise_N = 0.2;       ///< its 1-sigma noise per axis [N]
+  std::string microphones;          ///< the microphone array; empty: none
+};
+
+/// What the sensors delivered at one control tick: raw data, the sense stage's output.
+struct SensorSample {
+  double time_s = 0.0;
+  struct Camera {
+    bool slot = false;     ///< a frame slot passed this tick (delivered, dropped or lost)
+    bool link_up = false;  ///< the camera's link is up now
+    std::vector<CameraFrame> delivered;  ///< frames that arrived this tick, oldest first
+  };
+  std::vector<Camera> cameras;  ///< in SensorSuiteSpec::cameras order
+  Eigen::VectorXd q;            ///< joint positions in the articulation's order [rad or m]
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the robot base
+  double gripper_width_m = 0.0;
+  double pad_force_N = 0.0;                       ///< the smaller of the pads' normal forces [N]
+  double slip_mps = 0.0;                          ///< the larger of the pads' slip speeds [m/s]
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame, with
+                                                  ///< the sensor's noise [N]
+  bool force_torque_up = true;
+  bool microphones_up = true;
+};
+
+/// The sense stage (DESIGN.md "One control tick"): the cameras that are due render and deliver
+/// through their timing and fault models (frame slots, drops, latency, link down), the joints,
+/// the gripper, the pads and the noisy force-torque sensor are read. Per-episode state; the world
+/// and the robot must outlive it.
+class SensorSuite {
+ public:
+  /// @param seed the episode seed: camera noise derives from it by camera name and frame, the
+  ///        force-torque noise from the stream "force_torque".
+  SensorSuite(SensorSuiteSpec spec, const PhysicsWorld& world, const RobotArticulation& robot,
+              std::uint64_t seed);
+  ~SensorSuite();
+
+  SensorSample Sample(double t_s, const DisturbanceSchedule& disturbances);
+
+  const SensorSuiteSpec& spec() const { return spec_; }
+  /// The world pose of camera `index`'s mount now.
+  Eigen::Isometry3d CameraPose(int index) const;
+  /// Primary rays of every frame rendered so far (one per pixel).
+  long rays_cast() const { return rays_cast_; }
+
+ private:
+  SensorSuiteSpec spec_;
+  const PhysicsWorld& world_;
+  const RobotArticulation& robot_;
+  std::shared_ptr<const RenderGeometry> geometry_;
+  Renderer renderer_;
+  std::vector<CameraSensor> cameras_;
+  std::vector<int> mounts_;
+  RandomStream force_noise_;
+  long rays_cast_ = 0;
+};
+
+}  // namespace kitchensim::sim
