@@ -41,7 +41,10 @@ EventRow SoundEventRow(const SoundEventRecord& r, const std::string& array_node)
   detail += ";" + Field("snr_db", e.snr_db) + ";" + Field("peak_sharpness", e.peak_sharpness) +
             ";" + Field("direction_confidence", e.direction_confidence) + ";" +
             Field("duration_s", e.duration_s) +
-            ";true_kind=" + (r.truth ? sim::SoundKindName(r.truth->kind) : std::string("none"));
+            ";true_kind=" + (r.truth ? sim::SoundKindName(r.truth->kind) : std::string("none")) +
+            ";stage=" + std::string(perception::SoundEventStageName(e.stage)) + ";" +
+            "event_id=" + std::to_string(e.id) + ";" + Field("reported_s", e.reported_s);
+  if (r.truth) detail += ";" + Field("true_arrival_s", r.true_arrival_s);
   EventRow row;
   row.time_s = e.time_s;
   row.category = "sound";
@@ -55,14 +58,15 @@ EventRow SoundEventRow(const SoundEventRecord& r, const std::string& array_node)
 }
 
 EpisodeAudio::EpisodeAudio(const ScenarioAudio& audio, std::uint64_t episode_seed,
-                           bool keep_recording)
+                           bool keep_recording, perception::SoundEventReports reports)
     : audio_(audio),
       array_node_(audio.array_node_index),
       scene_(audio.acoustics, RandomStream(episode_seed).Derive("audio").seed()),
       clock_(audio.array),
       detector_(audio.array, audio.acoustics.sample_rate_hz, *audio.classifier,
                 perception::SoundEventDetector::Options{}),
-      keep_recording_(keep_recording) {
+      keep_recording_(keep_recording),
+      reports_(reports) {
   for (const ScenarioSound& sound : audio.sounds) {
     if (const auto* alarm = std::get_if<sim::AlarmSource>(&sound)) {
       scene_.AddAlarm(*alarm);
@@ -73,10 +77,10 @@ EpisodeAudio::EpisodeAudio(const ScenarioAudio& audio, std::uint64_t episode_see
 }
 
 std::unique_ptr<EpisodeAudio> EpisodeAudio::Create(const Scenario& scenario,
-                                                   std::uint64_t episode_seed,
-                                                   bool keep_recording) {
+                                                   std::uint64_t episode_seed, bool keep_recording,
+                                                   perception::SoundEventReports reports) {
   if (!scenario.audio.enabled) return nullptr;
-  return std::make_unique<EpisodeAudio>(scenario.audio, episode_seed, keep_recording);
+  return std::make_unique<EpisodeAudio>(scenario.audio, episode_seed, keep_recording, reports);
 }
 
 void EpisodeAudio::AddImpact(const sim::ImpactEvent& impact) { scene_.AddImpact(impact); }
@@ -90,7 +94,8 @@ Eigen::Isometry3d EpisodeAudio::PoseAt(double t_s) const {
 }
 
 std::vector<SoundEventRecord> EpisodeAudio::Describe(
-    const std::vector<perception::SoundEvent>& events) const {
+    std::vector<perception::SoundEvent> events) const {
+  perception::SelectReports(events, reports_);
   const double c = audio_.acoustics.speed_of_sound_mps;
   std::vector<SoundEventRecord> out;
   for (const perception::SoundEvent& event : events) {
@@ -122,6 +127,7 @@ std::vector<SoundEventRecord> EpisodeAudio::Describe(
     const sim::SoundSourceRecord* truth = covering ? covering : nearest;
     if (truth) {
       r.truth = *truth;
+      r.true_arrival_s = truth->start_time_s + (truth->p_W - p_WM).norm() / c;
       const Eigen::Vector3d d_W = truth->p_W - p_WM;
       if (d_W.norm() > 1e-9) {
         r.true_u_W = d_W.normalized();
@@ -144,7 +150,7 @@ std::vector<SoundEventRecord> EpisodeAudio::Advance(double t_end_s, const Eigen:
     if (keep_recording_) recorder_.Append(block);
     for (perception::SoundEvent& e : detector_.Push(block)) events.push_back(std::move(e));
   }
-  return Describe(events);
+  return Describe(std::move(events));
 }
 
 std::vector<SoundEventRecord> EpisodeAudio::Finish() { return Describe(detector_.Flush()); }

@@ -1,8 +1,12 @@
-# The sound classifier: one axis-aligned Gaussian per kind of sound over the features of
-# perception/audio/sound_features.h. Fitted (perception::FitSoundClassifier) on the synthetic
-# training set sim::GenerateClassifierTrainingSet(head_mics, 30 per component, seed 5005):
-# random events in random kitchens rendered by sim/acoustics and run through the detector.
-# Regenerated and checked by tests/sim/acoustics/classifier_training_test.cpp.
+# The sound classifier: one axis-aligned Gaussian per kind of sound, in two stages: over the
+# features of the whole event (perception/audio/sound_features.h, SoundFeatures; the final
+# report) and, under early, over those of the first window_s after the onset
+# (EarlySoundFeatures; the early report). Fitted (perception::FitSoundClassifier) on the
+# synthetic training set sim::GenerateClassifierTrainingSet(head_mics, 30 per component, seed 5005,
+# early window 0.064 s): random events in random kitchens rendered by sim/acoustics and run
+# through the detector. Regenerated and checked by
+# tests/sim/acoustics/classifier_training_test.cpp; the window is chosen by
+# tests/sim/acoustics/early_window_acceptance_test.cpp.
 features: [log10_flatness, log10_tonality, log10_duration_s, log10_attack_s, decay_rate_db_per_ms, decay_fit_r2, periodicity, log2_onset_count]
 components:
   - name: impact_wood
@@ -45,3 +49,47 @@ components:
     class: unknown
     mean: [-0.1721816368111672, -1.3632512561825525, 0.031682691485893366, -0.384323092709163, -0.051636704880384666, 0.17108715849765074, 0.6233341119485468, 2.345398630216286]
     stddev: [0.05, 0.12320323640186373, 0.15191276948665525, 0.39384498227476455, 0.12461434076739701, 0.32033457806140403, 0.19676381860866562, 0.48753553083760653]
+early:
+  window_s: 0.064
+  features: [log10_flatness, log10_tonality, log10_attack_s, decay_rate_db_per_100ms, decay_fit_r2, log2_onset_count]
+  components:
+    - name: impact_wood
+      class: impact
+      mean: [-1.8513273834842163, -0.41901939627058044, -1.6517930132370482, -22.971249088031215, 0.9734809269403538, 0]
+      stddev: [0.2567544733765729, 0.142663133578534, 0.10430619238954962, 7.7230697490197855, 0.05, 0.05]
+    - name: impact_ceramic
+      class: impact
+      mean: [-2.1142997668205763, -0.4193170519945482, -1.5457598071100884, -9.205463604711802, 0.9879453285486541, 0]
+      stddev: [0.24762838453341934, 0.12281376896994352, 0.06697345389878846, 2.6362852661561247, 0.05, 0.05]
+    - name: impact_metal
+      class: impact
+      mean: [-2.315512369097671, -0.4592374386610659, -1.5027354724759499, -2.880884040185296, 0.9371634624871623, 0]
+      stddev: [0.20524274037921122, 0.11884271983295852, 0.11550340811403391, 1.4828237480512676, 0.06974472443903988, 0.05]
+    - name: impact_glass
+      class: impact
+      mean: [-2.1443720178630907, -0.3794489017228703, -1.5508587224503734, -6.195532140208249, 0.9845942562686298, 0]
+      stddev: [0.23294328252824692, 0.12133029382909497, 0.07275969190020302, 1.5219696566239516, 0.05, 0.05]
+    - name: impact_plastic
+      class: impact
+      mean: [-1.872854458605619, -0.3881532018588554, -1.6241495541426805, -18.496271955119568, 0.9805975432150291, 0]
+      stddev: [0.26457698962743065, 0.09847686532236717, 0.09094472475012157, 5.467999960456436, 0.05, 0.05]
+    - name: impact_cardboard
+      class: impact
+      mean: [-0.9927464483342741, -0.35030270248566153, -1.6784858446402882, -31.097959167533634, 0.9712559878298134, 0]
+      stddev: [0.38675284912666236, 0.1862123695977539, 0.08301021559063289, 9.187723271793427, 0.05, 0.05]
+    - name: impact_stone
+      class: impact
+      mean: [-1.8242771916033296, -0.43576389946175614, -1.6317243468594493, -19.987393838527623, 0.9656906060783879, 0]
+      stddev: [0.29023496322653036, 0.12503880502956025, 0.10361000397508714, 4.539932169987798, 0.06520190969991577, 0.05]
+    - name: alarm
+      class: alarm
+      mean: [-3.2987594378168024, -0.23140720455397668, -1.3794976463687654, -0.32191656930653817, 0.5175114586104846, 0]
+      stddev: [0.524678142681741, 0.05, 0.11313506710313982, 0.5120095897128523, 0.3682756973365443, 0.05]
+    - name: clatter
+      class: unknown
+      mean: [-0.1595723525621488, -1.3602770084524405, -1.6686476827521655, -40.512834703383106, 0.7327026451369312, 0.2333333333333333]
+      stddev: [0.05, 0.11262088855755417, 0.20102470625826008, 25.000244176079537, 0.37924867154607705, 0.42295258468165076]
+    - name: speech
+      class: unknown
+      mean: [-0.2233973567506675, -1.2443702708926374, -1.2502539473985756, -0.6154901238187241, 0.0639118155124338, 0]
+      stddev: [0.05, 0.16001149389137598, 0.05, 2.4250240605269284, 0.239231406598353, 0.05]

@@ -124,12 +124,8 @@ void BM_DetectorBlock(benchmark::State& state) {
   sim::AcousticScene scene(sim::AcousticSceneConfig{}, 3);
   std::vector<perception::MultichannelAudio> blocks;
   for (int b = 0; b < 100; ++b) blocks.push_back(scene.Render(b * 0.01, kBlock, mics));
-  perception::SoundClassifier classifier;
-  for (int c = 0; c < perception::kSoundClassCount; ++c) {
-    classifier.components.push_back({"any", static_cast<perception::SoundClass>(c),
-                                     std::vector<double>(8, 0.0), std::vector<double>(8, 1.0)});
-  }
-  perception::SoundEventDetector detector(Array(), 16000.0, classifier);
+  perception::SoundEventDetector detector(Array(), 16000.0,
+                                          perception::UninformativeSoundClassifier(0.064));
   std::size_t b = 0;
   for (auto _ : state) benchmark::DoNotOptimize(detector.Push(blocks[b++ % blocks.size()]));
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/csv.h"
 #include "common/input_error.h"
@@ -29,15 +30,20 @@ std::optional<SoundClass> SoundClassFromName(std::string_view name) {
   return std::nullopt;
 }
 
-SoundClassification SoundClassifier::Classify(const SoundFeatures& features) const {
-  const std::vector<double> x = features.AsVector();
+namespace {
+
+using Components = std::vector<SoundClassifier::Component>;
+
+SoundClassification ClassifyVector(const Components& components, const std::vector<double>& x) {
   // log-likelihoods per component, then a softmax within each class's equal prior share
   std::vector<double> log_likelihood(components.size());
   std::array<int, kSoundClassCount> per_class{};
-  for (const Component& c : components) ++per_class[static_cast<int>(c.sound_class)];
+  for (const SoundClassifier::Component& c : components) {
+    ++per_class[static_cast<int>(c.sound_class)];
+  }
   double best = -1e300;
   for (std::size_t k = 0; k < components.size(); ++k) {
-    const Component& c = components[k];
+    const SoundClassifier::Component& c = components[k];
     double ll = -std::log(static_cast<double>(per_class[static_cast<int>(c.sound_class)]));
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double z = (x[i] - c.mean[i]) / c.stddev[i];
@@ -63,13 +69,9 @@ SoundClassification SoundClassifier::Classify(const SoundFeatures& features) con
   return result;
 }
 
-namespace {
-
-SoundClassifier ParseRoot(const YamlNode& root) {
-  if (!root.IsMap()) root.Fail("expected a map with the keys 'features' and 'components'");
-  root.ExpectKeys({"features", "components", "description"});
-  const std::vector<std::string> expected = SoundFeatures::FeatureNames();
-  const YamlNode names = root.Get("features");
+// the feature names and the components of one stage
+Components ParseStage(const YamlNode& stage, const std::vector<std::string>& expected) {
+  const YamlNode names = stage.Get("features");
   if (!names.IsSequence() || names.size() != expected.size()) {
     names.Fail("expected the " + std::to_string(expected.size()) + " feature names in order");
   }
@@ -79,9 +81,9 @@ SoundClassifier ParseRoot(const YamlNode& root) {
       name.Fail("expected feature '" + expected[i] + "', found '" + name.AsString() + "'");
     }
   }
-  const YamlNode list = root.Get("components");
+  const YamlNode list = stage.Get("components");
   if (!list.IsSequence() || list.size() == 0) list.Fail("expected a list of components");
-  SoundClassifier classifier;
+  Components components;
   std::array<int, kSoundClassCount> per_class{};
   for (const YamlNode& item : list.Elements()) {
     item.ExpectKeys({"name", "class", "mean", "stddev"});
@@ -100,7 +102,7 @@ SoundClassifier ParseRoot(const YamlNode& root) {
       if (!(s > 0)) stddev.Fail("expected positive standard deviations");
     }
     ++per_class[static_cast<int>(c.sound_class)];
-    classifier.components.push_back(std::move(c));
+    components.push_back(std::move(c));
   }
   for (int c = 0; c < kSoundClassCount; ++c) {
     if (per_class[c] == 0) {
@@ -108,6 +110,26 @@ SoundClassifier ParseRoot(const YamlNode& root) {
                 std::string(SoundClassName(static_cast<SoundClass>(c))));
     }
   }
+  return components;
+}
+
+SoundClassifier ParseRoot(const YamlNode& root) {
+  if (!root.IsMap()) {
+    root.Fail("expected a map with the keys 'features', 'components' and 'early'");
+  }
+  root.ExpectKeys({"features", "components", "early", "description"});
+  SoundClassifier classifier;
+  classifier.components = ParseStage(root, SoundFeatures::FeatureNames());
+  if (!root.Has("early")) {
+    root.Fail(
+        "expected the early classifier under 'early' (window_s, features, components): the "
+        "detector's early report classifies the first window_s of every event with it");
+  }
+  const YamlNode early = root.Get("early");
+  if (!early.IsMap()) early.Fail("expected a map with window_s, features and components");
+  early.ExpectKeys({"window_s", "features", "components"});
+  classifier.early.window_s = early.Get("window_s").AsDoubleIn(1e-3, 0.5);
+  classifier.early.components = ParseStage(early, EarlySoundFeatures::FeatureNames());
   return classifier;
 }
 
@@ -117,7 +139,75 @@ std::string Vector(const std::vector<double>& v) {
   return text + "]";
 }
 
+void WriteStage(const std::vector<std::string>& names, const Components& components,
+                const std::string& indent, std::ostringstream& out) {
+  out << indent << "features: [";
+  for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
+  out << "]\n" << indent << "components:\n";
+  for (const auto& c : components) {
+    out << indent << "  - name: " << c.name << "\n"
+        << indent << "    class: " << SoundClassName(c.sound_class) << "\n"
+        << indent << "    mean: " << Vector(c.mean) << "\n"
+        << indent << "    stddev: " << Vector(c.stddev) << "\n";
+  }
+}
+
+// one component per distinct name, in order of first appearance, from the rows of its samples
+Components FitStage(const std::vector<LabelledFeatures>& samples,
+                    std::vector<double> (*features)(const LabelledFeatures&), double min_stddev) {
+  Components components;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<std::vector<double>>> data;
+  for (const LabelledFeatures& s : samples) {
+    auto [it, inserted] = index.try_emplace(s.component, components.size());
+    if (inserted) {
+      components.push_back({s.component, s.sound_class, {}, {}});
+      data.emplace_back();
+    }
+    data[it->second].push_back(features(s));
+  }
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    const auto& rows = data[k];
+    const std::size_t dims = rows.front().size();
+    std::vector<double> mean(dims, 0.0), stddev(dims, 0.0);
+    for (const auto& r : rows) {
+      for (std::size_t i = 0; i < dims; ++i) mean[i] += r[i] / rows.size();
+    }
+    for (const auto& r : rows) {
+      for (std::size_t i = 0; i < dims; ++i) stddev[i] += std::pow(r[i] - mean[i], 2) / rows.size();
+    }
+    for (double& s : stddev) s = std::max(std::sqrt(s), min_stddev);
+    components[k].mean = mean;
+    components[k].stddev = stddev;
+  }
+  return components;
+}
+
 }  // namespace
+
+SoundClassification SoundClassifier::Classify(const SoundFeatures& features) const {
+  return ClassifyVector(components, features.AsVector());
+}
+
+SoundClassification SoundClassifier::ClassifyEarly(const EarlySoundFeatures& features) const {
+  return ClassifyVector(early.components, features.AsVector());
+}
+
+SoundClassifier UninformativeSoundClassifier(double early_window_s) {
+  SoundClassifier classifier;
+  classifier.early.window_s = early_window_s;
+  const std::size_t dims = SoundFeatures::FeatureNames().size();
+  const std::size_t early_dims = EarlySoundFeatures::FeatureNames().size();
+  for (int c = 0; c < kSoundClassCount; ++c) {
+    const auto sound_class = static_cast<SoundClass>(c);
+    classifier.components.push_back(
+        {"neutral", sound_class, std::vector<double>(dims, 0.0), std::vector<double>(dims, 1.0)});
+    classifier.early.components.push_back({"neutral", sound_class,
+                                           std::vector<double>(early_dims, 0.0),
+                                           std::vector<double>(early_dims, 1.0)});
+  }
+  return classifier;
+}
 
 SoundClassifier LoadSoundClassifier(const std::filesystem::path& path) {
   return ParseRoot(YamlNode::LoadFile(path));
@@ -131,44 +221,26 @@ std::string SoundClassifierToYaml(const SoundClassifier& classifier, const std::
   std::ostringstream out;
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
-  out << "features: [";
-  const auto names = SoundFeatures::FeatureNames();
-  for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
-  out << "]\ncomponents:\n";
-  for (const auto& c : classifier.components) {
-    out << "  - name: " << c.name << "\n    class: " << SoundClassName(c.sound_class)
-        << "\n    mean: " << Vector(c.mean) << "\n    stddev: " << Vector(c.stddev) << "\n";
-  }
+  WriteStage(SoundFeatures::FeatureNames(), classifier.components, "", out);
+  out << "early:\n  window_s: " << FormatDouble(classifier.early.window_s) << "\n";
+  WriteStage(EarlySoundFeatures::FeatureNames(), classifier.early.components, "  ", out);
   return out.str();
 }
 
 SoundClassifier FitSoundClassifier(const std::vector<LabelledFeatures>& samples,
                                    double min_stddev) {
+  if (samples.empty()) throw std::invalid_argument("FitSoundClassifier: no samples");
   SoundClassifier classifier;
-  std::map<std::string, std::size_t> index;
-  std::vector<std::vector<std::vector<double>>> data;
+  classifier.early.window_s = samples.front().early_features.window_s;
   for (const LabelledFeatures& s : samples) {
-    auto [it, inserted] = index.try_emplace(s.component, classifier.components.size());
-    if (inserted) {
-      classifier.components.push_back({s.component, s.sound_class, {}, {}});
-      data.emplace_back();
+    if (s.early_features.window_s != classifier.early.window_s) {
+      throw std::invalid_argument("FitSoundClassifier: samples of different early windows");
     }
-    data[it->second].push_back(s.features.AsVector());
   }
-  for (std::size_t k = 0; k < classifier.components.size(); ++k) {
-    const auto& rows = data[k];
-    const std::size_t dims = rows.front().size();
-    std::vector<double> mean(dims, 0.0), stddev(dims, 0.0);
-    for (const auto& r : rows) {
-      for (std::size_t i = 0; i < dims; ++i) mean[i] += r[i] / rows.size();
-    }
-    for (const auto& r : rows) {
-      for (std::size_t i = 0; i < dims; ++i) stddev[i] += std::pow(r[i] - mean[i], 2) / rows.size();
-    }
-    for (double& s : stddev) s = std::max(std::sqrt(s), min_stddev);
-    classifier.components[k].mean = mean;
-    classifier.components[k].stddev = stddev;
-  }
+  classifier.components = FitStage(
+      samples, [](const LabelledFeatures& s) { return s.features.AsVector(); }, min_stddev);
+  classifier.early.components = FitStage(
+      samples, [](const LabelledFeatures& s) { return s.early_features.AsVector(); }, min_stddev);
   return classifier;
 }
 

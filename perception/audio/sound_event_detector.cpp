@@ -5,6 +5,7 @@
 #include <limits>
 #include <opencv2/core.hpp>
 #include <stdexcept>
+#include <utility>
 
 namespace kitchensim::perception {
 
@@ -13,6 +14,10 @@ namespace {
 double Db(double power) { return 10.0 * std::log10(std::max(power, 1e-30)); }
 
 }  // namespace
+
+std::string_view SoundEventStageName(SoundEventStage stage) {
+  return stage == SoundEventStage::kEarly ? "early" : "final";
+}
 
 WorldDirection ToWorld(const DirectionEstimate& direction, const Eigen::Isometry3d& X_WM) {
   WorldDirection world;
@@ -42,6 +47,7 @@ struct SoundEventDetector::State {
         localisation_length(static_cast<int>(std::lround(options.localisation_window_s * rate_hz))),
         pre_onset(static_cast<int>(std::lround(options.pre_onset_s * rate_hz))),
         snr_length(static_cast<int>(std::lround(options.snr_window_s * rate_hz))),
+        early_length(static_cast<int>(std::lround(classifier.early.window_s * rate_hz))),
         localizer(a, localisation_length, rate_hz, options.srp),
         history(channels) {
     window = cv::Mat(1, frame_length, CV_32F);
@@ -128,23 +134,53 @@ struct SoundEventDetector::State {
     event.localised = true;
   }
 
-  void Close() {
-    const int frames = event.last_active_offset + 1;
-    std::vector<double> level(event.level_db.begin(), event.level_db.begin() + frames);
+  // the mean power spectrum over the band of the event's first `frames` frames
+  std::vector<double> MeanBandSpectrum(int frames) const {
     std::vector<double> mean(end_bin - first_bin, 0.0);
     for (int f = 0; f < frames; ++f) {
       for (std::size_t k = 0; k < mean.size(); ++k) {
         mean[k] += event.spectra[f][first_bin + k] / frames;
       }
     }
+    return mean;
+  }
+
+  // what both reports of the open event share: onset, direction, quality features
+  SoundEvent Report(SoundEventStage stage) const {
     SoundEvent out;
+    out.id = event.id;
+    out.stage = stage;
     out.time_s = start_time_s + event.onset_sample / rate;
-    out.features = ComputeSoundFeatures(level, mean, hop / rate, event.onset_count);
-    out.duration_s = out.features.duration_s;
     out.direction = event.direction;
     out.snr_db = event.snr_db;
     out.peak_sharpness = event.direction.peak_sharpness;
     out.direction_confidence = out.peak_sharpness / (1.0 + std::exp(-(out.snr_db - 5.0) / 2.0));
+    out.early_features = event.early_features;
+    return out;
+  }
+
+  // the early report from the frames of the early window heard so far
+  void ReportEarly() {
+    const int frames = std::min<int>(event.early_frames, static_cast<int>(event.level_db.size()));
+    const std::vector<double> level(event.level_db.begin(), event.level_db.begin() + frames);
+    event.early_features =
+        ComputeEarlySoundFeatures(level, MeanBandSpectrum(frames), hop / rate,
+                                  event.onsets_by_frame[frames - 1], classifier.early.window_s);
+    SoundEvent out = Report(SoundEventStage::kEarly);
+    out.duration_s = classifier.early.window_s;
+    out.classification = classifier.ClassifyEarly(out.early_features);
+    ready.push_back(std::move(out));
+    event.early_reported = true;
+  }
+
+  void Close() {
+    if (!event.early_reported) ReportEarly();
+    const int frames = event.last_active_offset + 1;
+    const std::vector<double> level(event.level_db.begin(), event.level_db.begin() + frames);
+    SoundEvent out = Report(SoundEventStage::kFinal);
+    out.features =
+        ComputeSoundFeatures(level, MeanBandSpectrum(frames), hop / rate, event.onset_count);
+    out.duration_s = out.features.duration_s;
     out.classification = classifier.Classify(out.features);
     ready.push_back(std::move(out));
     open = false;
@@ -188,6 +224,11 @@ struct SoundEventDetector::State {
       event = {};
       event.onset_frame = frame_index;
       event.onset_sample = RefineOnset(from - hop, from + frame_length);
+      event.id = ++last_id;
+      // the event's frames that end within the early window after the onset (at least one)
+      const std::int64_t window_end = event.onset_sample + early_length;
+      event.early_frames =
+          1 + static_cast<int>(std::max<std::int64_t>(0, window_end - from - frame_length) / hop);
       event.noise_power = std::pow(10.0, floor_db / 10.0);
       region_busy = true;
       region_peak_db = level;
@@ -236,12 +277,22 @@ struct SoundEventDetector::State {
     compute_spectrum();
     event.level_db.push_back(level);
     event.spectra.push_back(std::move(spectrum));
+    event.onsets_by_frame.push_back(event.onset_count);
     const int offset = frame_index - event.onset_frame;
     if (active) event.last_active_offset = offset;
     if (!event.localised) Localise(false);
+    if (event.localised && !event.early_reported && offset + 1 >= event.early_frames) {
+      ReportEarly();
+    }
     const bool quiet = (offset - event.last_active_offset) * hop > options.hangover_s * rate;
     const bool too_long = (from + frame_length - event.onset_sample) >= options.max_event_s * rate;
     if (event.localised && (quiet || too_long)) Close();
+  }
+
+  // the reports made so far, stamped with the end of the audio heard
+  std::vector<SoundEvent> TakeReady() {
+    for (SoundEvent& e : ready) e.reported_s = start_time_s + total / rate;
+    return std::exchange(ready, {});
   }
 
   void Trim() {
@@ -265,6 +316,7 @@ struct SoundEventDetector::State {
   int localisation_length;
   int pre_onset;
   int snr_length;
+  int early_length;  ///< the early window [samples]
   SrpPhatLocalizer localizer;
   cv::Mat window;
   int first_bin = 1, end_bin = 2;
@@ -283,18 +335,24 @@ struct SoundEventDetector::State {
   bool region_busy = false;
   double region_peak_db = -300.0;
   int region_last_active = 0;
+  std::int64_t last_id = 0;
 
   struct OpenEvent {
+    std::int64_t id = 0;
     std::int64_t onset_sample = 0;
     int onset_frame = 0;
     double noise_power = 0.0;
     std::vector<double> level_db;
     std::vector<std::vector<double>> spectra;
+    std::vector<int> onsets_by_frame;  ///< onset_count as of each frame
     int last_active_offset = 0;
     int onset_count = 1;
     bool localised = false;
     DirectionEstimate direction;
     double snr_db = 0.0;
+    int early_frames = 1;  ///< frames in the early window
+    bool early_reported = false;
+    EarlySoundFeatures early_features;
   };
   bool open = false;
   OpenEvent event;
@@ -306,6 +364,11 @@ SoundEventDetector::SoundEventDetector(const MicrophoneArray& array, double samp
                                        double start_time_s) {
   if (array.p_MMic.size() < 2 || !(sample_rate_hz > 0)) {
     throw std::invalid_argument("SoundEventDetector: two microphones and a positive rate");
+  }
+  if (classifier.components.empty() || classifier.early.components.empty() ||
+      !(classifier.early.window_s > 0)) {
+    throw std::invalid_argument(
+        "SoundEventDetector: a classifier with both stages and a positive early window");
   }
   state_ = std::make_unique<State>(array, sample_rate_hz, std::move(classifier), std::move(options),
                                    start_time_s);
@@ -331,7 +394,7 @@ std::vector<SoundEvent> SoundEventDetector::Push(const MultichannelAudio& block)
     s.next_frame += s.hop;
   }
   s.Trim();
-  return std::exchange(s.ready, {});
+  return s.TakeReady();
 }
 
 std::vector<SoundEvent> SoundEventDetector::Flush() {
@@ -340,13 +403,20 @@ std::vector<SoundEvent> SoundEventDetector::Flush() {
     if (!s.event.localised) s.Localise(true);
     s.Close();
   }
-  return std::exchange(s.ready, {});
+  return s.TakeReady();
+}
+
+void SelectReports(std::vector<SoundEvent>& reports, SoundEventReports which) {
+  if (which == SoundEventReports::kFinal) {
+    std::erase_if(reports, [](const SoundEvent& e) { return e.stage == SoundEventStage::kEarly; });
+  }
 }
 
 std::vector<SoundEvent> DetectSoundEvents(const MultichannelAudio& recording,
                                           const MicrophoneArray& array,
                                           const SoundClassifier& classifier,
-                                          const SoundEventDetector::Options& options) {
+                                          const SoundEventDetector::Options& options,
+                                          SoundEventReports reports) {
   SoundEventDetector detector(array, recording.sample_rate_hz, classifier, options);
   // the same path as the episode loop: 10 ms blocks, so that a recording of an episode gives
   // the events the episode saw
@@ -362,6 +432,7 @@ std::vector<SoundEvent> DetectSoundEvents(const MultichannelAudio& recording,
     for (SoundEvent& e : detector.Push(part)) events.push_back(std::move(e));
   }
   for (SoundEvent& e : detector.Flush()) events.push_back(std::move(e));
+  SelectReports(events, reports);
   return events;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "perception/audio/microphone_array.h"
@@ -12,6 +13,17 @@
 #include "perception/audio/srp_phat.h"
 
 namespace kitchensim::perception {
+
+/// Which report of an event a SoundEvent is: the detector reports every event twice, with one id.
+enum class SoundEventStage {
+  /// As soon as the early window after the onset (SoundClassifier::Early::window_s) has been
+  /// heard: onset, direction, snr_db, peak_sharpness and the early classifier's class.
+  kEarly,
+  /// When the event has ended: the same onset, direction and quality features, with the
+  /// whole-event class, duration and features.
+  kFinal,
+};
+std::string_view SoundEventStageName(SoundEventStage stage);  ///< "early", "final"
 
 /// One detected sound: when, from where (array frame M), what, and how much to trust it.
 ///
@@ -23,16 +35,27 @@ namespace kitchensim::perception {
 ///                   clamped to [-20, 60]; about 0 when the event barely rises over the noise.
 ///   peak_sharpness  how unambiguous the SRP-PHAT peak is, in [0, 1] (DirectionEstimate).
 struct SoundEvent {
-  double time_s = 0.0;          ///< onset time in the recording's (or episode's) clock [s]
-  double duration_s = 0.0;      ///< until the level fell back to the noise (capped by max_event_s)
+  /// The event's number in its detector's stream, 1, 2, ... in onset order: an early and a final
+  /// report with the same id are one sound (the final refines the early), another id is another.
+  std::int64_t id = 0;
+  SoundEventStage stage = SoundEventStage::kFinal;
+  double time_s = 0.0;  ///< onset time in the recording's (or episode's) clock [s]
+  /// The end of the audio the detector had been given when it made this report [s], in the same
+  /// clock: the report is available from then (the end of the 10 ms block it came with).
+  double reported_s = 0.0;
+  /// Final: until the level fell back to the noise (capped by max_event_s). Early: the early
+  /// window (the event goes on).
+  double duration_s = 0.0;
   DirectionEstimate direction;  ///< azimuth and elevation in the array frame M
   /// Trust in the direction, in [0, 1]: peak_sharpness times a logistic of snr_db (0.5 at 5 dB,
   /// 2 dB wide): a sharp peak means little when the event is buried in noise.
   double direction_confidence = 0.0;
+  /// Early: the early classifier's, from early_features; final: the whole-event classifier's.
   SoundClassification classification;
   double snr_db = 0.0;
   double peak_sharpness = 0.0;
-  SoundFeatures features;
+  SoundFeatures features;  ///< of the whole event; final reports only (default in early ones)
+  EarlySoundFeatures early_features;  ///< of the early window, in both reports
 };
 
 /// The direction of an event in the world, given the array's pose then: u_W = R_WM u_M, and its
@@ -55,8 +78,20 @@ WorldDirection ToWorld(const DirectionEstimate& direction, const Eigen::Isometry
 /// retrigger_db louder than the loudest frame so far (fading by region_decay_db_per_s); an onset
 /// that much louder than the whole open event ends it and begins its own (a fall while a glass
 /// still rings). Direction: SRP-PHAT on a window of localisation_window_s from just before the
-/// onset (the direct sound precedes its reflections). Class: the classifier on features of the
-/// whole event. An event is delivered when it ends.
+/// onset (the direct sound precedes its reflections).
+///
+/// Every event is reported twice, with one id, early report first:
+/// - early (SoundEventStage::kEarly), in the Push() whose block completes the early window: the
+///   event's frames that end within the classifier's early window_s after the onset, once the
+///   direction is in (localisation and SNR need the 32 ms from 4 ms before the onset). Its class
+///   is the early classifier's on those frames (EarlySoundFeatures). With 16 ms frames every
+///   8 ms and 10 ms blocks, the report comes between window_s - 8 ms and window_s + 10 ms after
+///   the detected onset (for windows of at least the 28 ms the direction needs).
+/// - final (SoundEventStage::kFinal), when the event ends: the class from the features of the
+///   whole event, and everything else as in the early report.
+/// An event that ends before its early window is complete (a louder sound ends it, or the
+/// stream does: Flush()) gives both reports at once, the early one first, classified from the
+/// frames it had.
 class SoundEventDetector {
  public:
   struct Options {
@@ -80,7 +115,8 @@ class SoundEventDetector {
   };
 
   /// @param start_time_s the time of the first sample pushed.
-  /// @throws std::invalid_argument for fewer than two microphones or a non-positive rate.
+  /// @throws std::invalid_argument for fewer than two microphones, a non-positive rate, or a
+  ///         classifier without components in either stage or without an early window.
   SoundEventDetector(const MicrophoneArray& array, double sample_rate_hz,
                      SoundClassifier classifier, Options options, double start_time_s = 0.0);
   SoundEventDetector(const MicrophoneArray& array, double sample_rate_hz,
@@ -88,10 +124,11 @@ class SoundEventDetector {
       : SoundEventDetector(array, sample_rate_hz, std::move(classifier), Options{}) {}
   ~SoundEventDetector();
 
-  /// Appends a block (one channel per microphone, at the detector's rate) and returns the events
-  /// that ended in it. @throws std::invalid_argument on a channel count or rate mismatch.
+  /// Appends a block (one channel per microphone, at the detector's rate) and returns the reports
+  /// it completed, in the order they were made (an event's early report before its final one).
+  /// @throws std::invalid_argument on a channel count or rate mismatch.
   std::vector<SoundEvent> Push(const MultichannelAudio& block);
-  /// Ends the stream: returns the event still open, if any.
+  /// Ends the stream: returns the reports of the event still open, if any.
   std::vector<SoundEvent> Flush();
 
  private:
@@ -99,12 +136,22 @@ class SoundEventDetector {
   std::unique_ptr<State> state_;
 };
 
-/// All events of a recording. @throws std::invalid_argument when the recording's channel count
-/// differs from the array's microphone count (callers reading files check first and throw
-/// InputError).
+/// Which reports DetectSoundEvents() returns.
+enum class SoundEventReports {
+  kFinal,          ///< one per event, when it has ended
+  kEarlyAndFinal,  ///< both, in the order the detector made them
+};
+
+/// Keeps the reports `which` asks for (removes the early ones for kFinal), in order.
+void SelectReports(std::vector<SoundEvent>& reports, SoundEventReports which);
+
+/// All events of a recording, pushed in 10 ms blocks as an episode does. @throws
+/// std::invalid_argument when the recording's channel count differs from the array's microphone
+/// count (callers reading files check first and throw InputError).
 std::vector<SoundEvent> DetectSoundEvents(const MultichannelAudio& recording,
                                           const MicrophoneArray& array,
                                           const SoundClassifier& classifier,
-                                          const SoundEventDetector::Options& options = {});
+                                          const SoundEventDetector::Options& options = {},
+                                          SoundEventReports reports = SoundEventReports::kFinal);
 
 }  // namespace kitchensim::perception

@@ -11,16 +11,55 @@ std::vector<std::string> SoundFeatures::FeatureNames() {
           "decay_rate_db_per_ms", "decay_fit_r2",   "periodicity",      "log2_onset_count"};
 }
 
+namespace {
+
+// the scalings of AsVector(): small offsets keep the logarithms finite (they are below what a
+// frame can resolve); the decay rate in dB/ms, clamped to what a frame's level can show
+double ScaledLog(double ratio) { return std::log10(std::max(ratio, 1e-6)); }
+double ScaledTime(double time_s) { return std::log10(time_s + 0.008); }
+double ScaledDecay(double db_per_s) { return std::clamp(db_per_s, -2000.0, 500.0) / 1000.0; }
+double ScaledCount(int count) { return std::log2(static_cast<double>(std::max(count, 1))); }
+
+}  // namespace
+
 std::vector<double> SoundFeatures::AsVector() const {
-  // small offsets keep the logarithms finite; they are below what a frame can resolve
-  return {std::log10(std::max(flatness, 1e-6)),
-          std::log10(std::max(tonality, 1e-6)),
-          std::log10(duration_s + 0.008),
-          std::log10(attack_s + 0.008),
-          std::clamp(decay_rate_db_per_s, -2000.0, 500.0) / 1000.0,
+  return {ScaledLog(flatness),
+          ScaledLog(tonality),
+          ScaledTime(duration_s),
+          ScaledTime(attack_s),
+          ScaledDecay(decay_rate_db_per_s),
           decay_fit_r2,
           periodicity,
-          std::log2(static_cast<double>(std::max(onset_count, 1)))};
+          ScaledCount(onset_count)};
+}
+
+std::vector<std::string> EarlySoundFeatures::FeatureNames() {
+  return {"log10_flatness",          "log10_tonality", "log10_attack_s",
+          "decay_rate_db_per_100ms", "decay_fit_r2",   "log2_onset_count"};
+}
+
+std::vector<double> EarlySoundFeatures::AsVector() const {
+  // the decay in dB per 100 ms, not per ms: within the window a ringing pot or glass falls by a
+  // dB or two (10-50 dB/s) where a beep holds its level, a difference the whole event's scale
+  // would put under the classifier's 0.05 floor on a feature's spread
+  return {ScaledLog(flatness),  ScaledLog(tonality),
+          ScaledTime(attack_s), 100.0 * ScaledDecay(decay_rate_db_per_s),
+          decay_fit_r2,         ScaledCount(onset_count)};
+}
+
+EarlySoundFeatures ComputeEarlySoundFeatures(const std::vector<double>& level_db,
+                                             const std::vector<double>& mean_power_spectrum,
+                                             double hop_s, int onset_count, double window_s) {
+  const SoundFeatures all = ComputeSoundFeatures(level_db, mean_power_spectrum, hop_s, onset_count);
+  EarlySoundFeatures early;
+  early.window_s = window_s;
+  early.flatness = all.flatness;
+  early.tonality = all.tonality;
+  early.attack_s = all.attack_s;
+  early.decay_rate_db_per_s = all.decay_rate_db_per_s;
+  early.decay_fit_r2 = all.decay_fit_r2;
+  early.onset_count = all.onset_count;
+  return early;
 }
 
 SoundFeatures ComputeSoundFeatures(const std::vector<double>& level_db,

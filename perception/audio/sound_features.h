@@ -34,4 +34,30 @@ SoundFeatures ComputeSoundFeatures(const std::vector<double>& level_db,
                                    const std::vector<double>& mean_power_spectrum, double hop_s,
                                    int onset_count);
 
+/// The features a fixed early window after the onset supplies (the early report's classifier
+/// inputs): those of SoundFeatures that do not need the whole event. Duration and periodicity do:
+/// every event lasts at least the window, and a beeper's period (0.2-0.8 s) is longer than it.
+/// Within the window, an impact peaks in its first frames and decays (fast for wood, plastic and
+/// cardboard, by a few dB for ringing metal and glass after its broadband click); an alarm's
+/// tone holds its level in one bin; clatter is flat and bursts again; speech rises slowly.
+struct EarlySoundFeatures {
+  double window_s = 0.0;  ///< the window the features were computed over, from the onset frame
+  double flatness = 1.0;  ///< of the window's mean power spectrum, (0, 1]
+  double tonality = 0.0;  ///< share of the band's power in its strongest bin, (0, 1]
+  double attack_s = 0.0;  ///< from the onset frame to the window's loudest frame
+  double decay_rate_db_per_s = 0.0;  ///< slope of the level after that frame, within the window
+  double decay_fit_r2 = 0.0;         ///< how well a line fits that level, [0, 1]
+  int onset_count = 1;               ///< onsets within the window, the first one included
+
+  /// The early classifier's inputs, in FeatureNames() order, scaled as SoundFeatures::AsVector().
+  std::vector<double> AsVector() const;
+  static std::vector<std::string> FeatureNames();
+};
+
+/// Computes the early features from the frames of an event's early window (the same inputs as
+/// ComputeSoundFeatures(), restricted to the window; @param window_s recorded in the result).
+EarlySoundFeatures ComputeEarlySoundFeatures(const std::vector<double>& level_db,
+                                             const std::vector<double>& mean_power_spectrum,
+                                             double hop_s, int onset_count, double window_s);
+
 }  // namespace kitchensim::perception

@@ -209,6 +209,14 @@ AcousticSceneConfig RandomKitchenConfig(const AcousticSceneConfig& base, RandomS
   return config;
 }
 
+LabelledRecording RenderSetRecording(const std::string& component, int index, std::uint64_t seed,
+                                     const perception::MicrophoneArray& array,
+                                     std::optional<double> snr_db, double max_event_s) {
+  RandomStream random(DeriveSeed(DeriveSeed(seed, component), static_cast<std::uint64_t>(index)));
+  const AcousticSceneConfig config = RandomKitchenConfig(AcousticSceneConfig{}, random);
+  return RenderRandomSoundEvent(component, array, config, snr_db, random, max_event_s);
+}
+
 std::optional<perception::SoundEvent> MatchEvent(
     const LabelledRecording& recording, const std::vector<perception::SoundEvent>& events) {
   for (const auto& e : events) {
@@ -217,25 +225,29 @@ std::optional<perception::SoundEvent> MatchEvent(
   return std::nullopt;
 }
 
+std::optional<perception::LabelledFeatures> DetectLabelledFeatures(
+    const LabelledRecording& recording, const perception::MicrophoneArray& array,
+    double early_window_s) {
+  // features do not depend on the classifier: a neutral one serves the detection
+  const auto event = MatchEvent(
+      recording,
+      perception::DetectSoundEvents(recording.audio, array,
+                                    perception::UninformativeSoundClassifier(early_window_s)));
+  if (!event) return std::nullopt;
+  return perception::LabelledFeatures{recording.component, recording.sound_class, event->features,
+                                      event->early_features};
+}
+
 std::vector<perception::LabelledFeatures> GenerateClassifierTrainingSet(
-    const perception::MicrophoneArray& array, int per_component, std::uint64_t seed) {
-  // features do not depend on the classifier: a valid one with neutral components (zero means,
-  // unit spreads) serves the detection, whose classes are not used here
-  perception::SoundClassifier detection_only;
-  for (int c = 0; c < perception::kSoundClassCount; ++c) {
-    detection_only.components.push_back({"neutral", static_cast<perception::SoundClass>(c),
-                                         std::vector<double>(8, 0.0), std::vector<double>(8, 1.0)});
-  }
+    const perception::MicrophoneArray& array, int per_component, std::uint64_t seed,
+    double early_window_s) {
   std::vector<perception::LabelledFeatures> samples;
   for (const std::string& component : SoundEventComponents()) {
     for (int k = 0; k < per_component; ++k) {
-      RandomStream random(DeriveSeed(DeriveSeed(seed, component), static_cast<std::uint64_t>(k)));
-      const AcousticSceneConfig config = RandomKitchenConfig(AcousticSceneConfig{}, random);
-      const LabelledRecording recording =
-          RenderRandomSoundEvent(component, array, config, std::nullopt, random);
-      const auto event = MatchEvent(
-          recording, perception::DetectSoundEvents(recording.audio, array, detection_only));
-      if (event) samples.push_back({component, recording.sound_class, event->features});
+      const LabelledRecording recording = RenderSetRecording(component, k, seed, array);
+      if (auto sample = DetectLabelledFeatures(recording, array, early_window_s)) {
+        samples.push_back(std::move(*sample));
+      }
     }
   }
   return samples;

@@ -59,16 +59,32 @@ LabelledRecording RenderRandomSoundEvent(const std::string& component,
 /// 30-50 dB SPL with coherence 0.3-0.9, the rest as `base`.
 AcousticSceneConfig RandomKitchenConfig(const AcousticSceneConfig& base, RandomStream& random);
 
+/// Recording `index` of `component` in the set drawn from `seed`: a RandomKitchenConfig() and a
+/// RenderRandomSoundEvent() at its natural noise (or at `snr_db`), both drawn from the stream
+/// DeriveSeed(DeriveSeed(seed, component), index), so that a set does not depend on the order of
+/// generation and the same events can be heard at another SNR.
+LabelledRecording RenderSetRecording(const std::string& component, int index, std::uint64_t seed,
+                                     const perception::MicrophoneArray& array,
+                                     std::optional<double> snr_db = std::nullopt,
+                                     double max_event_s = 1.6);
+
 /// The detected event of a recording: the one whose onset is within 50 ms of the direct sound's
-/// arrival, or nothing when the detector missed it.
+/// arrival (the first such report of `events`), or nothing when the detector missed it.
 std::optional<perception::SoundEvent> MatchEvent(const LabelledRecording& recording,
                                                  const std::vector<perception::SoundEvent>& events);
 
-/// The synthetic training set of the sound classifier: `per_component` recordings of every
-/// component, each in a RandomKitchenConfig() at its natural noise, run through the detector;
-/// the features of each matched event. Recording k of component c draws from the stream
-/// DeriveSeed(DeriveSeed(seed, c), k), so the set does not depend on the order of generation.
+/// The features of both classifier stages of a recording's event, with the early window
+/// `early_window_s`: the recording run through the detector, its matched final report; nothing
+/// when the detector missed it.
+std::optional<perception::LabelledFeatures> DetectLabelledFeatures(
+    const LabelledRecording& recording, const perception::MicrophoneArray& array,
+    double early_window_s);
+
+/// The synthetic training set of the sound classifier: RenderSetRecording() 0 to
+/// `per_component` - 1 of every component, the features of each detected event
+/// (DetectLabelledFeatures()) with the early window `early_window_s`.
 std::vector<perception::LabelledFeatures> GenerateClassifierTrainingSet(
-    const perception::MicrophoneArray& array, int per_component, std::uint64_t seed);
+    const perception::MicrophoneArray& array, int per_component, std::uint64_t seed,
+    double early_window_s);
 
 }  // namespace kitchensim::sim

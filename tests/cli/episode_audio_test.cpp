@@ -127,6 +127,98 @@ TEST_F(EpisodeAudioTest, MugFallingOnTheCounterIsAnImpactFromItsDirection) {
             10.0);
 }
 
+// What the listener gets from the pipeline, tick by tick (kEarlyAndFinal): a mug striking the
+// counter and the scenario's alarm are each reported early, one event_id, in the tick that
+// completes the 64 ms early window (within 120 ms of the sound's arrival) with the early class,
+// then final with the whole event's class; kFinal (the default) gives the same final reports
+// alone.
+TEST_F(EpisodeAudioTest, EachEventIsReportedEarlyWithin120MsThenFinalWithOneId) {
+  sim::MeshCache meshes;
+  const Scenario scenario = LoadScenario(Write("alarm.yaml", "scene: " + Kitchen() + R"(
+duration_s: 4
+audio:
+  sounds:
+    - alarm: {time: 2.2, node: microwave, beep_count: 3}
+)"),
+                                         meshes);
+  struct Heard {
+    SoundEventRecord record;
+    double tick_s;
+  };
+  const auto listen = [&](perception::SoundEventReports reports) {
+    const auto audio = EpisodeAudio::Create(scenario, 5, false, reports);
+    // the mug (0.3 kg of ceramic) lands on the counter in front of the robot at 1 m/s
+    sim::ImpactEvent impact;
+    impact.time_s = 0.3;
+    impact.p_W = Eigen::Vector3d(0.9, -0.3, 0.9);
+    impact.n_W = Eigen::Vector3d::UnitZ();
+    impact.impulse_Ns = 0.35;
+    impact.normal_speed_mps = 1.0;
+    impact.node_a = "white_mug";
+    impact.node_b = "counter";
+    impact.material_a = sim::AcousticMaterial::kCeramic;
+    impact.material_b = sim::AcousticMaterial::kStone;
+    impact.mass_a_kg = 0.3;
+    audio->AddImpact(impact);
+    const Eigen::Isometry3d X_WM = scenario.scene->initial_world_poses()[audio->array_node()];
+    std::vector<Heard> heard;
+    // (the mug rings for about a second: the alarm starts once its sound has ended)
+    for (int tick = 1; tick <= 400; ++tick) {
+      for (SoundEventRecord& r : audio->Advance(tick * 0.01, X_WM)) {
+        heard.push_back({std::move(r), tick * 0.01});
+      }
+    }
+    for (SoundEventRecord& r : audio->Finish()) heard.push_back({std::move(r), 4.0});
+    return heard;
+  };
+  const std::vector<Heard> both = listen(perception::SoundEventReports::kEarlyAndFinal);
+  ASSERT_EQ(both.size(), 4u);
+  const std::vector<std::pair<std::string, perception::SoundEventStage>> expected = {
+      {"impact", perception::SoundEventStage::kEarly},
+      {"impact", perception::SoundEventStage::kFinal},
+      {"alarm", perception::SoundEventStage::kEarly},
+      {"alarm", perception::SoundEventStage::kFinal}};
+  for (std::size_t i = 0; i < both.size(); ++i) {
+    const SoundEventRecord& r = both[i].record;
+    EXPECT_EQ(perception::SoundClassName(r.event.classification.sound_class), expected[i].first)
+        << i;
+    EXPECT_EQ(r.event.stage, expected[i].second) << i;
+    EXPECT_EQ(r.event.id, static_cast<std::int64_t>(i / 2 + 1)) << i;
+    ASSERT_TRUE(r.truth) << i;
+    EXPECT_EQ(sim::SoundKindName(r.truth->kind), expected[i].first) << i;
+    // a report is made with the block that ends at its tick
+    EXPECT_NEAR(r.event.reported_s, both[i].tick_s, 1e-9) << i;
+  }
+  for (std::size_t i = 0; i < both.size(); i += 2) {
+    const SoundEventRecord& early = both[i].record;
+    const SoundEventRecord& final = both[i + 1].record;
+    // the sound arrives 1 to 2 m from the array: 3 to 6 ms after its start
+    EXPECT_NEAR(early.true_arrival_s, early.truth->start_time_s + 0.0045, 0.0015) << i;
+    // the detector's budget from the arrival: 150 ms to the transition less 30 ms for the ticks
+    // that act on it; and not before the window was heard
+    EXPECT_LE(early.event.reported_s - early.true_arrival_s, 0.120) << i;
+    EXPECT_GE(early.event.reported_s, early.event.time_s + 0.064 - 0.008) << i;
+    EXPECT_EQ(early.event.time_s, final.event.time_s) << i;
+    EXPECT_TRUE(early.world.u_W.isApprox(final.world.u_W)) << i;
+    EXPECT_LT(early.error_rad, 5.0 * M_PI / 180) << i;
+    EXPECT_GT(final.event.reported_s, early.event.reported_s + 0.3) << i;  // then the hangover
+    const EventRow row = SoundEventRow(early, "head_mics");
+    EXPECT_NE(row.detail.find(";stage=early;event_id=" + std::to_string(early.event.id) + ";"),
+              std::string::npos)
+        << row.detail;
+  }
+  // the default: the same final reports, alone
+  const std::vector<Heard> finals = listen(perception::SoundEventReports::kFinal);
+  ASSERT_EQ(finals.size(), 2u);
+  for (std::size_t i = 0; i < finals.size(); ++i) {
+    EXPECT_EQ(finals[i].record.event.stage, perception::SoundEventStage::kFinal);
+    EXPECT_EQ(finals[i].record.event.time_s, both[2 * i + 1].record.event.time_s);
+    EXPECT_EQ(finals[i].record.event.classification.confidence,
+              both[2 * i + 1].record.event.classification.confidence);
+    EXPECT_EQ(finals[i].tick_s, both[2 * i + 1].tick_s);
+  }
+}
+
 TEST_F(EpisodeAudioTest, AlarmOfTheScenarioIsHeardAsAnAlarm) {
   const std::string csv = Run(Write("alarm.yaml", "scene: " + Kitchen() + R"(
 duration_s: 3
@@ -139,6 +231,9 @@ audio:
       std::find_if(sounds.begin(), sounds.end(), [](const SoundRow& r) { return r.time_s > 0.5; });
   ASSERT_NE(alarm, sounds.end()) << csv;
   EXPECT_EQ(alarm->kind, "alarm") << csv;
+  // the episode's listener takes final reports (EpisodeAudio's default)
+  EXPECT_EQ(alarm->detail.at("stage"), "final");
+  EXPECT_EQ(alarm->detail.at("event_id"), "1");
   EXPECT_EQ(alarm->detail.at("true_kind"), "alarm");
   EXPECT_EQ(alarm->other, "alarm");
   // the sound travels 1.4 m from the microwave: 4 ms, and the onset frame is 8 ms long
@@ -245,6 +340,10 @@ TEST_F(EpisodeAudioTest, SoundEventRowCarriesEstimateAndTruth) {
   r.event.classification.sound_class = perception::SoundClass::kImpact;
   r.event.classification.confidence = 0.9;
   r.event.snr_db = 30.0;
+  r.event.stage = perception::SoundEventStage::kEarly;
+  r.event.id = 3;
+  r.event.reported_s = 1.32;
+  r.true_arrival_s = 1.245;
   r.X_WM.translation() = Eigen::Vector3d(1, 2, 1.5);
   r.world.u_W = Eigen::Vector3d(0, 1, 0);
   r.world.azimuth_rad = M_PI / 2;
@@ -263,6 +362,9 @@ TEST_F(EpisodeAudioTest, SoundEventRowCarriesEstimateAndTruth) {
   EXPECT_NE(row.detail.find("true_azimuth_deg=90;"), std::string::npos) << row.detail;
   EXPECT_NE(row.detail.find("snr_db=30;"), std::string::npos) << row.detail;
   EXPECT_NE(row.detail.find("true_kind=impact"), std::string::npos) << row.detail;
+  EXPECT_NE(row.detail.find(";stage=early;event_id=3;reported_s=1.32;true_arrival_s=1.245"),
+            std::string::npos)
+      << row.detail;
 }
 
 }  // namespace

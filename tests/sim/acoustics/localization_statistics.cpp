@@ -13,6 +13,8 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
+}  // namespace
+
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -21,8 +23,6 @@ double Percentile(std::vector<double> v, double q) {
   const auto hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (index - lo) * (v[hi] - v[lo]);
 }
-
-}  // namespace
 
 double LocalizationErrors::MedianAzimuthDeg() const { return Percentile(azimuth_deg, 0.5); }
 double LocalizationErrors::MedianElevationDeg() const { return Percentile(elevation_deg, 0.5); }
@@ -44,11 +44,7 @@ LocalizationErrors MeasureImpactLocalization(int count, double snr_db, double wa
   const auto array = perception::LoadMicrophoneArray(std::string(KITCHENSIM_SOURCE_DIR) +
                                                      "/assets/robots/head_mics.yaml");
   // the class does not matter here; any valid classifier will do
-  perception::SoundClassifier classifier;
-  for (int c = 0; c < perception::kSoundClassCount; ++c) {
-    classifier.components.push_back({"any", static_cast<perception::SoundClass>(c),
-                                     std::vector<double>(8, 0.0), std::vector<double>(8, 1.0)});
-  }
+  const perception::SoundClassifier classifier = perception::UninformativeSoundClassifier(0.064);
   AcousticSceneConfig config;
   config.room.SetWallAbsorption(wall_absorption);
   const std::vector<std::string> components = SoundEventComponents();

@@ -6,6 +6,10 @@
 
 namespace kitchensim::sim {
 
+/// The q-quantile of `values` (q in [0, 1]), interpolating linearly between order statistics;
+/// 0 for no values.
+double Percentile(std::vector<double> values, double q);
+
 /// Direction errors of the full pipeline (onset detection, SRP-PHAT) on random falling-prop
 /// impacts, for the localisation tests and their acceptance runs.
 struct LocalizationErrors {
