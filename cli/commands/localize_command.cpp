@@ -21,19 +21,23 @@ struct LocalizeOptions {
   std::string array;
   std::string out;
   std::string classifier = KITCHENSIM_ASSETS_DIR "/audio/sound_classifier.yaml";
+  bool early = false;
 };
 
 std::string EventsCsv(const std::vector<perception::SoundEvent>& events) {
   constexpr double kRadToDeg = 180.0 / M_PI;
   std::string csv = CsvRow({"time_s", "azimuth_deg", "elevation_deg", "class", "confidence",
-                            "snr_db", "peak_sharpness", "direction_confidence", "duration_s"});
+                            "snr_db", "peak_sharpness", "direction_confidence", "duration_s",
+                            "stage", "event_id", "reported_s"});
   for (const auto& e : events) {
-    csv += CsvRow({FormatDouble(e.time_s), FormatDouble(e.direction.azimuth_rad * kRadToDeg),
-                   FormatDouble(e.direction.elevation_rad * kRadToDeg),
-                   std::string(perception::SoundClassName(e.classification.sound_class)),
-                   FormatDouble(e.classification.confidence), FormatDouble(e.snr_db),
-                   FormatDouble(e.peak_sharpness), FormatDouble(e.direction_confidence),
-                   FormatDouble(e.duration_s)});
+    csv +=
+        CsvRow({FormatDouble(e.time_s), FormatDouble(e.direction.azimuth_rad * kRadToDeg),
+                FormatDouble(e.direction.elevation_rad * kRadToDeg),
+                std::string(perception::SoundClassName(e.classification.sound_class)),
+                FormatDouble(e.classification.confidence), FormatDouble(e.snr_db),
+                FormatDouble(e.peak_sharpness), FormatDouble(e.direction_confidence),
+                FormatDouble(e.duration_s), std::string(perception::SoundEventStageName(e.stage)),
+                std::to_string(e.id), FormatDouble(e.reported_s)});
   }
   return csv;
 }
@@ -49,7 +53,10 @@ void RunLocalize(const LocalizeOptions& options, CommandContext& context) {
                          " channels, one per microphone of " + options.array + ", found " +
                          std::to_string(recording.channels));
   }
-  const auto events = perception::DetectSoundEvents(recording, array, classifier);
+  const auto events =
+      perception::DetectSoundEvents(recording, array, classifier, {},
+                                    options.early ? perception::SoundEventReports::kEarlyAndFinal
+                                                  : perception::SoundEventReports::kFinal);
   const std::string csv = EventsCsv(events);
   if (options.out.empty()) {
     context.out << csv;
@@ -69,13 +76,18 @@ void AddLocalizeCommand(CLI::App& app, CommandContext& context) {
       "One CSV row per event: time_s, azimuth_deg, elevation_deg (array frame: x forward, y left,\n"
       "z up; azimuth counter-clockwise from x), class (impact, alarm, unknown), confidence (of "
       "the\n"
-      "class), snr_db, peak_sharpness, direction_confidence, duration_s.");
+      "class), snr_db, peak_sharpness, direction_confidence, duration_s, stage (final),\n"
+      "event_id, reported_s (when the detector reported it, in the recording's time). With\n"
+      "--early, each event's early report too (stage early, the same event_id, the class from\n"
+      "the classifier's early window after the onset), in the order they were made.");
   command->add_option("recording", options->recording, "the WAV file (one channel per microphone)")
       ->required();
   command->add_option("--array", options->array, "the microphone array file (YAML)")->required();
   command->add_option("--out", options->out, "write the events here (CSV) instead of stdout");
   command->add_option("--classifier", options->classifier, "the sound classifier (YAML)")
       ->capture_default_str();
+  command->add_flag("--early", options->early,
+                    "also write each event's early report, made a fixed window after its onset");
   command->callback([options, &context] { RunLocalize(*options, context); });
 }
 

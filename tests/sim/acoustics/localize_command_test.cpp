@@ -83,11 +83,12 @@ TEST(LocalizeCommandTest, ReproducesTheInProcessEventsOfAWrittenRecording) {
   std::getline(lines, line);
   EXPECT_EQ(line,
             "time_s,azimuth_deg,elevation_deg,class,confidence,snr_db,peak_sharpness,"
-            "direction_confidence,duration_s");
+            "direction_confidence,duration_s,stage,event_id,reported_s");
   for (const auto& e : events) {
     ASSERT_TRUE(std::getline(lines, line));
     const auto fields = SplitCsvRow(line);
-    ASSERT_EQ(fields.size(), 9u);
+    ASSERT_EQ(fields.size(), 12u);
+    EXPECT_EQ(fields[9], "final");
     // the float WAV holds the samples exactly, so the numbers are the same to the last digit
     EXPECT_EQ(fields[0], FormatDouble(e.time_s));
     EXPECT_EQ(fields[1], FormatDouble(e.direction.azimuth_rad * (180.0 / M_PI)));
@@ -96,6 +97,34 @@ TEST(LocalizeCommandTest, ReproducesTheInProcessEventsOfAWrittenRecording) {
     EXPECT_EQ(fields[4], FormatDouble(e.classification.confidence));
   }
   EXPECT_FALSE(std::getline(lines, line));
+}
+
+// --early adds each event's early report, before its final one, with the same event_id
+TEST(LocalizeCommandTest, EarlyFlagAddsTheEarlyReports) {
+  const auto recording = Recording();
+  const auto wav = Temp("early.wav");
+  perception::WriteWav(wav, recording);
+  std::string out;
+  ASSERT_EQ(RunCli({"localize", wav.string(), "--array", kArray, "--early"}, &out), 0);
+  std::istringstream lines(out);
+  std::string line;
+  std::getline(lines, line);  // header
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(lines, line)) rows.push_back(SplitCsvRow(line));
+  ASSERT_EQ(rows.size(), 4u) << out;
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"early", "1"}, {"final", "1"}, {"early", "2"}, {"final", "2"}};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][9], expected[i].first) << out;
+    EXPECT_EQ(rows[i][10], expected[i].second) << out;
+  }
+  // the impact and the alarm are told apart early too
+  EXPECT_EQ(rows[0][3], "impact") << out;
+  EXPECT_EQ(rows[2][3], "alarm") << out;
+  // the early report 64 ms after the onset (frames every 8 ms, blocks of 10 ms)
+  const double delay_s = std::stod(rows[0][11]) - std::stod(rows[0][0]);
+  EXPECT_GE(delay_s, 0.064 - 0.008);
+  EXPECT_LE(delay_s, 0.064 + 0.010);
 }
 
 TEST(LocalizeCommandTest, BadRecordingsAndArrayFilesExitWithCode2) {
