@@ -19,8 +19,8 @@ namespace {
 
 constexpr int kPerComponent = 30;
 constexpr std::uint64_t kTrainingSeed = 5005;
-// the early window: the shortest whose early class is as accurate as the whole event's bar
-// (early_window_acceptance_test.cpp measures 16 to 96 ms)
+// the early window: the shortest whose early class stays within a percentage point of the whole
+// event's (early_window_acceptance_test.cpp measures 16 to 96 ms and checks this choice)
 constexpr double kEarlyWindow_s = 0.064;
 
 TEST(ClassifierTrainingTest, ShippedClassifierIsTheFitOfTheTrainingSet) {

@@ -1,12 +1,16 @@
 // How long the early window must be: the early classifier fitted on the training set (seed 5005,
 // 30 per component) with windows of 16 to 96 ms, each measured on the evaluation set (seed 9090,
 // 30 per component) at its natural noise, at 20 dB and at 10 dB SNR. The shipped window
-// (assets/audio/sound_classifier.yaml, early.window_s) is the shortest whose early class is as
-// accurate as the bar the whole-event class is held to (95 %); see README "Measured figures".
+// (assets/audio/sound_classifier.yaml, early.window_s) must be the shortest of them whose early
+// class is, in every condition, within a percentage point of the whole-event class's accuracy:
+// an early class that is wrong fires the wrong transition until the final report corrects it.
+// (At 40 ms the decay fit, which needs three frames after the loudest, has two in some events and
+// three in others: a feature in two clusters that one Gaussian per component fits badly.)
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
+#include "perception/audio/sound_classifier.h"
 #include "tests/sim/acoustics/report_statistics.h"
 
 namespace kitchensim::sim {
@@ -61,6 +65,24 @@ TEST(EarlyWindowAcceptanceTest, AccuracyAndLatencyAgainstTheWindow) {
     std::printf("window %.0f ms, natural noise:\n%s", 1e3 * windows[w],
                 statistics[0][w].ConfusionTable().c_str());
   }
+
+  const auto keeps_the_class = [&](std::size_t w) {
+    for (const auto& condition : statistics) {
+      const ReportStatistics& s = condition[w];
+      if (s.early_correct < s.final_correct - 0.01 * s.total) return false;
+    }
+    return true;
+  };
+  const double shipped_s = perception::LoadSoundClassifier(std::string(KITCHENSIM_SOURCE_DIR) +
+                                                           "/assets/audio/sound_classifier.yaml")
+                               .early.window_s;
+  std::size_t shortest = windows.size();
+  for (std::size_t w = windows.size(); w-- > 0;) {
+    if (keeps_the_class(w)) shortest = w;
+  }
+  ASSERT_LT(shortest, windows.size()) << "no window keeps the class";
+  EXPECT_EQ(shipped_s, windows[shortest])
+      << "the shortest window that keeps the class is " << 1e3 * windows[shortest] << " ms";
 }
 
 }  // namespace
