@@ -89,10 +89,17 @@ void RecordPose(const Eigen::Isometry3d& X, int first_column, TraceRecorder& tra
 std::vector<control::HeardSound> Heard(const std::vector<SoundEventRecord>& sound_events) {
   std::vector<control::HeardSound> heard;
   for (const SoundEventRecord& e : sound_events) {
-    heard.push_back({e.event.time_s,
-                     std::string(perception::SoundClassName(e.event.classification.sound_class)),
-                     e.event.classification.confidence, e.world.u_W, e.X_WM.translation(),
-                     e.event.snr_db, e.event.peak_sharpness});
+    control::HeardSound h;
+    h.id = static_cast<int>(e.event.id);
+    h.final = e.event.stage == perception::SoundEventStage::kFinal;
+    h.time_s = e.event.time_s;
+    h.sound_class = std::string(perception::SoundClassName(e.event.classification.sound_class));
+    h.confidence = e.event.classification.confidence;
+    h.u_W = e.world.u_W;
+    h.p_WM = e.X_WM.translation();
+    h.snr_db = e.event.snr_db;
+    h.peak_sharpness = e.event.peak_sharpness;
+    heard.push_back(h);
   }
   return heard;
 }
@@ -117,7 +124,9 @@ class Episode {
     robots_ = sim::PlaceSceneRobots(world_);
     SetUpTask();
     DeclareColumns();
-    audio_ = EpisodeAudio::Create(scenario, summary_.seed, !outputs.wav.empty());
+    // the listener reacts at a sound's onset: every event is reported early, then when it ended
+    audio_ = EpisodeAudio::Create(scenario, summary_.seed, !outputs.wav.empty(),
+                                  perception::SoundEventReports::kEarlyAndFinal);
     if (!outputs.wav.empty() && !audio_) {
       throw InputError(scenario.file.string(), 0, "audio", "no microphone array to record");
     }
@@ -156,8 +165,12 @@ class Episode {
   /// This tick's trace row: time, light, every moving node's pose, the robots. False when a
   /// pose stopped being finite (the episode has failed).
   bool RecordRow(double t_s);
-  /// The task's goal was reached half a second ago (the object settled).
-  bool TaskFinished(double t_s) const { return task_done_s_ && t_s >= *task_done_s_ + 0.5; }
+  /// The task's goal was reached half a second ago (the object settled), or a skill's timeout
+  /// ended it.
+  bool TaskFinished(double t_s) const {
+    return (task_done_s_ && t_s >= *task_done_s_ + 0.5) ||
+           (task_ && !task_->executive().failure().empty());
+  }
   /// The outcome, the counts, the last sound events, the outputs.
   void Finish(double duration_s, const EpisodeOutputs& outputs);
 

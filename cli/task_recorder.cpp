@@ -1,6 +1,7 @@
 #include "cli/task_recorder.h"
 
 #include <cmath>
+#include <set>
 
 namespace kitchensim::cli {
 namespace {
@@ -30,6 +31,7 @@ void TaskRecorder::DeclareColumns(TraceRecorder& trace) {
     trace.AddColumn(s.name + "_E");
     trace.AddColumn(s.name + "_a");
     trace.AddColumn(s.name + "_Ea");
+    trace.AddColumn(s.name + "_memory");  // m of eq. (6); "_m" is metres
   }
   c_first_resource_ = trace.column_count();
   for (const int r : recorded_resources_) {
@@ -67,12 +69,22 @@ void TaskRecorder::RecordEvents(double t_s, const control::TaskExecutive& execut
       }
     }
   }
+  std::set<std::string> waiting;
   for (const auto& d : executive.decisions()) {
+    // a wait is logged once, as it begins, with the numbers that made it
+    if (d.waiting) {
+      waiting.insert(d.place);
+      if (!waiting_.count(d.place)) {
+        events.Add({t_s, "decision", "wait", d.place, "", 0.0, Eigen::Vector3d::Zero(),
+                    control::decision::DescribeDecision(d)});
+      }
+    }
     if (!d.fires()) continue;
     const auto& c = d.candidates[d.chosen];
     events.Add({t_s, "decision", c.transition, d.place, c.target, c.utility,
                 Eigen::Vector3d::Zero(), control::decision::DescribeDecision(d)});
   }
+  waiting_ = std::move(waiting);
   for (const std::string& note : executive.notes()) {
     events.Add({t_s, "note", "report", world.scene().node(object_node_).name, "", 0.0,
                 world.world_pose(object_node_).translation(), note});
@@ -118,10 +130,11 @@ void TaskRecorder::Record(double t_s, const control::TaskExecutive& executive,
   }
   const auto& utilities = executive.utilities();
   for (std::size_t s = 0; s < utilities.size(); ++s) {
-    const int col = c_first_skill_ + 3 * static_cast<int>(s);
+    const int col = c_first_skill_ + 4 * static_cast<int>(s);
     trace.Set(col, utilities[s].efficiency);
     trace.Set(col + 1, utilities[s].affinity);
     trace.Set(col + 2, utilities[s].utility);
+    trace.Set(col + 3, utilities[s].memory_factor);
   }
   RecordResources(executive, trace);
   for (std::size_t k = 0; k < camera_resources_.size(); ++k) {

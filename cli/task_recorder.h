@@ -1,5 +1,7 @@
 #pragma once
 
+#include <set>
+#include <string>
 #include <vector>
 
 #include "cli/event_log.h"
@@ -22,11 +24,13 @@ struct TaskCounts {
 
 /// The task's part of trace.csv and events.csv, and its counts. Columns: `active_skill` (the
 /// first process's skill) and `<process>_skill` for the others; every skill's `_E`, `_a`,
-/// `_Ea`; every sensing resource's `_av`, `_q`, `_E` and fuzzy inputs (`_illumination`,
+/// `_Ea` and memory factor `_m`; every sensing resource's `_av`, `_q`, `_E` and fuzzy inputs
+/// (`_illumination`,
 /// `_noise`, `_range`); each camera resource's `_occluded` flag and estimate
 /// (`_est_x_m`, ...); the task object's true position (`target_true_x_m`, ...); the gripper's
 /// state and the wrist force along world z. Events: transitions fired, the decisions that fired
-/// them, notes. Per-episode state.
+/// them, the waits of the decision unit (when every alternative is at E*a = 0, once as each
+/// begins), notes. Per-episode state.
 class TaskRecorder {
  public:
   /// @param object_node the task object's scene node (ground truth).
@@ -51,6 +55,7 @@ class TaskRecorder {
   const control::TaskModel& model_;
   int object_node_;
   TaskCounts counts_;
+  std::set<std::string> waiting_;        // places whose decision waits (every E*a at 0)
   std::vector<int> recorded_resources_;  // resources with trace columns
   std::vector<int> camera_resources_;
   int c_first_process_ = -1, c_first_skill_ = -1, c_first_resource_ = -1, c_occluded_ = -1,

@@ -12,24 +12,27 @@
 # decision unit could equally hand the approach to the head, which the paper's figure does not
 # show here).
 # Seed 1, times measured from events.csv:
-#   3.20 head_to_hand: the hand comes over the can and the palm camera takes the approach.
-#   3.30 the board blocks the head's view (S) and stays there through the palm phase.
-#   four passes S -> B -> S: palm_occluded at 3.40, 4.07, 4.74, 5.40, each a vertical
-#        correction that ends when the palm camera sees the can again (palm_free at 3.70, 4.38,
-#        5.05, 5.71).
-#   6.01 the palm camera is switched off; 6.11 the board leaves S and the head sees again:
-#   6.20 hand_to_head, with the palm camera down.
-#   three passes park -> S -> park: stereo_occluded at 6.90, 7.90, 8.90, each a lateral
-#        correction (sideways, clear above the can), stereo_free at 7.21, 8.21, 9.20.
-#   10.37 reached_head, 10.78 grasped, 12.37 at_place_felt, 15.14 put_down_felt,
-#   15.60 retreated: the can 2 mm from B.
+#   0.50 located_head: the approach waits until the stereo camera's E*a is above 0.
+#   3.47 head_to_hand: the hand comes over the can and the palm camera takes the approach.
+#   3.46 the board blocks the head's view (S) and stays there through the palm phase.
+#   four passes S -> B -> S: palm_occluded at 3.60, 4.27, 4.94, 5.60, each a vertical
+#        correction that ends when the palm camera sees the can again (palm_free at 3.91, 4.58,
+#        5.25, 5.91).
+#   6.17 the palm camera is switched off; 6.27 the board leaves S and the head sees again:
+#   6.30 hand_to_head, with the palm camera down.
+#   three passes park -> S -> park: stereo_occluded at 7.10, 8.10, 9.10, each a lateral
+#        correction (sideways, clear above the can; with the palm camera down its E*a is 0, so
+#        the correction's 0.5 wins), stereo_free at 7.41, 8.40, 9.40.
+#   10.99 reached_head, 11.39 grasped, 12.96 at_place_felt, 15.73 put_down_felt,
+#   16.19 retreated: the can 2 mm from B.
 # The board's times are fixed, the robot's are not: the schedule fits seed 1.
 name: 03_occlusions
 description: four palm camera occlusions with vertical corrections, the palm camera off and the stereo camera taking over, three stereo occlusions with lateral corrections (Figs. 14, 15)
 scene: ../scenes/kitchen.yaml
 seed: 1
-duration_s: 16.5
+duration_s: 17.5
 task:
+  file: ../tasks/case_study.yaml
   file: ../tasks/case_study.yaml
   object: green_can
   start: {xyz: [0.72, 0.08, 0.961]}
@@ -44,45 +47,45 @@ disturbances:
       waypoints:
         # park beside the can from the start
         - {time: 0.00, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 3.22, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 3.38, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
         # S: the head loses the can
-        - {time: 3.30, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 3.46, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 1: B and back to S
-        - {time: 3.38, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 3.48, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 3.56, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 3.54, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 3.64, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 3.72, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 2
-        - {time: 3.97, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 4.05, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 4.15, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 4.23, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.13, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.21, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 4.31, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 4.39, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 3
-        - {time: 4.64, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 4.72, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 4.82, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 4.90, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.80, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 4.88, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 4.98, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 5.06, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # palm occlusion 4
-        - {time: 5.31, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 5.39, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 5.49, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
-        - {time: 5.57, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 5.47, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 5.55, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 5.65, pose: {xyz: [0.62, 0.10, 1.05], rpy_deg: [0, 90, 0]}}
+        - {time: 5.73, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
         # the palm camera is off (below): free the head's view, the stereo camera takes over
-        - {time: 6.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 6.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 6.27, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 6.35, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
         # stereo occlusion 1: park -> S -> park
-        - {time: 6.71, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 6.79, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 7.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 7.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 6.87, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 6.95, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 7.27, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 7.35, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
         # stereo occlusion 2
-        - {time: 7.71, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 7.79, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 8.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 8.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 7.87, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 7.95, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 8.27, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 8.35, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
         # stereo occlusion 3
-        - {time: 8.71, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 8.79, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 9.11, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
-        - {time: 9.19, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
-  # the palm camera's fault: down from 6.01 s to the end
-  - sensor_off: {sensor: palm, from: 6.01, to: 16.5}
+        - {time: 8.87, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 8.95, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 9.27, pose: {xyz: [0.45, 0.10, 1.10], rpy_deg: [0, 90, 0]}}
+        - {time: 9.35, pose: {xyz: [0.45, 0.50, 1.10], rpy_deg: [0, 90, 0]}}
+  # the palm camera's fault: down from 6.17 s to the end
+  - sensor_off: {sensor: palm, from: 6.17, to: 17.5}

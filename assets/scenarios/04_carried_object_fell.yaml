@@ -6,7 +6,7 @@
 # turns to the sound and the stereo camera finds the can there while the gripper holds nothing:
 # the carried object fell (T1). The robot approaches it again (head stereo or palm camera, by
 # utility), grasps it (regrasped) and the primary task resumes the transport to B.
-# Seed 1: the fault at 4.72 s, TA 6.08 s, T1 7.09 s, regrasped 10.82 s, retreated 15.62 s.
+# Seed 1: the fault at 5.0 s, TA 5.17 s, T1 6.30 s, regrasped 8.81 s, retreated 13.59 s.
 name: 04_carried_object_fell
 description: TA then T1 (the carried object fell, grasp it again) during the transport
 scene: ../scenes/kitchen.yaml
@@ -18,7 +18,7 @@ task:
   start: {xyz: [0.72, 0.08, 0.961]}
   place: [0.72, -0.22]
 disturbances:
-  - sensor_off: {sensor: gripper, from: 4.72, to: 5.02}
+  - sensor_off: {sensor: gripper, from: 5.0, to: 5.3}
 cameras:
   head_left: {width_px: 320, height_px: 240, rate_hz: 10}
   head_right: {width_px: 320, height_px: 240, rate_hz: 10}

@@ -24,3 +24,5 @@ leave_condition: {condition: target_reached, parameters: {tolerance_m: 0.01}}
 commands:
   - {command: activate, resource: head_stereo_camera}
   - {command: open, resource: gripper}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

@@ -12,3 +12,5 @@ hybrid_motion:
   controller: hold
   control_frame: B
 leave_condition: {condition: sound_classified}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

@@ -16,3 +16,5 @@ hybrid_motion:
 leave_condition: {condition: holding, parameters: {min_held_s: 0.4}}
 commands:
   - {command: close, resource: gripper}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

@@ -14,5 +14,9 @@ hybrid_motion:
   gains: {head_gain: 5.0}
 # the camera's first frames take 0.2 s
 leave_condition: {condition: object_localised, parameters: {min_held_s: 0.2}}
+# waiting here for an approach with E*a above 0 (or for touch) ends the task after 10 s
+timeout_s: 10
 commands:
   - {command: activate, resource: head_stereo_camera}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

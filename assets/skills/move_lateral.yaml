@@ -21,3 +21,5 @@ leave_condition: {condition: occlusion_cleared,
                   parameters: {min_held_s: 0.3, tolerance_m: 0.01, timeout_s: 3.0}}
 commands:
   - {command: activate, resource: head_stereo_camera}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

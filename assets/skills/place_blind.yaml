@@ -18,3 +18,5 @@ hybrid_motion:
 leave_condition: {condition: released}
 commands:
   - {command: activate, resource: wrist_force_torque}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

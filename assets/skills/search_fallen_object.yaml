@@ -27,3 +27,5 @@ leave_condition: {condition: elapsed, parameters: {duration_s: 4.0}}
 commands:
   - {command: activate, resource: head_stereo_camera}
   - {command: activate, resource: microphone_array}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

@@ -14,3 +14,5 @@ hybrid_motion:
   set_points: {scan_amplitude_deg: 25.0, scan_period_s: 2.0}
   gains: {head_gain: 5.0}
 leave_condition: {condition: elapsed, parameters: {duration_s: 4.0}}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

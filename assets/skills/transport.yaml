@@ -15,3 +15,5 @@ hybrid_motion:
   set_points: {lift_tolerance_m: 0.03, place_radius_m: 0.05}
   gains: {speed_fraction: 0.6}
 leave_condition: {condition: at_place, parameters: {tolerance_m: 0.015}}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

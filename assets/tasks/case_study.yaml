@@ -59,14 +59,18 @@ places:
 transitions:
   - {name: located_head, from: [localise_object], to: [approach_head], guard: leave}
   - {name: located_hand, from: [localise_object], to: [approach_hand], guard: leave}
-  # the stereo camera has not found the object for a while: touch may take over, by E*a
+  # touch may localise the task's own object instead of the stereo camera, by E*a (0.58 against
+  # the camera's E): each gets 0.5 s for its first measurements before the other may take over
   - {name: stereo_to_touch, from: [localise_object], to: [localise_touch], switch: true,
-     guard: {condition: localisation_stalled, resource: head_stereo_camera,
-              after_s: 1.5}}
-  - {name: touch_to_stereo, from: [localise_touch], to: [localise_object], switch: true}
+     min_dwell_s: 0.5, guard: {condition: own_object}}
+  - {name: touch_to_stereo, from: [localise_touch], to: [localise_object], switch: true,
+     min_dwell_s: 0.5}
   # the object is between the pads: the hand is already where the grasp is
   - {name: located_touch, from: [localise_touch], to: [grasp], guard: leave,
      effects: [target_touched_object]}
+  # a goal reached comes first in a tie with a switch (net order breaks ties)
+  - {name: reached_head, from: [approach_head], to: [grasp], guard: leave}
+  - {name: reached_hand, from: [approach_hand], to: [grasp], guard: leave}
   - {name: head_to_hand, from: [approach_head], to: [approach_hand], switch: true}
   - {name: hand_to_head, from: [approach_hand], to: [approach_head], switch: true}
   - {name: stereo_occluded, from: [approach_head], to: [move_lateral],
@@ -75,8 +79,6 @@ transitions:
   - {name: palm_occluded, from: [approach_hand], to: [move_vertical],
      guard: {condition: camera_occluded, resource: palm_camera}}
   - {name: palm_free, from: [move_vertical], to: [approach_hand], guard: leave}
-  - {name: reached_head, from: [approach_head], to: [grasp], guard: leave}
-  - {name: reached_hand, from: [approach_hand], to: [grasp], guard: leave}
   - {name: grasped, from: [grasp], to: [transport], guard: leave,
      effects: [{effect: carrying, value: true}]}
   - {name: at_place_seen, from: [transport], to: [place_seen], guard: leave}
@@ -93,25 +95,25 @@ transitions:
      guard: {condition: queued_object_not_found, resource: head_stereo_camera, after_s: 5.0},
      effects: [give_up_queued_object,
                {effect: note, text: "T2: the fallen object is not where it fell; given up"}]}
-  - {name: sound_heard, from: [listening], to: [classify_sound], guard: {event: sound},
+  - {name: sound_heard, completes: true, from: [listening], to: [classify_sound], guard: {event: sound},
      preempts: main, effects: [reset_search]}
-  - {name: TA_object_fell, from: [classify_sound], to: [search], guard: {condition: sound_class, class: impact}}
-  - {name: TB_unknown_sound, from: [classify_sound], to: [listening],
+  - {name: TA_object_fell, completes: true, from: [classify_sound], to: [search], guard: {condition: sound_class, class: impact}}
+  - {name: TB_unknown_sound, completes: true, from: [classify_sound], to: [listening],
      guard: {condition: sound_class, class: unknown}, resumes: main}
-  - {name: TC_alarm, from: [classify_sound], to: [alarm],
+  - {name: TC_alarm, completes: true, from: [classify_sound], to: [alarm],
      guard: {condition: sound_class, class: alarm}, effects: [{effect: note, text: "TC: alarm noted"}]}
   - {name: alarm_reported, from: [alarm], to: [listening], guard: leave, resumes: main}
-  - {name: T1_carried_fell_head, from: [search], to: [recover_head],
+  - {name: T1_carried_fell_head, completes: true, from: [search], to: [recover_head],
      guard: {condition: carried_object_fell}, effects: [target_fallen_object]}
-  - {name: T1_carried_fell_hand, from: [search], to: [recover_hand],
+  - {name: T1_carried_fell_hand, completes: true, from: [search], to: [recover_hand],
      guard: {condition: carried_object_fell}, effects: [target_fallen_object]}
-  - {name: recover_head_to_hand, from: [recover_head], to: [recover_hand], switch: true}
-  - {name: recover_hand_to_head, from: [recover_hand], to: [recover_head], switch: true}
   - {name: recovered_head, from: [recover_head], to: [recover_grasp], guard: leave}
   - {name: recovered_hand, from: [recover_hand], to: [recover_grasp], guard: leave}
+  - {name: recover_head_to_hand, from: [recover_head], to: [recover_hand], switch: true}
+  - {name: recover_hand_to_head, from: [recover_hand], to: [recover_head], switch: true}
   - {name: regrasped, from: [recover_grasp], to: [listening], guard: leave, resumes: main,
      effects: [{effect: carrying, value: true}]}
-  - {name: T2_other_object_fell, from: [search], to: [listening],
+  - {name: T2_other_object_fell, completes: true, from: [search], to: [listening],
      guard: {condition: fallen_object, which: other}, resumes: main,
      effects: [queue_fallen_object,
                {effect: note, text: "T2: another object fell within reach; it is picked next"}]}
@@ -122,7 +124,7 @@ transitions:
   - {name: T3_search_exhausted, from: [search], to: [listening],
      guard: {condition: nothing_found, after_s: 2.5, after_widening: true}, resumes: main,
      effects: [{effect: note, text: "T3: nothing found near the sound"}]}
-  - {name: T4_unreachable, from: [search], to: [unreachable],
+  - {name: T4_unreachable, completes: true, from: [search], to: [unreachable],
      guard: {condition: fallen_object, which: unreachable},
      effects: [{effect: note, text: "T4: the fallen object is out of reach"}]}
   - {name: unreachable_reported, from: [unreachable], to: [listening], guard: leave,

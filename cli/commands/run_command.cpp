@@ -5,7 +5,9 @@
 #include <memory>
 
 #include "cli/episode.h"
+#include "cli/memory_file.h"
 #include "cli/scenario.h"
+#include "common/input_error.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -16,6 +18,7 @@ struct RunOptions {
   std::optional<double> duration_s;
   std::string out = "out/run";
   std::string policy = "none";
+  std::string memory_in, memory_out;
 };
 
 }  // namespace
@@ -34,6 +37,11 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
                   "Decision policy of the task: global, local, random, or one of the task file's "
                   "policies such as head-only, hand-only (none: the scenario's)")
       ->capture_default_str();
+  cmd->add_option("--memory-in", options->memory_in,
+                  "Start each skill's memory factor m from this file (CSV skill,memory_factor, "
+                  "as --memory-out writes it): learning across a sequence of episodes");
+  cmd->add_option("--memory-out", options->memory_out,
+                  "Write every skill's memory factor at the end of the episode to this file");
   cmd->callback([options, &context] {
     const std::filesystem::path path = options->scenario.empty()
                                            ? DefaultScenarioPath()
@@ -48,7 +56,17 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
     overrides.seed = options->seed;
     overrides.duration_s = options->duration_s;
     overrides.policy = options->policy;
+    if (!options->memory_in.empty() || !options->memory_out.empty()) {
+      if (!scenario.task) {
+        throw InputError("<command line>", 0, "--memory-in",
+                         "the scenario has no task whose skills have memory factors");
+      }
+    }
+    if (!options->memory_in.empty()) {
+      overrides.memory = ReadMemoryFile(options->memory_in, scenario.task->model->library());
+    }
     const EpisodeSummary s = RunEpisode(scenario, overrides, outputs);
+    if (!options->memory_out.empty()) WriteMemoryFile(options->memory_out, s.memory);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

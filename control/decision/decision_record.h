@@ -30,6 +30,8 @@ struct DecisionRecord {
   std::vector<Candidate> candidates;
   int chosen = -1;  ///< index into candidates
   std::string reason;
+  bool tie = false;      ///< the chosen candidate's score equals another's
+  bool waiting = false;  ///< no alternative above E*a = 0: nothing fires
 
   bool fires() const { return chosen >= 0 && !candidates[chosen].transition.empty(); }
 };

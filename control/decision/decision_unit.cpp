@@ -113,6 +113,38 @@ std::vector<double> DecisionUnit::CostToGoal(int process, const std::vector<Plac
   return cost;
 }
 
+// The alternatives of one group that the decision compares: the highest priority's, optional
+// switches only once their place has been held for their dwell time, and not the ones a policy
+// excludes while another remains.
+std::vector<int> DecisionUnit::Alternatives(const std::vector<int>& group,
+                                            const std::vector<PlaceScore>& scores,
+                                            double time_s) const {
+  const petri::PetriNet& net = *net_;
+  int top = std::numeric_limits<int>::min();
+  for (int t : group) top = std::max(top, net.transitions()[t].priority);
+  std::vector<int> choices;
+  for (int t : group) {
+    const petri::Transition& tr = net.transitions()[t];
+    if (tr.priority != top) continue;
+    if (tr.optional_switch) {
+      const int from = TaskInput(net, t);
+      const double dwell = std::max(tr.min_dwell_s, options_.min_dwell_s);
+      if (from >= 0 && time_s - entered_s_[from] < dwell) continue;
+    }
+    choices.push_back(t);
+  }
+  const auto excluded = [&](int t) {
+    for (const petri::Arc& out : net.transitions()[t].outputs) {
+      if (!IsPermit(net, out.place) && scores.at(out.place).excluded) return true;
+    }
+    return false;
+  };
+  if (std::any_of(choices.begin(), choices.end(), [&](int t) { return !excluded(t); })) {
+    choices.erase(std::remove_if(choices.begin(), choices.end(), excluded), choices.end());
+  }
+  return choices;
+}
+
 DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::NetSignals& signals,
                                   const std::vector<PlaceScore>& scores, double time_s) {
   const petri::PetriNet& net = *net_;
@@ -161,84 +193,51 @@ DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::Ne
     }
     return c;
   };
+  // staying: the current place's own score; globally its weight plus its cheapest continuation
+  // that does not switch
+  const auto stay_candidate = [&](int current) {
+    Candidate c;
+    c.target = net.places()[current].name;
+    c.efficiency = scores.at(current).efficiency;
+    c.affinity = scores.at(current).affinity;
+    c.utility = scores.at(current).utility();
+    c.path_cost = kNaN;
+    if (options_.policy == DecisionPolicy::kGlobal) {
+      double continuation = kInf;
+      for (std::size_t t = 0; t < net.transitions().size(); ++t) {
+        const petri::Transition& tr = net.transitions()[t];
+        if (tr.optional_switch || TaskInput(net, static_cast<int>(t)) != current) continue;
+        continuation = std::min(continuation, candidate_for(static_cast<int>(t)).path_cost);
+      }
+      if (continuation == kInf) continuation = cost_to_goal(current);
+      c.path_cost = weight(current) + continuation;
+    }
+    return c;
+  };
 
   for (const std::vector<int>& group : groups) {
-    std::vector<int> mandatory;
-    for (int t : group) {
-      if (IsMandatory(net.transitions()[t])) mandatory.push_back(t);
-    }
-    std::vector<int> choices = mandatory.empty() ? group : mandatory;
-    // a policy's excluded alternatives drop out while another remains
-    const auto excluded = [&](int t) {
-      for (const petri::Arc& out : net.transitions()[t].outputs) {
-        if (!IsPermit(net, out.place) && scores.at(out.place).excluded) return true;
-      }
-      return false;
-    };
-    if (std::any_of(choices.begin(), choices.end(), [&](int t) { return !excluded(t); })) {
-      choices.erase(std::remove_if(choices.begin(), choices.end(), excluded), choices.end());
-    }
+    const std::vector<int> choices = Alternatives(group, scores, time_s);
+    if (choices.empty()) continue;
+    const bool only_switches = std::none_of(
+        choices.begin(), choices.end(), [&](int t) { return IsMandatory(net.transitions()[t]); });
     const int current = TaskInput(net, choices.front());
-    if (choices.size() == 1 && !mandatory.empty()) {
+    // one way on and no choice to stay: the net decides, not the unit
+    if (choices.size() == 1 && !only_switches) {
       step.fire.push_back(choices.front());
       continue;
     }
-
     DecisionRecord record;
     record.time_s = time_s;
     record.policy = options_.policy;
     record.place = current >= 0 ? net.places()[current].name : std::string();
     for (int t : choices) record.candidates.push_back(candidate_for(t));
-    int stay = -1;
-    if (mandatory.empty() && current >= 0) {
-      Candidate c;
-      c.target = net.places()[current].name;
-      c.efficiency = scores.at(current).efficiency;
-      c.affinity = scores.at(current).affinity;
-      c.utility = scores.at(current).utility();
-      c.path_cost = kNaN;
-      if (options_.policy == DecisionPolicy::kGlobal) {
-        // staying: the current place's own weight plus its cheapest continuation without a switch
-        double continuation = kInf;
-        for (std::size_t t = 0; t < net.transitions().size(); ++t) {
-          const petri::Transition& tr = net.transitions()[t];
-          if (tr.optional_switch || TaskInput(net, static_cast<int>(t)) != current) continue;
-          continuation = std::min(continuation, candidate_for(static_cast<int>(t)).path_cost);
-        }
-        if (continuation == kInf) continuation = cost_to_goal(current);
-        c.path_cost = weight(current) + continuation;
-      }
-      stay = static_cast<int>(record.candidates.size());
-      record.candidates.push_back(c);
-    }
-
-    // the best candidate; ties keep the earlier one, and "stay" is compared first
-    const auto better = [&](const Candidate& a, const Candidate& b) {
-      return options_.policy == DecisionPolicy::kGlobal ? a.path_cost < b.path_cost
-                                                        : a.utility > b.utility;
-    };
-    int best = stay >= 0 ? stay : 0;
-    for (int i = 0; i < static_cast<int>(record.candidates.size()); ++i) {
-      if (i != best && better(record.candidates[i], record.candidates[best])) best = i;
-    }
-    record.reason = options_.policy == DecisionPolicy::kGlobal ? "cheapest path to the goal"
-                                                               : "highest utility E*a";
-    if (stay >= 0 && best != stay) {
-      const Candidate& s = record.candidates[stay];
-      const Candidate& b = record.candidates[best];
-      const double held_s = time_s - entered_s_[current];
-      const double margin = options_.policy == DecisionPolicy::kGlobal ? s.path_cost - b.path_cost
-                                                                       : b.utility - s.utility;
-      if (held_s < options_.min_dwell_s) {
-        best = stay;
-        record.reason = "dwell time not reached";
-      } else if (margin <= options_.hysteresis && options_.hysteresis > 0.0) {
-        best = stay;
-        record.reason = "gain within the hysteresis";
-      }
-    }
-    record.chosen = best;
-    if (best != stay) step.fire.push_back(choices[best]);
+    // staying is an alternative only when every alternative is optional: a guard that demands
+    // leaving (the skill's goal, an occlusion, a sound) leaves staying out
+    const int stay =
+        only_switches && current >= 0 ? static_cast<int>(record.candidates.size()) : -1;
+    if (stay >= 0) record.candidates.push_back(stay_candidate(current));
+    const int best = Choose(record, stay);
+    if (best >= 0 && best != stay) step.fire.push_back(choices[best]);
     step.records.push_back(std::move(record));
   }
   // net order, except that a preemption fires after the steps of the process it suspends, which
@@ -247,6 +246,53 @@ DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::Ne
   std::stable_partition(step.fire.begin(), step.fire.end(),
                         [&](int t) { return !TakesPermit(net, t); });
   return step;
+}
+
+int DecisionUnit::Choose(DecisionRecord& record, int stay) const {
+  const bool global = options_.policy == DecisionPolicy::kGlobal;
+  const auto better = [&](const Candidate& a, const Candidate& b) {
+    return global ? a.path_cost < b.path_cost : a.utility > b.utility;
+  };
+  const auto same = [&](const Candidate& a, const Candidate& b) {
+    return global ? a.path_cost == b.path_cost : a.utility == b.utility;
+  };
+  // an alternative with E*a = 0 is never started; staying starts nothing
+  const auto viable = [&](int i) { return i == stay || record.candidates[i].utility > 0.0; };
+  int best = -1;
+  // staying is compared first, then net order: the first of equals wins
+  std::vector<int> order;
+  if (stay >= 0) order.push_back(stay);
+  for (int i = 0; i < static_cast<int>(record.candidates.size()); ++i) {
+    if (i != stay) order.push_back(i);
+  }
+  for (int i : order) {
+    if (viable(i) && (best < 0 || better(record.candidates[i], record.candidates[best]))) best = i;
+  }
+  record.reason = global ? "cheapest path to the goal" : "highest utility E*a";
+  if (best < 0) {
+    record.chosen = -1;
+    record.waiting = true;
+    record.reason = "waiting: every alternative has E*a = 0";
+    return -1;
+  }
+  for (int i : order) {
+    if (i != best && viable(i) && same(record.candidates[i], record.candidates[best])) {
+      record.tie = true;
+      record.reason += i == stay || best == stay ? " (a tie: staying)" : " (a tie: net order)";
+      break;
+    }
+  }
+  if (stay >= 0 && best != stay) {
+    const Candidate& s = record.candidates[stay];
+    const Candidate& b = record.candidates[best];
+    const double margin = global ? s.path_cost - b.path_cost : b.utility - s.utility;
+    if (margin <= options_.hysteresis && options_.hysteresis > 0.0) {
+      best = stay;
+      record.reason = "gain within the hysteresis";
+    }
+  }
+  record.chosen = best;
+  return best;
 }
 
 void DecisionUnit::OnFired(const std::vector<int>& transitions, double time_s) {

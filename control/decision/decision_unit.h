@@ -50,17 +50,25 @@ std::vector<PlaceScore> ScorePlaces(const std::vector<int>& skill_of_place,
 /// The decision unit of sec. 4.1: every tick it resolves the conflicts of the net. Per-episode
 /// state (the time each place was entered, for the dwell time); the net must outlive it.
 ///
-/// Enabled transitions are grouped by the tokens they compete for. A group without conflict is
-/// fired as it is. Within a group, a transition whose guard holds because a leave condition or
-/// an event demands it must fire, so the group's best one fires; when the group holds only
-/// optional switches, staying in the current place is one more alternative. "Best" is:
+/// Enabled transitions are grouped by the tokens they compete for; every conflict is resolved
+/// by E*a, whatever the transitions' guards (a corrective move competes with switching to the
+/// other camera as an equal):
+/// - only the group's highest-priority transitions compete (a fixed priority the net states);
+/// - an optional switch competes once its place has been held for its min_dwell_s;
+/// - a policy's excluded alternatives drop out while another remains;
+/// - when every alternative is an optional switch, staying in the current place is one more;
+///   a guard that demands leaving (a goal, an occlusion, a sound) leaves staying out;
+/// - one alternative and no staying: it fires (there is nothing to decide);
+/// - an alternative with E*a = 0 is never started; when none is above 0 the unit waits (a record
+///   with `waiting`) until one rises.
+/// "Best" is:
 /// - local: the highest E*a of the place the transition leads to (eq. 8);
 /// - global: the lowest cost of the path from the transition to the process goal, where the
 ///   arc entering place k weighs 1 - E_k a_k (Dijkstra on the place graph, sec. 4.1, Fig. 4);
 ///   a fork costs as much as its dearest branch. Staying costs the current place's own weight
 ///   plus the cheapest continuation that does not switch.
 /// Ties go to staying, then to the first transition in net order, so decisions are
-/// deterministic.
+/// deterministic; the record says it was a tie.
 class DecisionUnit {
  public:
   DecisionUnit(const petri::PetriNet& net, DecisionOptions options);
@@ -85,6 +93,11 @@ class DecisionUnit {
   const DecisionOptions& options() const { return options_; }
 
  private:
+  std::vector<int> Alternatives(const std::vector<int>& group,
+                                const std::vector<PlaceScore>& scores, double time_s) const;
+  /// The best candidate's index (-1: waiting); fills the record's reason, tie and chosen.
+  int Choose(DecisionRecord& record, int stay) const;
+
   const petri::PetriNet* net_;
   DecisionOptions options_;
   std::vector<double> entered_s_;  // per place: when it last received a token

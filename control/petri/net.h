@@ -53,6 +53,10 @@ struct Transition {
   /// An optional switch is not an alternative before its input place has been held this long:
   /// the skill's sensors get time for their first measurements [s].
   double min_dwell_s = 0.0;
+  /// Firing it completes the skills of its input places (their memory factors rise); otherwise
+  /// it aborts them, left before their goal (their memory factors fall). By default a leave
+  /// guard completes and every other guard aborts; the net may say otherwise (`completes:`).
+  bool completes = false;
   int line = 0;
 };
 

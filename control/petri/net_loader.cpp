@@ -183,7 +183,7 @@ class NetReader {
 
   void ReadTransition(const YamlNode& node) {
     node.ExpectKeys({"name", "from", "to", "guard", "switch", "preempts", "resumes", "inhibitors",
-                     "priority", "min_dwell_s", "effects"});
+                     "priority", "min_dwell_s", "completes", "effects"});
     Transition t;
     t.name = Name(node.Get("name"));
     t.line = node.line();
@@ -201,6 +201,7 @@ class NetReader {
     if (auto to = node.Find("to")) t.outputs = ReadArcs(*to);
     if (auto g = node.Find("guard")) t.guard = ParseGuard(*g);
     t.optional_switch = node.GetBool("switch", false);
+    t.completes = node.GetBool("completes", t.guard.kind == GuardKind::kLeave);
     if (auto i = node.Find("inhibitors")) t.inhibitors = ReadArcs(*i);
     if (auto p = node.Find("priority")) {
       const std::int64_t priority = p->AsInt();

@@ -30,7 +30,9 @@ namespace kitchensim::control::petri {
 /// condition's parameters beside its name). `switch: true` marks an optional switch between
 /// alternatives, `min_dwell_s` its dwell time. `preempts: P` / `resumes: P` take / give back the
 /// permit of the preemptible process P (see petri::Process). `inhibitors: [places]` are
-/// inhibitor arcs, `priority: N` a fixed priority among competing transitions.
+/// inhibitor arcs, `priority: N` a fixed priority among competing transitions. `completes: true`
+/// says firing it completes its input places' skills (the default for a leave guard; every
+/// other transition aborts them: their memory factors fall).
 ///
 /// A task file is a net with the task layer's sections beside it (skills, resources, robot,
 /// hearing, association, policies, conditions) and `effects` on transitions; this loader reads the

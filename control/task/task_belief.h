@@ -52,7 +52,8 @@ struct TaskBelief {
   SearchEvidence search;
   int widened_searches = 0;         ///< since the last sound
   std::optional<HeardSound> sound;  ///< the newest sound that was not the robot's own
-  bool sound_this_tick = false;     ///< a foreign sound arrived this tick (the `sound` event)
+  bool sound_this_tick = false;     ///< a foreign sound began this tick (the `sound` event)
+  bool sound_refined = false;       ///< this tick's final report changed the sound's class
   double last_contact_s = -1e300;   ///< the hand's last own contact (a grasp, a put-down) [s]
   bool released = false;            ///< a put-down has let go of the object
   std::optional<Eigen::Vector3d> p_W_touched;  ///< a touch search's finding: the tcp then

@@ -172,28 +172,46 @@ const TaskExecutive::HandSample& TaskExecutive::HandAt(double time_s) const {
   return hand_history_.front();
 }
 
-void TaskExecutive::Hear(const TaskObservation& o) {
+bool TaskExecutive::OwnContact(const HeardSound& sound) const {
   const HearingOptions& h = model_.definition().hearing();
+  // a sound from the direction of the hand while the hand grasped or put down is the robot's
+  // own doing (an efference copy), judged by where the hand was at the sound's onset
+  const HandSample& then = HandAt(sound.time_s);
+  const Eigen::Vector3d to_hand = (then.p_WE - sound.p_WM).normalized();
+  const double angle_deg = std::acos(std::clamp(to_hand.dot(sound.u_W), -1.0, 1.0)) * 180.0 / M_PI;
+  // ...unless the hand has lost what it carried since (not let it go at the place): then the
+  // sound is likely the object landing (a fall soon after the grasp rings into the same sound
+  // event)
+  const bool dropped = belief_.carrying && !gripper_.holding() && !belief_.released;
+  // (a sound whose direction is too blunt to tell is taken for the contact it coincides with)
+  const bool blunt = sound.peak_sharpness < h.blunt_sharpness;
+  const bool put_down = sound.time_s > belief_.last_contact_s - h.contact_before_s &&
+                        sound.time_s < belief_.last_contact_s + h.contact_after_s;
+  const bool touching = then.touching || put_down;
+  const double match_deg =
+      h.match_deg * (1.0 + std::max(0.0, h.sharp_peak - sound.peak_sharpness) / h.sharp_peak);
+  return touching && !dropped && (blunt || angle_deg < match_deg);
+}
+
+void TaskExecutive::Hear(const TaskObservation& o) {
   belief_.sound_this_tick = false;
+  belief_.sound_refined = false;
   for (const HeardSound& sound : o.sounds) {
-    // a sound from the direction of the hand while the hand grasped or put down is the robot's
-    // own doing (an efference copy), judged by where the hand was at the sound's onset
-    const HandSample& then = HandAt(sound.time_s);
-    const Eigen::Vector3d to_hand = (then.p_WE - sound.p_WM).normalized();
-    const double angle_deg =
-        std::acos(std::clamp(to_hand.dot(sound.u_W), -1.0, 1.0)) * 180.0 / M_PI;
-    // ...unless the hand has lost what it carried since: then the sound is likely the object
-    // landing (a fall soon after the grasp rings into the same sound event)
-    const bool dropped = belief_.carrying && !gripper_.holding();
-    // (a sound whose direction is too blunt to tell is taken for the contact it coincides with)
-    const bool blunt = sound.peak_sharpness < h.blunt_sharpness;
-    const bool put_down = sound.time_s > belief_.last_contact_s - h.contact_before_s &&
-                          sound.time_s < belief_.last_contact_s + h.contact_after_s;
-    const bool touching = then.touching || put_down;
-    const double match_deg =
-        h.match_deg * (1.0 + std::max(0.0, h.sharp_peak - sound.peak_sharpness) / h.sharp_peak);
-    if (touching && !dropped && (blunt || angle_deg < match_deg)) {
-      belief_.notes.push_back("own contact heard (" + sound.sound_class + "), ignored");
+    const bool known_own =
+        std::find(own_sounds_.begin(), own_sounds_.end(), sound.id) != own_sounds_.end();
+    // the final report of the sound acted on: its class from the whole event
+    if (sound.id >= 0 && belief_.sound && belief_.sound->id == sound.id) {
+      belief_.sound_refined = belief_.sound->sound_class != sound.sound_class;
+      belief_.sound->sound_class = sound.sound_class;
+      belief_.sound->confidence = sound.confidence;
+      belief_.sound->final = sound.final;
+      continue;
+    }
+    if (known_own || OwnContact(sound)) {
+      if (!known_own) {
+        belief_.notes.push_back("own contact heard (" + sound.sound_class + "), ignored");
+        if (sound.id >= 0) own_sounds_.push_back(sound.id);
+      }
       continue;
     }
     belief_.sound_this_tick = true;
@@ -224,7 +242,7 @@ bool TaskExecutive::GuardHolds(int t, const TickContext& tick,
         case TaskEvent::kSound:
           return tick.belief.sound_this_tick;
         case TaskEvent::kSoundRefined:
-          return false;
+          return tick.belief.sound_refined;
       }
       return false;
     case petri::GuardKind::kCondition: {
@@ -296,6 +314,7 @@ void TaskExecutive::Enter(int place, TickContext& tick) {
   const int skill = model_.definition().skill_of_place()[place];
   run.context = PlaceContext{place, skill, tick.time_s(), tick.p_WE()};
   run.motion.reset();
+  run.active_s = 0.0;
   if (skill < 0) return;
   // a skill that holds the hand holds it where it is now, not where an earlier skill left it
   belief_.X_WE_hold = tick.X_WE;
@@ -312,17 +331,28 @@ void TaskExecutive::FireAll(const std::vector<int>& transitions, TickContext& ti
   for (const int t : transitions) {
     const petri::Transition& tr = net.transitions()[t];
     Fired f{t, tr.name, "", ""};
+    // the memory factor (sec. 3.2): a run that reached its goal raises it, a run left before
+    // its goal, for whatever cause, lowers it
     for (const petri::Arc& a : tr.inputs) {
-      if (IsPermit(net, a.place)) continue;
+      if (IsPermit(net, a.place)) {
+        // a preemption: the preempted process's running skills are left before their goal
+        const bool taken = std::none_of(tr.outputs.begin(), tr.outputs.end(),
+                                        [&](const petri::Arc& o) { return o.place == a.place; });
+        for (int p = 0; taken && p < static_cast<int>(marking_.size()); ++p) {
+          if (marking_[p] > 0 && skill_of[p] >= 0 &&
+              net.places()[p].process == net.places()[a.place].process) {
+            state_.OnAbort(skill_of[p]);
+          }
+        }
+        continue;
+      }
       f.from += (f.from.empty() ? "" : "+") + net.places()[a.place].name;
       const int s = skill_of[a.place];
-      // an optional switch aborts the skill's run; a leave is its success
-      if (s >= 0) {
-        if (tr.guard.kind == petri::GuardKind::kLeave) {
-          state_.OnSuccess(s);
-        } else if (tr.optional_switch) {
-          state_.OnAbort(s);
-        }
+      if (s < 0) continue;
+      if (tr.completes) {
+        state_.OnSuccess(s);
+      } else {
+        state_.OnAbort(s);
       }
     }
     net.Fire(marking_, t);
@@ -346,6 +376,23 @@ bool TaskExecutive::IsGoalFinal(const TickContext& tick) const {
     if (GuardHolds(t, tick, no_leaves)) return false;
   }
   return true;
+}
+
+// A skill held longer than its timeout (counting only while its process ran) ends the task.
+void TaskExecutive::CheckTimeouts(double dt) {
+  const petri::PetriNet& net = model_.net();
+  const std::vector<int>& skill_of = model_.definition().skill_of_place();
+  for (int p = 0; p < static_cast<int>(marking_.size()); ++p) {
+    if (marking_[p] == 0 || skill_of[p] < 0 || net.IsSuspended(marking_, net.places()[p].process)) {
+      continue;
+    }
+    runs_[p].active_s += dt;
+    const Skill& skill = model_.library().skills()[skill_of[p]];
+    if (failure_.empty() && skill.timeout_s && runs_[p].active_s > *skill.timeout_s) {
+      failure_ = "timeout in " + skill.name;
+      state_.OnAbort(skill_of[p]);
+    }
+  }
 }
 
 // --- the tick -----------------------------------------------------------------------------------
@@ -383,6 +430,7 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
   decision_.OnFired(step.fire, o.time_s);
   const TaskCommand command = Move(tick);
   done_ = IsGoalFinal(tick);
+  CheckTimeouts(dt);
   return command;
 }
 

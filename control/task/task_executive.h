@@ -88,12 +88,15 @@ class TaskExecutive {
   struct PlaceRun {
     PlaceContext context;
     std::unique_ptr<MotionRun> motion;
+    double active_s = 0.0;  // time held while its process ran (not suspended), for timeouts
   };
 
   TickContext Context(const TaskObservation& o, double dt);
   void BuildReadings(const TaskObservation& o);
   void RecordHand(const TaskObservation& o, const Eigen::Vector3d& p_WE);
   void Hear(const TaskObservation& o);
+  bool OwnContact(const HeardSound& sound) const;
+  void CheckTimeouts(double dt);
   const HandSample& HandAt(double time_s) const;
   petri::NetSignals Guards(const TickContext& tick);
   bool GuardHolds(int transition, const TickContext& tick, const std::vector<char>& leaves) const;
@@ -122,6 +125,7 @@ class TaskExecutive {
   std::vector<double> random_scores_;
   double random_drawn_s_ = -1e300;
   std::deque<HandSample> hand_history_;
+  std::vector<int> own_sounds_;  // ids of sound events judged the robot's own
   bool started_ = false;
   bool done_ = false;
   std::string failure_;

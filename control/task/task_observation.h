@@ -47,8 +47,12 @@ inline bool OcclusionEvidence(const ObjectSighting& s, int frames) {
          !(s.last_range_normalized < 0.0);
 }
 
-/// A sound event as the listening process receives it.
+/// A sound event as the listening process receives it: first an early report at its onset (the
+/// class from its first tens of milliseconds), then the final report when it has ended (the
+/// class from the whole event), both with the event's id.
 struct HeardSound {
+  int id = -1;              ///< the event; a report with a known id refines that event
+  bool final = true;        ///< false for the early report
   double time_s = 0.0;      ///< onset [s]
   std::string sound_class;  ///< impact | alarm | unknown
   double confidence = 0.0;

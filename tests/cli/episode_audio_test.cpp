@@ -227,12 +227,12 @@ audio:
     - alarm: {time: 0.5, node: microwave, beep_count: 4}
 )"));
   const auto sounds = SoundRows(csv);
-  const auto alarm =
-      std::find_if(sounds.begin(), sounds.end(), [](const SoundRow& r) { return r.time_s > 0.5; });
+  // the episode reports each sound at its onset, then when it has ended: the final report
+  const auto alarm = std::find_if(sounds.begin(), sounds.end(), [](const SoundRow& r) {
+    return r.time_s > 0.5 && r.detail.at("stage") == "final";
+  });
   ASSERT_NE(alarm, sounds.end()) << csv;
   EXPECT_EQ(alarm->kind, "alarm") << csv;
-  // the episode's listener takes final reports (EpisodeAudio's default)
-  EXPECT_EQ(alarm->detail.at("stage"), "final");
   EXPECT_EQ(alarm->detail.at("event_id"), "1");
   EXPECT_EQ(alarm->detail.at("true_kind"), "alarm");
   EXPECT_EQ(alarm->other, "alarm");

@@ -85,8 +85,11 @@ TEST_F(ListenCommandTest, LocalizeOnTheRecordingFindsTheEpisodesEvents) {
                    &csv),
             0);
   std::vector<std::vector<std::string>> in_episode;
+  // the episode writes each sound's early report too; `localize` gives the final ones
   for (auto& row : Rows(ReadFile(dir_ / "run" / "events.csv"))) {
-    if (row[1] == "sound") in_episode.push_back(row);
+    if (row[1] == "sound" && row[9].find("stage=final") != std::string::npos) {
+      in_episode.push_back(row);
+    }
   }
   const auto offline = Rows(csv);
   ASSERT_GE(offline.size(), 2u) << csv;  // at least the mug and the alarm

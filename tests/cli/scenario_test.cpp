@@ -281,16 +281,16 @@ robots:
   EXPECT_NE(events.find(",collision,"), std::string::npos);
 }
 
-// Stereo occlusions one after the other (an episode of the policy ranking sweep: the board
-// slides into the head's view while the arm is over the can): each lateral correction goes to
-// the same point beside the can. When each started from where the last one ended, four of them
-// walked the hand 26 cm sideways, the arm itself hid the can and the last point was out of
-// reach: the episode ran out of time in move_lateral.
+// Stereo occlusions one after the other (the occlusions-and-faults family, seed 4: the board
+// slides into the head's view five times while the arm is over the can): each lateral
+// correction goes to the same point beside the can. When each started from where the last one
+// ended, four of them walked the hand 26 cm sideways, the arm itself hid the can and the last
+// point was out of reach: the episode ran out of time in move_lateral.
 TEST(ScenarioTest, StereoOcclusionsInARowDoNotWalkTheHandAway) {
   const fs::path dir = TestDir();
   std::string out;
-  EXPECT_EQ(RunCli({"run", (kScenarios / "occlusions_and_faults.yaml").string(), "--seed",
-                    "12636382966366125328", "--policy", "global", "--out", dir.string()},
+  EXPECT_EQ(RunCli({"run", (kScenarios / "occlusions_and_faults.yaml").string(), "--seed", "4",
+                    "--policy", "global", "--out", dir.string()},
                    &out),
             0)
       << out;

@@ -220,6 +220,10 @@ void RegisterGuardConditions(Vocabulary& v) {
                Held(tick, place) > p.after_s &&
                (tick.belief.widened_searches > 0) == p.after_widening;
       });
+  Add(v, "own_object", "the object the task is after is its own, not one queued after a fall (T2)",
+      {}, [](const Parameters&, const TickContext& tick, const PlaceContext&) {
+        return tick.belief.places.size() == 1;
+      });
   Add(v, "objects_pending", "fallen objects are queued to be picked after this one", {},
       [](const Parameters&, const TickContext& tick, const PlaceContext&) {
         return !tick.belief.pending.empty();

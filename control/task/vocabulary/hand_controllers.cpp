@@ -200,6 +200,8 @@ class PutDown : public MotionController {
     tick.belief.released = false;
     return std::make_unique<PutDownRun>(p_, by_, tick.observation.f_W.z());
   }
+  // the object meeting the support rings: the robot's own doing
+  bool hand_in_contact() const override { return true; }
 
  private:
   PutDownParameters p_;

@@ -172,12 +172,112 @@ TEST(SwitchDecisionTest, LocalSwitchesOnlyWhenTheAlternativeHasHigherUtility) {
   EXPECT_TRUE(step.fire.empty());
 }
 
-TEST(SwitchDecisionTest, AMandatoryTransitionWinsOverAnOptionalSwitch) {
-  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+// The approach with a corrective move: an occlusion of the stereo camera enables the lateral
+// move (a = 0.5), which competes with switching to the palm camera by E*a like any alternative.
+const char* kCorrection = R"(net: correction
+goal: grasped
+places:
+  - {name: head, skill: approach_head_stereo, tokens: 1}
+  - {name: hand, skill: approach_palm_camera}
+  - {name: lateral, skill: move_lateral}
+  - grasped
+transitions:
+  - {name: reached_head, from: [head], to: [grasped], guard: leave}
+  - {name: head_to_hand, from: [head], to: [hand], switch: true}
+  - {name: occluded, from: [head], to: [lateral], guard: {condition: stereo_occluded}}
+  - {name: cleared, from: [lateral], to: [head], guard: leave}
+)";
+
+std::vector<PlaceScore> CorrectionScores(double e_head, double e_hand) {
+  return {PlaceScore{e_head, 0.8}, PlaceScore{e_hand, 1.0}, PlaceScore{1.0, 0.5}, PlaceScore{}};
+}
+
+TEST(SwitchDecisionTest, ACorrectiveMoveCompetesWithSwitchingByUtility) {
+  const PetriNet net = petri::LoadNetString(kCorrection, "correction.yaml");
+  const NetSignals occluded = petri::SignalsFromNames(net, {}, {"stereo_occluded"}, {});
+  const int to_hand = net.TransitionIndex("head_to_hand");
+  const int to_lateral = net.TransitionIndex("occluded");
+  // the palm camera sees well (0.9 > 0.5): switch rather than correct
   DecisionUnit unit(net, {});
+  DecisionStep step = unit.Decide(net.InitialMarking(), occluded, CorrectionScores(0.0, 0.9), 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{to_hand});
+  ASSERT_EQ(step.records.size(), 1u);
+  // staying is no alternative while a guard demands leaving
+  EXPECT_EQ(step.records[0].candidates.size(), 2u);
+  // the palm camera sees poorly (0.3 < 0.5): correct
+  step = unit.Decide(net.InitialMarking(), occluded, CorrectionScores(0.0, 0.3), 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{to_lateral});
+}
+
+TEST(SwitchDecisionTest, AnAlternativeAtZeroIsNeverStartedAndTheUnitWaits) {
+  const char* kStart = R"(net: start
+goal: grasped
+places:
+  - {name: look, skill: localise_stereo, tokens: 1}
+  - {name: head, skill: approach_head_stereo}
+  - {name: hand, skill: approach_palm_camera}
+  - grasped
+transitions:
+  - {name: to_head, from: [look], to: [head], guard: leave}
+  - {name: to_hand, from: [look], to: [hand], guard: leave}
+  - {name: head_done, from: [head], to: [grasped], guard: leave}
+  - {name: hand_done, from: [hand], to: [grasped], guard: leave}
+)";
+  const PetriNet start = petri::LoadNetString(kStart, "start.yaml");
+  const NetSignals left = petri::SignalsFromNames(start, {}, {}, {"localise_stereo"});
+  DecisionUnit unit(start, {});
+  std::vector<PlaceScore> scores = {PlaceScore{1.0, 1.0}, PlaceScore{0.0, 0.8},
+                                    PlaceScore{0.0, 1.0}, PlaceScore{}};
+  DecisionStep step = unit.Decide(start.InitialMarking(), left, scores, 0.0);
+  EXPECT_TRUE(step.fire.empty());
+  ASSERT_EQ(step.records.size(), 1u);
+  EXPECT_TRUE(step.records[0].waiting);
+  EXPECT_NE(DescribeDecision(step.records[0]).find("waiting"), std::string::npos);
+  // the stereo camera sees: its approach starts
+  scores[1].efficiency = 0.5;
+  step = unit.Decide(start.InitialMarking(), left, scores, 0.1);
+  EXPECT_EQ(step.fire, std::vector<int>{start.TransitionIndex("to_head")});
+  EXPECT_FALSE(step.records[0].waiting);
+}
+
+TEST(SwitchDecisionTest, TiesAreRecordedAndGoToStayingThenToNetOrder) {
+  const PetriNet net = petri::LoadNetString(kCorrection, "correction.yaml");
+  DecisionUnit unit(net, {});
+  // the goal reached (grasped scores 1) and the palm camera at E*a = 1: a tie, the first wins
   const NetSignals left = petri::SignalsFromNames(net, {}, {}, {"approach_head_stereo"});
-  const DecisionStep step = unit.Decide(net.InitialMarking(), left, ApproachScores(1.0, 1.0), 0.0);
+  const DecisionStep step =
+      unit.Decide(net.InitialMarking(), left, CorrectionScores(1.0, 1.0), 0.0);
   EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("reached_head")});
+  ASSERT_EQ(step.records.size(), 1u);
+  EXPECT_TRUE(step.records[0].tie);
+  EXPECT_NE(step.records[0].reason.find("tie"), std::string::npos);
+}
+
+TEST(SwitchDecisionTest, APriorityTheNetStatesAndInhibitorArcsOverruleUtility) {
+  const std::string prioritised =
+      std::string(kCorrection)
+          .replace(std::string(kCorrection).find("guard: {condition: stereo_occluded}}"),
+                   std::string("guard: {condition: stereo_occluded}}").size(),
+                   "guard: {condition: stereo_occluded}, priority: 1}");
+  const PetriNet net = petri::LoadNetString(prioritised, "prioritised.yaml");
+  const NetSignals occluded = petri::SignalsFromNames(net, {}, {"stereo_occluded"}, {});
+  DecisionUnit unit(net, {});
+  // the palm camera's 0.9 would win, but the net gives the correction priority
+  const DecisionStep step =
+      unit.Decide(net.InitialMarking(), occluded, CorrectionScores(0.0, 0.9), 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("occluded")});
+  // an inhibitor arc from the hand place: the head may not switch while a token is there
+  const std::string inhibited = std::string(kApproach).replace(
+      std::string(kApproach).find("{name: head_to_hand, from: [head], to: [hand], "
+                                  "switch: true}"),
+      std::string("{name: head_to_hand, from: [head], to: [hand], switch: true}").size(),
+      "{name: head_to_hand, from: [head], to: [hand], switch: true, "
+      "inhibitors: [grasped]}");
+  const PetriNet inhibited_net = petri::LoadNetString(inhibited, "inhibited.yaml");
+  Marking m = inhibited_net.InitialMarking();
+  EXPECT_TRUE(inhibited_net.IsTokenEnabled(m, inhibited_net.TransitionIndex("head_to_hand")));
+  m[inhibited_net.PlaceIndex("grasped")] = 1;
+  EXPECT_FALSE(inhibited_net.IsTokenEnabled(m, inhibited_net.TransitionIndex("head_to_hand")));
 }
 
 TEST(SwitchDecisionTest, GlobalSwitchComparesTheCostOfStayingWithTheCostOfSwitching) {
@@ -202,8 +302,9 @@ TEST(SwitchDecisionTest, HysteresisAndDwellTimeHoldBackASwitch) {
 
   DecisionUnit dwell(net, {DecisionPolicy::kLocal, 1.0, 0.0});
   const DecisionStep early = dwell.Decide(m, {}, ApproachScores(1.0, 1.0), 0.5);
+  // a switch held back by its dwell time is no alternative yet: nothing to decide, nothing logged
   EXPECT_TRUE(early.fire.empty());
-  EXPECT_EQ(early.records[0].reason, "dwell time not reached");
+  EXPECT_TRUE(early.records.empty());
   EXPECT_EQ(dwell.Decide(m, {}, ApproachScores(1.0, 1.0), 1.5).fire.size(), 1u);
 }
 

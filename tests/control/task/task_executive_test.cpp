@@ -82,6 +82,29 @@ TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher
   EXPECT_EQ(executive.process_skill(0), "approach_palm_camera");
 }
 
+// Eq. (6)'s memory factor on the same run: localisation reached its goal (located_head completes
+// it) and stays at its maximum 1; the head-camera approach was left before its goal by the switch
+// and drops by its abort step 0.1; the palm camera's approach has not ended yet.
+TEST(TaskExecutiveTest, ASwitchLowersTheMemoryFactorOfTheSkillItLeaves) {
+  const Shipped s;
+  TaskExecutive executive = s.Executive();
+  TaskObservation o = s.Observation();
+  const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
+  o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
+  o.gripper_width_m = 0.08;
+  for (int tick = 0; tick < 60; ++tick) {
+    o.time_s = tick * 0.01;
+    if (tick == 40) o.sightings[s.palm] = Seen(p_WO, 0.5, 0.001);
+    executive.Tick(o, 0.01);
+  }
+  const SkillLibrary& library = s.model.library();
+  const std::vector<double> m = executive.memory_factors();
+  ASSERT_EQ(executive.process_skill(0), "approach_palm_camera");
+  EXPECT_DOUBLE_EQ(m[library.IndexOf("localise_stereo")], 1.0);
+  EXPECT_DOUBLE_EQ(m[library.IndexOf("approach_head_stereo")], 0.9);
+  EXPECT_DOUBLE_EQ(m[library.IndexOf("approach_palm_camera")], 1.0);
+}
+
 // A camera that saw the object and has missed it for three frames since, its link up.
 ObjectSighting LostSighting(double last_range_normalized, bool expected_in_view) {
   ObjectSighting sighting;
@@ -113,9 +136,9 @@ TEST(OcclusionEvidenceTest, NeedsTheCameraPointingAtTheObjectForEnoughFrames) {
   EXPECT_TRUE(OcclusionEvidence(once, 1));
 }
 
-// The stereo camera up but never seeing the object where the task says it stands: after 1.5 s
-// of looking, touch is the better way to find it (E*a of a camera that sees nothing is 0), and
-// not before.
+// The stereo camera up but never seeing the object where the task says it stands: touch is the
+// better way to find it (E*a of a camera that sees nothing is 0 against touch's 0.58) once the
+// switch's dwell time (0.5 s, the camera's first measurements) has passed, and not before.
 TEST(TaskExecutiveTest, AnObjectTheStereoCameraCannotFindIsSearchedByTouch) {
   const Shipped s;
   TaskExecutive executive = s.Executive();
@@ -131,7 +154,7 @@ TEST(TaskExecutiveTest, AnObjectTheStereoCameraCannotFindIsSearchedByTouch) {
       if (f.name == "stereo_to_touch") switched_s = o.time_s;
     }
   }
-  EXPECT_NEAR(switched_s, 1.5, 2.0 * dt);
+  EXPECT_NEAR(switched_s, 0.5, 2.0 * dt);
   EXPECT_EQ(executive.process_skill(0), "localise_touch");
 }
 
