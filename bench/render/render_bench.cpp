@@ -9,6 +9,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "bench/common/bare_embree_kitchen.h"
 #include "bench/common/ratio_reporter.h"
@@ -72,6 +74,92 @@ void CameraFrames(benchmark::State& state, const std::string& name) {
 void BM_HeadCameraFrame(benchmark::State& state) { CameraFrames(state, "head_left"); }
 void BM_PalmCameraFrame(benchmark::State& state) { CameraFrames(state, "palm"); }
 
+// The sensor model as it was before issue 19, kept here as the reference of the fused pass:
+// whole-image OpenCV array operations (scale, sigma, sqrt, OpenCV's ziggurat normal fill in raster
+// order, multiply-add, convert, channel swap), six passes over the pixels.
+cv::Mat ExposeImageMultiPass(const cv::Mat& radiance_rgb, const sim::CameraSpec& spec,
+                             std::uint64_t seed) {
+  const cv::Mat signal = radiance_rgb.reshape(1) * (255.0 * spec.exposure);
+  cv::Mat sigma = cv::max(signal, 0.0) * spec.shot_noise + spec.read_noise * spec.read_noise;
+  cv::sqrt(sigma, sigma);
+  cv::Mat noise(signal.size(), CV_32F);
+  cv::RNG random(seed);
+  random.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat rgb;
+  cv::Mat(signal + sigma.mul(noise)).convertTo(rgb, CV_8U);
+  cv::Mat bgr;
+  cv::cvtColor(rgb.reshape(3), bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+// A head frame's radiance, rendered once.
+const cv::Mat& HeadRadiance() {
+  static const cv::Mat radiance = [] {
+    sim::Renderer renderer(std::make_shared<const sim::RenderGeometry>(Kitchen()));
+    renderer.SetPoses(Kitchen().initial_world_poses());
+    sim::RenderedView view;
+    renderer.Render(HeadRays(), KitchenHeadView(), 1.0, &view);
+    return view.radiance_rgb;
+  }();
+  return radiance;
+}
+
+void BM_SensorModelMultiPass(benchmark::State& state) {
+  const sim::CameraSpec spec = sim::DefaultCameraSpec("head_left");
+  std::uint64_t seed = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(ExposeImageMultiPass(HeadRadiance(), spec, ++seed));
+}
+
+void BM_SensorModelFused(benchmark::State& state) {
+  const sim::CameraSpec spec = sim::DefaultCameraSpec("head_left");
+  std::uint64_t seed = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(sim::ExposeImage(HeadRadiance(), spec, ++seed));
+}
+
+// Shadows: the frame without shadow rays (what shadows cost is the difference) and, as the
+// alternative, the rays that only building shadow maps of the kitchen's two lights takes at their
+// poses: a depth cube of 6 faces of n x n around the point light and one n x n face for the
+// directional light, cast by bare Embree in 4x4 packets. Lookups and filtering would come on top,
+// so this is a lower bound of a shadow-mapped frame's shadow cost. A map serves every camera
+// rendered with the same poses (all three at most, the head pair at 15 Hz and the palm at 30 Hz).
+void BM_RenderHeadFrameNoShadows(benchmark::State& state) {
+  sim::RenderOptions options;
+  options.cast_shadows = false;
+  sim::Renderer renderer(std::make_shared<const sim::RenderGeometry>(Kitchen()), options);
+  sim::RenderedView view;
+  for (auto _ : state) {
+    renderer.SetPoses(Kitchen().initial_world_poses());
+    renderer.Render(HeadRays(), KitchenHeadView(), 1.0, &view);
+  }
+  benchmark::DoNotOptimize(view.depth_C.data);
+}
+
+void BM_ShadowMapBuild(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BareEmbreeKitchen bare(Kitchen());
+  const sim::CameraRays face(sim::PinholeFromFov(n, n, 90.0));
+  // the six faces of a cube at the ceiling light, and the window light's view of the counter
+  std::vector<Eigen::Isometry3d> views;
+  const Eigen::Vector3d p_WL(0.0, 0.0, 2.45);
+  const Eigen::Vector3d axes[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+                                   Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(),
+                                   Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+  for (const Eigen::Vector3d& z : axes) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d x = z.unitOrthogonal();
+    X.linear() << x, z.cross(x), z;
+    X.translation() = p_WL;
+    views.push_back(X);
+  }
+  views.push_back(KitchenHeadView());  // stands in for the directional light's n x n map
+  long hits = 0;
+  for (auto _ : state) {
+    for (const Eigen::Isometry3d& X : views) hits += bare.CastPackets(face, X);
+  }
+  benchmark::DoNotOptimize(hits);
+  state.counters["rays"] = 7.0 * n * n;
+}
+
 BENCHMARK(BM_BareEmbreePrimaryRays)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
@@ -89,6 +177,24 @@ BENCHMARK(BM_HeadCameraFrame)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_PalmCameraFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_SensorModelMultiPass)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_SensorModelFused)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_RenderHeadFrameNoShadows)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_ShadowMapBuild)
+    ->Arg(256)
+    ->Arg(512)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
@@ -116,6 +222,26 @@ int main(int argc, char** argv) {
             std::printf("  throughput ours / packets  %8.3f  (ours adds shading, 2 shadow rays)\n",
                         packets / ours);
           }
+        }
+        const double multi = reporter.Median("BM_SensorModelMultiPass");
+        const double fused = reporter.Median("BM_SensorModelFused");
+        if (multi > 0 && fused > 0) {
+          std::printf("\nsensor model (exposure, noise, quantisation) on a 640x480 frame:\n");
+          std::printf("  multi-pass, ziggurat stream (before)  %8.3f ms\n", multi);
+          std::printf("  one pass, counter-based noise         %8.3f ms\n", fused);
+          std::printf("  ratio fused / multi-pass              %8.3f\n", fused / multi);
+        }
+        const double unshadowed = reporter.Median("BM_RenderHeadFrameNoShadows");
+        const double map256 = reporter.Median("BM_ShadowMapBuild/256");
+        const double map512 = reporter.Median("BM_ShadowMapBuild/512");
+        if (ours > 0 && unshadowed > 0 && map256 > 0) {
+          const double rays = ours - unshadowed;
+          std::printf("\nshadows of the 640x480 head frame (two lights):\n");
+          std::printf("  shadow rays (frame - frame without)   %8.3f ms\n", rays);
+          std::printf("  shadow maps, build only, 256 / 512    %8.3f / %.3f ms per pose\n", map256,
+                      map512);
+          std::printf("  ratio maps(256) / rays, 1 and 3 frames per pose  %6.2f  %6.2f\n",
+                      map256 / rays, map256 / (3 * rays));
         }
         if (head > 0 && palm > 0) {
           std::printf("  head camera 640x480 frame  %8.2f ms = %.1f fps per camera\n", head,

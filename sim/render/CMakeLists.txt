@@ -3,4 +3,5 @@ target_sources(kitchensim_sim PRIVATE
   camera_rays.cpp
   camera_sensor.cpp
   renderer.cpp
+  sensor_model.cpp
 )

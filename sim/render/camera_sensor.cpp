@@ -1,33 +1,11 @@
 #include "sim/render/camera_sensor.h"
 
-#include <algorithm>
-#include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "common/input_error.h"
 #include "common/random.h"
 
 namespace kitchensim::sim {
-
-cv::Mat ExposeImage(const cv::Mat& radiance_rgb, const CameraSpec& spec, std::uint64_t seed) {
-  CV_Assert(radiance_rgb.type() == CV_32FC3);
-  // whole-image array operations (OpenCV vectorises them) and OpenCV's ziggurat normal
-  // sampler: drawing each pixel's noise through std::normal_distribution took as long as
-  // rendering the frame
-  // one channel of rows x 3 cols: OpenCV's scalar expressions act on the first channel only
-  const cv::Mat signal = radiance_rgb.reshape(1) * (255.0 * spec.exposure);
-  cv::Mat sigma = cv::max(signal, 0.0) * spec.shot_noise + spec.read_noise * spec.read_noise;
-  cv::sqrt(sigma, sigma);
-  cv::Mat noise(signal.size(), CV_32F);
-  cv::RNG random(seed);
-  random.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-  cv::Mat rgb;
-  // clipped and rounded to 8 bits by the conversion
-  cv::Mat(signal + sigma.mul(noise)).convertTo(rgb, CV_8U);
-  cv::Mat bgr;
-  cv::cvtColor(rgb.reshape(3), bgr, cv::COLOR_RGB2BGR);
-  return bgr;
-}
 
 std::uint64_t CameraFrameSeed(std::uint64_t episode_seed, const std::string& camera,
                               std::uint64_t index) {
@@ -53,7 +31,8 @@ double CameraSensor::next_time_s() const {
 }
 
 bool CameraSensor::Capture(const Renderer& renderer, const Eigen::Isometry3d& X_WC,
-                           double light_level, const SensorFaults& faults) {
+                           double light_level, const SensorFaults& faults,
+                           const FrameRequest& request) {
   const std::uint64_t k = next_index_++;
   const double t = static_cast<double>(k) / spec_.rate_hz;
   if (faults.IsDown(spec_.name, t)) {
@@ -64,14 +43,26 @@ bool CameraSensor::Capture(const Renderer& renderer, const Eigen::Isometry3d& X_
     ++dropped_;
     return false;
   }
-  renderer.Render(rays_, X_WC, light_level, &view_);
   CameraFrame frame;
   frame.camera = spec_.name;
   frame.index = k;
   frame.time_s = t;
   frame.delivery_time_s = t + spec_.latency_s;
   frame.X_WC = X_WC;
-  frame.bgr = ExposeImage(view_.radiance_rgb, spec_, CameraFrameSeed(episode_seed_, spec_.name, k));
+  if (request.kind == FrameRequest::Kind::kSkip) {
+    frame.rendered = false;
+    ++skipped_;
+    in_flight_.push_back(std::move(frame));
+    return true;
+  }
+  const cv::Rect image(0, 0, rays_.width_px(), rays_.height_px());
+  frame.window = request.kind == FrameRequest::Kind::kWindow ? request.window & image : image;
+  if (frame.window.empty()) {
+    throw std::invalid_argument("CameraSensor::Capture: window outside the image of " + spec_.name);
+  }
+  rays_cast_ += renderer.Render(rays_, X_WC, light_level, &view_, frame.window);
+  frame.bgr = ExposeWindow(view_.radiance_rgb, spec_, CameraFrameSeed(episode_seed_, spec_.name, k),
+                           frame.window.tl(), image.width);
   // the frame takes the rendered buffers; the next Render allocates new ones
   frame.depth_C = std::move(view_.depth_C);
   frame.ids = std::move(view_.ids);

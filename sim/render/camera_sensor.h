@@ -12,6 +12,7 @@
 #include "sim/disturbances/sensor_faults.h"
 #include "sim/render/camera_rays.h"
 #include "sim/render/renderer.h"
+#include "sim/render/sensor_model.h"
 
 namespace kitchensim::sim {
 
@@ -36,15 +37,35 @@ struct CameraFrame {
   double time_s = 0.0;      ///< when the frame was taken
   double delivery_time_s = 0.0;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< the camera's pose when taken
+  /// False for a skipped frame (FrameRequest::Skip): it went through the timing and fault model
+  /// exactly as a rendered frame (it is here because its link was up when taken and at delivery
+  /// and it was not dropped), X_WC and the times are set, and bgr, depth_C, ids and window are
+  /// empty. A consumer must not read it as an image.
+  bool rendered = true;
+  /// The rectangle of the image that bgr, depth_C and ids cover [px]: the whole image unless a
+  /// window was requested. Their pixel (u, v) is the image's pixel (window.x + u, window.y + v),
+  /// bit for bit what the full frame has there (noise and distortion included).
+  cv::Rect window;
   cv::Mat bgr;      ///< CV_8UC3 in OpenCV's B, G, R order, after exposure, noise, quantisation
   cv::Mat depth_C;  ///< CV_32F ground-truth depth along z_C [m], 0 where nothing is hit
   cv::Mat ids;      ///< CV_32S ground-truth node index per pixel, -1 for nothing
 };
 
-/// The sensor model applied to a rendered view: signal = 255 * exposure * radiance [DN], plus
-/// Gaussian noise of variance shot_noise * signal + read_noise^2 (Poisson shot noise in its
-/// Gaussian approximation), clipped and rounded to 8 bits. The noise is drawn from `seed` only.
-cv::Mat ExposeImage(const cv::Mat& radiance_rgb, const CameraSpec& spec, std::uint64_t seed);
+/// What a camera does with a frame slot. The timing and fault model (slots at k / rate_hz,
+/// drops, link down, latency) is the same for every kind; only what is rendered differs.
+struct FrameRequest {
+  enum class Kind {
+    kFull,    ///< the whole image (the default)
+    kWindow,  ///< only `window`, clipped to the image
+    kSkip,    ///< nothing rendered: the frame is delivered with rendered = false
+  };
+  Kind kind = Kind::kFull;
+  cv::Rect window;  ///< kWindow: pixel rectangle (x, y, width, height) of the image [px]
+
+  static FrameRequest Full() { return {}; }
+  static FrameRequest Window(const cv::Rect& window) { return {Kind::kWindow, window}; }
+  static FrameRequest Skip() { return {Kind::kSkip, {}}; }
+};
 
 /// The noise seed of frame `index` of a camera: a function of the episode seed, the camera's
 /// name and the frame number only, so that `kitchensim render` reproduces an episode's frame.
@@ -68,11 +89,12 @@ class CameraSensor {
   /// True when the next frame is due at or before t_s.
   bool IsDue(double t_s) const { return next_time_s() <= t_s + 1e-9; }
 
-  /// Takes the next frame (the renderer must hold the poses of its time): renders it unless the
-  /// link is down or the sample is dropped, and queues it for delivery. Advances to the next
-  /// frame either way. Returns true when a frame was queued.
+  /// Takes the next frame (the renderer must hold the poses of its time): renders what
+  /// `request` asks unless the link is down or the sample is dropped, and queues it for
+  /// delivery. Advances to the next frame either way. Returns true when a frame was queued.
+  /// @throws std::invalid_argument for a window that does not overlap the image.
   bool Capture(const Renderer& renderer, const Eigen::Isometry3d& X_WC, double light_level,
-               const SensorFaults& faults);
+               const SensorFaults& faults, const FrameRequest& request = FrameRequest::Full());
   /// Frames whose delivery time is at or before t_s, oldest first (frames whose link is down
   /// at delivery are discarded).
   std::vector<CameraFrame> Deliver(double t_s, const SensorFaults& faults);
@@ -80,13 +102,18 @@ class CameraSensor {
   std::uint64_t frames_attempted() const { return next_index_; }
   std::uint64_t frames_lost_link() const { return lost_link_; }
   std::uint64_t frames_dropped() const { return dropped_; }
+  /// Frames queued without rendering (FrameRequest::Skip).
+  std::uint64_t frames_skipped() const { return skipped_; }
+  /// Primary rays cast for this camera's frames so far (Renderer::Render's counts).
+  long rays_cast() const { return rays_cast_; }
 
  private:
   CameraSpec spec_;
   CameraRays rays_;
   std::uint64_t episode_seed_;
   std::uint64_t next_index_ = 0;
-  std::uint64_t lost_link_ = 0, dropped_ = 0;
+  std::uint64_t lost_link_ = 0, dropped_ = 0, skipped_ = 0;
+  long rays_cast_ = 0;
   std::deque<CameraFrame> in_flight_;
   RenderedView view_;  // reused between frames
 };

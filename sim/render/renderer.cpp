@@ -372,15 +372,25 @@ int Renderer::CastRay(const Eigen::Vector3d& p_W, const Eigen::Vector3d& d_W, do
   return g.shaped[rh.hit.instID[0]].node;
 }
 
-void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, double light_level,
+long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, double light_level,
                       RenderedView* out) const {
+  return Render(rays, X_WC, light_level, out, cv::Rect(0, 0, rays.width_px(), rays.height_px()));
+}
+
+long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, double light_level,
+                      RenderedView* out, const cv::Rect& window) const {
   const RenderGeometry::Impl& g = geometry_->impl();
   const State& s = *state_;
   if (!s.posed) throw std::logic_error("Renderer::Render before SetPoses");
   const int w = rays.width_px(), h = rays.height_px();
-  out->radiance_rgb.create(h, w, CV_32FC3);
-  out->depth_C.create(h, w, CV_32F);
-  out->ids.create(h, w, CV_32S);
+  if (window.empty() || (window & cv::Rect(0, 0, w, h)) != window) {
+    throw std::invalid_argument("Renderer::Render: window not a non-empty part of the image");
+  }
+  out->window = window;
+  out->radiance_rgb.create(window.size(), CV_32FC3);
+  out->depth_C.create(window.size(), CV_32F);
+  out->ids.create(window.size(), CV_32S);
+  long rays_cast = 0;
 
   const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
   const Eigen::Vector3f p_WC = X_WC.translation().cast<float>();
@@ -405,8 +415,11 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   InitPacket(p_WC, kCameraNearClip_m, inf, &rh.ray);
   RTCRay16 shadow;
   InitPacket(p_WC, 0.0f, 0.0f, &shadow);
-  for (int v0 = 0; v0 < h; v0 += kTile) {
-    for (int u0 = 0; u0 < w; u0 += kTile) {
+  // the tiles of the image's grid that cover the window, each cast exactly as in a full frame
+  // (the same lanes, directions and packet): a window's pixels are the full frame's, bit for bit
+  const int u_end = window.x + window.width, v_end = window.y + window.height;
+  for (int v0 = window.y - window.y % kTile; v0 < v_end; v0 += kTile) {
+    for (int u0 = window.x - window.x % kTile; u0 < u_end; u0 += kTile) {
       alignas(64) int valid[kLanes];
       if (u0 + kTile <= w && v0 + kTile <= h) {
         // a whole tile: four rows of four directions at a time
@@ -428,6 +441,7 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
       }
       rtcIntersect16(valid, s.top, &primary_context, &rh);
+      rays_cast += std::count(valid, valid + kLanes, -1);
 
       // the hit points, their normals in W turned towards the camera, and the ambient light
       const NodeGeometry* node[kLanes] = {};
@@ -465,19 +479,23 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
         alignas(64) int shadow_valid[kLanes];
         alignas(16) float weight[kLanes];
         alignas(16) int lit[kLanes];
-        if (LightLanes(l, level, surfaces, &shadow, shadow_valid, weight, lit)) {
+        if (LightLanes(l, level, surfaces, &shadow, shadow_valid, weight, lit) &&
+            options_.cast_shadows) {
           rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
         }
         light.Add(l.power, weight, lit, shadow_valid, shadow);
       }
 
-      for (int dv = 0; dv < kTile && v0 + dv < h; ++dv) {
-        const int v = v0 + dv;
+      // the tile's pixels inside the window, at their places in the window's images
+      const int dv_begin = std::max(0, window.y - v0), dv_end = std::min(kTile, v_end - v0);
+      const int du_begin = std::max(0, window.x - u0), du_end = std::min(kTile, u_end - u0);
+      for (int dv = dv_begin; dv < dv_end; ++dv) {
+        const int v = v0 + dv - window.y;
         auto* radiance = out->radiance_rgb.ptr<cv::Vec3f>(v);
         auto* depth = out->depth_C.ptr<float>(v);
         auto* ids = out->ids.ptr<int>(v);
-        for (int du = 0; du < kTile && u0 + du < w; ++du) {
-          const int i = dv * kTile + du, u = u0 + du;
+        for (int du = du_begin; du < du_end; ++du) {
+          const int i = dv * kTile + du, u = u0 + du - window.x;
           if (!node[i]) {
             radiance[u] = cv::Vec3f(0, 0, 0);
             depth[u] = 0.0f;
@@ -494,6 +512,7 @@ void Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
       }
     }
   }
+  return rays_cast;
 }
 
 }  // namespace kitchensim::sim

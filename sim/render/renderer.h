@@ -40,11 +40,15 @@ struct RenderOptions {
   /// Shadow rays start this far off the surface along its normal [m] (against self-shadowing
   /// from float round-off).
   double shadow_offset_m = 1e-4;
+  /// One shadow ray per lit pixel and light (true), or none, so that every surface facing a light
+  /// is lit by it: benchmarks turn shadows off to measure what they cost.
+  bool cast_shadows = true;
 };
 
-/// One rendered view of the scene, before the sensor model. All images are
-/// height_px x width_px, pixel (u, v) in row v, column u.
+/// One rendered view of the scene, before the sensor model. All images are the size of `window`;
+/// their pixel (u, v), in row v, column u, is the image's pixel (window.x + u, window.y + v).
 struct RenderedView {
+  cv::Rect window;       ///< the rectangle of the camera image rendered [px]
   cv::Mat radiance_rgb;  ///< CV_32FC3, linear radiance per channel in R, G, B order (1 = a white
                          ///< surface facing a unit light at 1 m); may exceed 1
   cv::Mat depth_C;       ///< CV_32F, depth along the optical axis z_C [m]; 0 where nothing is hit
@@ -80,8 +84,18 @@ class Renderer {
   /// @param light_level factor on every light and the ambient term (1 = nominal), >= 0.
   /// @param out images, (re)allocated to the camera's size.
   /// @pre SetPoses was called.
-  void Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, double light_level,
+  /// @return the number of primary rays cast.
+  long Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, double light_level,
               RenderedView* out) const;
+  /// Renders only the pixel rectangle `window` of the camera's image, through the same path as
+  /// a full frame (which is the window covering the image): every pixel equals the full frame's
+  /// bit for bit. Rays go in packets of 4x4 pixels on the image's grid, so a window casts the
+  /// packets that cover it, up to 3 pixels beyond each edge.
+  /// @param window inside the image, not empty [px].
+  /// @param out images, (re)allocated to the window's size.
+  /// @return the number of primary rays cast.
+  long Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, double light_level,
+              RenderedView* out, const cv::Rect& window) const;
 
   /// The first hit of one ray from p_W along d_W (any length; t is in units of |d_W|): depth
   /// queries and tests. Returns the node index and sets *t, or -1 when nothing is hit.

@@ -22,6 +22,7 @@ SensorSuite::SensorSuite(SensorSuiteSpec spec, const PhysicsWorld& world,
     cameras_.emplace_back(c, seed);
     mounts_.push_back(*mount);
   }
+  requests_.assign(cameras_.size(), FrameRequest::Full());
 }
 
 SensorSuite::~SensorSuite() = default;
@@ -45,10 +46,12 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
         renderer_.SetPoses(world_.world_poses());
         posed = true;
       }
-      camera.Capture(renderer_, world_.world_pose(mounts_[i]), disturbances.LightLevel(t_s),
-                     faults);
-      rays_cast_ += static_cast<long>(camera.spec().model.width_px) * camera.spec().model.height_px;
+      const long rays_before = camera.rays_cast();
+      camera.Capture(renderer_, world_.world_pose(mounts_[i]), disturbances.LightLevel(t_s), faults,
+                     requests_[i]);
+      rays_cast_ += camera.rays_cast() - rays_before;
     }
+    requests_[i] = FrameRequest::Full();
     out.delivered = camera.Deliver(t_s, faults);
     out.slot = camera.frames_attempted() > attempted_before;
     out.link_up = !faults.IsDown(camera.spec().name, t_s);

@@ -61,8 +61,15 @@ class SensorSuite {
   const SensorSuiteSpec& spec() const { return spec_; }
   /// The world pose of camera `index`'s mount now.
   Eigen::Isometry3d CameraPose(int index) const;
-  /// Primary rays of every frame rendered so far (one per pixel).
+  /// Primary rays of every frame rendered so far (one per pixel rendered; a window casts the
+  /// 4x4 packets that cover it, a skipped frame none).
   long rays_cast() const { return rays_cast_; }
+
+  /// What camera `index` renders of the frames it takes at the next Sample() (a window, or
+  /// nothing: FrameRequest::Skip); afterwards it takes full frames again unless asked anew.
+  /// Frame slots, drops, latency and link faults advance exactly as for full frames. Without a
+  /// request every frame is full.
+  void RequestFrame(int index, const FrameRequest& request) { requests_.at(index) = request; }
 
  private:
   SensorSuiteSpec spec_;
@@ -72,6 +79,7 @@ class SensorSuite {
   Renderer renderer_;
   std::vector<CameraSensor> cameras_;
   std::vector<int> mounts_;
+  std::vector<FrameRequest> requests_;  // per camera, for the next Sample()
   RandomStream force_noise_;
   long rays_cast_ = 0;
 };

@@ -5,6 +5,7 @@ kitchensim_add_test(sim_render_test
     camera_config_test.cpp
     camera_sensor_test.cpp
     renderer_test.cpp
+    sensor_model_test.cpp
   LIBS kitchensim_sim ${OpenCV_LIBS})
 
 kitchensim_add_test(sim_render_pipeline_test

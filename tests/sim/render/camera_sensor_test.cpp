@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 
 #include "sim/render/camera_config.h"
 #include "tests/sim/render/render_test_scenes.h"
@@ -115,21 +117,115 @@ TEST(CameraSensorTest, SameSeedGivesIdenticalImagesOtherSeedsDiffer) {
   EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);
 }
 
-TEST(CameraSensorTest, NoiseHasTheModelledVariance) {
-  // a uniform radiance: the spread of the pixels is sqrt(shot * signal + read^2)
-  CameraSpec spec = DefaultCameraSpec("head_left");
-  spec.exposure = 1.0;
-  spec.read_noise = 2.0;
-  spec.shot_noise = 0.5;
-  const cv::Mat radiance(200, 200, CV_32FC3, cv::Scalar(0.4, 0.4, 0.4));
-  const cv::Mat bgr = ExposeImage(radiance, spec, 11);
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(bgr.reshape(1), mean, stddev);
-  const double signal = 255 * 0.4;
-  const double sigma = std::sqrt(0.5 * signal + 4.0);
-  // 120000 samples: the sample mean and spread are within 1% of sigma; rounding adds 1/12 DN^2
-  EXPECT_NEAR(mean[0], signal, 0.1);
-  EXPECT_NEAR(stddev[0], std::sqrt(sigma * sigma + 1.0 / 12.0), 0.05 * sigma);
+// Bitwise equality of two images of any type (NaN-free: 0 only when every byte agrees).
+bool BitIdentical(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  for (int v = 0; v < a.rows; ++v) {
+    if (std::memcmp(a.ptr(v), b.ptr(v), a.cols * a.elemSize()) != 0) return false;
+  }
+  return true;
+}
+
+// A real scene: the default kitchen with its lamps, the props on the counter, its own meshes.
+const Scene& Kitchen() {
+  static MeshCache meshes;
+  static const Scene scene = LoadScene(
+      std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml", meshes);
+  return scene;
+}
+
+// The head's view of the counter: 1.3 m up, looking along +x, 30 deg down.
+Eigen::Isometry3d HeadView() {
+  Eigen::Isometry3d X_WC = CameraLookingAlongX({0, 0, 1.3});
+  X_WC.linear() =
+      Eigen::AngleAxisd(30.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).matrix() * X_WC.linear();
+  return X_WC;
+}
+
+TEST(CameraSensorTest, WindowPixelsEqualTheFullFramesBitForBit) {
+  // the head camera (pinhole) and the palm camera (barrel distortion) of the default scenario,
+  // windows on and off the 4x4 packet grid, at the image's edges and corners and one pixel wide
+  const auto renderer = PosedRenderer(Kitchen());
+  for (const std::string name : {"head_left", "palm"}) {
+    const CameraSpec spec = DefaultCameraSpec(name);
+    const int w = spec.model.width_px, h = spec.model.height_px;
+    const SensorFaults faults(7);
+    CameraSensor full_camera(spec, 7);
+    full_camera.Capture(*renderer, HeadView(), 0.9, faults);
+    const CameraFrame full = full_camera.Deliver(1.0, faults).at(0);
+    ASSERT_EQ(full.window, cv::Rect(0, 0, w, h));
+    EXPECT_EQ(full_camera.rays_cast(), static_cast<long>(w) * h);
+    // the frame shows the counter and its props: a window over it tests shading and shadows
+    EXPECT_GT(cv::countNonZero(full.ids >= 0), w * h / 2) << name;
+    for (const cv::Rect window :
+         {cv::Rect(0, 0, w, h), cv::Rect(w / 2 - 37, h / 2 - 20, 75, 41), cv::Rect(1, 2, 3, 5),
+          cv::Rect(w - 9, h - 6, 9, 6), cv::Rect(w / 3, 0, 1, h), cv::Rect(0, h / 4, w, 1),
+          cv::Rect(w - 30, -10, 100, 30)}) {
+      CameraSensor camera(spec, 7);
+      camera.Capture(*renderer, HeadView(), 0.9, faults, FrameRequest::Window(window));
+      const CameraFrame part = camera.Deliver(1.0, faults).at(0);
+      const cv::Rect inside = window & cv::Rect(0, 0, w, h);  // a window is clipped to the image
+      ASSERT_EQ(part.window, inside);
+      EXPECT_TRUE(BitIdentical(part.bgr, full.bgr(inside))) << name << " " << window;
+      EXPECT_TRUE(BitIdentical(part.depth_C, full.depth_C(inside))) << name << " " << window;
+      EXPECT_TRUE(BitIdentical(part.ids, full.ids(inside))) << name << " " << window;
+      // the packets that cover the window, no more: at most 3 pixels beyond each edge
+      EXPECT_GE(camera.rays_cast(), inside.area());
+      EXPECT_LE(camera.rays_cast(), (inside.width + 6) * (inside.height + 6));
+    }
+  }
+}
+
+TEST(CameraSensorTest, AWindowOutsideTheImageIsABug) {
+  const auto renderer = PosedRenderer(LoadInline(kWall));
+  CameraSensor camera(TinyCamera("palm"), 1);
+  EXPECT_THROW(camera.Capture(*renderer, CameraLookingAlongX({0, 0, 0}), 1.0, SensorFaults(1),
+                              FrameRequest::Window(cv::Rect(16, 0, 4, 4))),
+               std::invalid_argument);
+}
+
+TEST(CameraSensorTest, SkippedFramesKeepTheTimingAndFaultModel) {
+  // a camera that skips every frame delivers the same frames at the same times as one that
+  // renders them, under drops, a link-down interval and latency; they carry no images
+  const Scene scene = LoadInline(kWall);
+  const auto renderer = PosedRenderer(scene);
+  CameraSpec spec = TinyCamera("palm");
+  spec.latency_s = 0.15;
+  SensorFaults faults(5);
+  faults.AddOff("palm", {1.0, 2.0});
+  faults.AddDrop("palm", {0.3, {0.0, 1e6}});
+  CameraSensor rendering(spec, 5), skipping(spec, 5);
+  std::vector<CameraFrame> rendered, skipped;
+  for (int tick = 0; tick <= 400; ++tick) {  // 4 s at 100 Hz
+    const double t = tick * 0.01;
+    while (rendering.IsDue(t)) {
+      rendering.Capture(*renderer, CameraLookingAlongX({0, 0, 0}), 1.0, faults);
+    }
+    while (skipping.IsDue(t)) {
+      skipping.Capture(*renderer, CameraLookingAlongX({0, 0, 0}), 1.0, faults,
+                       FrameRequest::Skip());
+    }
+    for (CameraFrame& f : rendering.Deliver(t, faults)) rendered.push_back(std::move(f));
+    for (CameraFrame& f : skipping.Deliver(t, faults)) skipped.push_back(std::move(f));
+  }
+  ASSERT_EQ(skipped.size(), rendered.size());
+  EXPECT_GT(rendered.size(), 10u);
+  EXPECT_LT(rendered.size(), 35u);  // 41 slots, 10 of them down, 30 % of the rest dropped
+  for (std::size_t i = 0; i < rendered.size(); ++i) {
+    EXPECT_EQ(skipped[i].index, rendered[i].index);
+    EXPECT_EQ(skipped[i].delivery_time_s, rendered[i].delivery_time_s);
+    EXPECT_TRUE(rendered[i].rendered);
+    EXPECT_FALSE(skipped[i].rendered);
+    EXPECT_TRUE(skipped[i].bgr.empty() && skipped[i].depth_C.empty() && skipped[i].ids.empty());
+    EXPECT_TRUE(skipped[i].window.empty());
+  }
+  EXPECT_EQ(skipping.frames_attempted(), rendering.frames_attempted());
+  EXPECT_EQ(skipping.frames_dropped(), rendering.frames_dropped());
+  EXPECT_EQ(skipping.frames_lost_link(), rendering.frames_lost_link());
+  // queued unrendered; a frame in flight when the link went down was lost at delivery
+  EXPECT_GE(skipping.frames_skipped(), skipped.size());
+  EXPECT_LE(skipping.frames_skipped(), skipped.size() + 2);
+  EXPECT_EQ(skipping.rays_cast(), 0);
 }
 
 }  // namespace

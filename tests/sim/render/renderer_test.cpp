@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/calib3d.hpp>
 
 #include "sim/render/camera_config.h"
@@ -273,6 +274,35 @@ TEST(RendererTest, DimmingTheLightLowersMeanBrightnessMonotonically) {
     EXPECT_NEAR(mean, level * nominal, 1.0) << level;
   }
   EXPECT_LT(nominal, 250.0);
+}
+
+TEST(RendererTest, AWindowIsTheFullFramesPixelsBitForBit) {
+  // radiance before the sensor model, depth and ids, with distortion and a shadowed sphere
+  const Scene scene = LoadInline(kWallAndSphere);
+  const auto renderer = PosedRenderer(scene);
+  const CameraRays rays(DistortedCamera());
+  RenderedView full, part;
+  renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &full);
+  for (const cv::Rect window : {cv::Rect(130, 90, 61, 57), cv::Rect(0, 0, 320, 240),
+                                cv::Rect(317, 0, 3, 240), cv::Rect(5, 239, 300, 1)}) {
+    const long rays_cast =
+        renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &part, window);
+    EXPECT_EQ(part.window, window);
+    for (const auto& [a, b] :
+         {std::pair{&part.radiance_rgb, &full.radiance_rgb},
+          std::pair{&part.depth_C, &full.depth_C}, std::pair{&part.ids, &full.ids}}) {
+      ASSERT_EQ(a->size(), window.size());
+      const cv::Mat expected = (*b)(window);
+      for (int v = 0; v < window.height; ++v) {
+        EXPECT_EQ(std::memcmp(a->ptr(v), expected.ptr(v), window.width * a->elemSize()), 0)
+            << window << " row " << v;
+      }
+    }
+    EXPECT_GE(rays_cast, window.area());
+  }
+  EXPECT_THROW(renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &part,
+                                cv::Rect(300, 200, 30, 10)),
+               std::invalid_argument);
 }
 
 TEST(RendererTest, SceneWithoutGeometryRendersEmpty) {
