@@ -150,6 +150,20 @@ void BM_BareBulletWithRobot(benchmark::State& state) {
   state.counters["sim_s"] = 1.0;
 }
 
+// The same floor with Bullet's solver at the iterations an idle step now gets
+// (PhysicsConfig::free_solver_iterations): the floor of the work a step without a grasp does.
+void BM_BareBulletWithRobotFreeIterations(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    KitchenWithRobot k;
+    auto& bullet = k.world.bullet().world();
+    bullet.getSolverInfo().m_numIterations = k.world.config().free_solver_iterations;
+    state.ResumeTiming();
+    for (int i = 0; i < kStepsPerIteration; ++i) bullet.stepSimulation(1.0 / 240.0, 0);
+  }
+  state.counters["sim_s"] = 1.0;
+}
+
 void BM_KitchenWorldWithRobot(benchmark::State& state) {
   std::size_t seen = 0;
   for (auto _ : state) {
@@ -172,6 +186,10 @@ BENCHMARK(BM_KitchenWorld)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_BareBulletWithRobot)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_BareBulletWithRobotFreeIterations)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
@@ -203,6 +221,11 @@ int main(int argc, char** argv) {
           std::printf("  kitchensim world    %8.2f ms (impacts, arm contacts, pads)\n", ours_robot);
           std::printf("  ratio ours / bare   %8.3f  (target <= 1.15)\n", ours_robot / bare_robot);
           std::printf("  physics-only real-time factor on one core: %.1fx\n", 1000.0 / ours_robot);
+          const double bare_free = reporter.Median("BM_BareBulletWithRobotFreeIterations");
+          if (bare_free > 0) {
+            std::printf("  bare Bullet at the idle step's iterations %8.2f ms: ours / that %.3f\n",
+                        bare_free, ours_robot / bare_free);
+          }
         }
       });
 }

@@ -36,7 +36,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const PhysicsConfig& config)
   if (!(config_.rate_hz > 0)) throw std::invalid_argument("physics rate must be positive");
   btMultiBodyDynamicsWorld& world = bullet_->world();
   world.setGravity(ToBullet(scene.gravity()));
-  world.getSolverInfo().m_numIterations = config_.solver_iterations;
+  world.getSolverInfo().m_numIterations = config_.solver_iterations;  // until Step() chooses
 
   const int n_nodes = static_cast<int>(scene.nodes().size());
   bullet_->body_of_node.assign(n_nodes, -1);
@@ -137,11 +137,35 @@ void PhysicsWorld::Step() {
   }
   X_WN_last_step_start_.swap(X_WN_step_start_);
   X_WN_step_start_ = X_WN_;
+  // the solver's effort by what is in contact (the contacts of the step before)
+  iterations_last_step_ = RobotTouchesADynamicBody()
+                              ? config_.solver_iterations
+                              : std::min(config_.free_solver_iterations, config_.solver_iterations);
+  bullet_->world().getSolverInfo().m_numIterations = iterations_last_step_;
   // one fixed step of exactly dt: maxSubSteps = 0 makes Bullet step by the given time
   bullet_->world().stepSimulation(dt(), 0);
   time_s_ = static_cast<double>(++steps_) / config_.rate_hz;
   UpdateWorldPoses();
   DetectImpacts();
+}
+
+bool PhysicsWorld::RobotTouchesADynamicBody() const {
+  btDispatcher* dispatcher = bullet_->world().getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    if (manifold->getNumContacts() == 0) continue;
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const auto robot = [](const btCollisionObject* o) {
+      return o->getInternalType() == btCollisionObject::CO_FEATHERSTONE_LINK;
+    };
+    const auto dynamic = [](const btCollisionObject* o) {
+      return o->getInternalType() == btCollisionObject::CO_RIGID_BODY &&
+             !o->isStaticOrKinematicObject();
+    };
+    if ((robot(a) && dynamic(b)) || (robot(b) && dynamic(a))) return true;
+  }
+  return false;
 }
 
 void PhysicsWorld::SyncWorldPoses() {
@@ -352,6 +376,11 @@ void PhysicsWorld::SetBodyEnabled(int node, bool enabled) {
 bool PhysicsWorld::IsBodyEnabled(int node) const {
   const int k = bullet_->body_of_node.at(node);
   return k >= 0 && bullet_->bodies[k].enabled;
+}
+
+bool PhysicsWorld::IsBodySleeping(int node) const {
+  const int k = bullet_->body_of_node.at(node);
+  return k >= 0 && bullet_->bodies[k].body->getActivationState() == ISLAND_SLEEPING;
 }
 
 }  // namespace kitchensim::sim

@@ -32,6 +32,9 @@ class PhysicsWorld {
   double time() const { return time_s_; }
   double dt() const { return 1.0 / config_.rate_hz; }
   long step_count() const { return steps_; }
+  /// The solver iterations of the last step: PhysicsConfig::solver_iterations while a robot link
+  /// touches a dynamic body (a grasp, a push), free_solver_iterations otherwise.
+  int solver_iterations_last_step() const { return iterations_last_step_; }
   const Scene& scene() const { return scene_; }
   const PhysicsConfig& config() const { return config_; }
 
@@ -55,6 +58,10 @@ class PhysicsWorld {
   /// Takes a body out of the world (it neither collides nor moves) or puts it back.
   void SetBodyEnabled(int node, bool enabled);
   bool IsBodyEnabled(int node) const;
+  /// True while Bullet's deactivation has a dynamic body asleep: it rested (below Bullet's
+  /// sleeping thresholds, 0.8 m/s and 1 rad/s) for 2 s and is neither integrated nor solved
+  /// until a contact, SetBodyState or SetBodyEnabled wakes it.
+  bool IsBodySleeping(int node) const;
 
   /// The Bullet objects, for sim/ code (robots, sensors) only.
   BulletWorld& bullet() { return *bullet_; }
@@ -65,6 +72,9 @@ class PhysicsWorld {
   void SyncWorldPoses();
 
  private:
+  // Whether a robot link and a dynamic body were in contact at the last step (a grasp, a push):
+  // such a step gets config_.solver_iterations, any other free_solver_iterations.
+  bool RobotTouchesADynamicBody() const;
   void UpdateWorldPoses();
   void DetectImpacts();
 
@@ -79,6 +89,7 @@ class PhysicsWorld {
   std::vector<ImpactEvent> impacts_;
   double time_s_ = 0.0;
   long steps_ = 0;
+  int iterations_last_step_ = 0;
 };
 
 }  // namespace kitchensim::sim

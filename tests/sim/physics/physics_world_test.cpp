@@ -104,6 +104,28 @@ nodes:
   EXPECT_NEAR(world.world_pose(cup).translation().z(), 0.95, 2e-3);
 }
 
+TEST(PhysicsWorldTest, RestingBodySleepsWithFewIterationsAndWakesWhenMoved) {
+  const Scene scene = LoadInline(DropScene(0.2, 0.3));
+  PhysicsWorld world(scene, PhysicsConfig{});
+  const int box = *scene.Find("box");
+  // no robot touches it: the solver takes the free step's iterations
+  world.Step();
+  EXPECT_EQ(world.solver_iterations_last_step(), PhysicsConfig{}.free_solver_iterations);
+  while (world.time() < 1.0) world.Step();
+  EXPECT_FALSE(world.IsBodySleeping(box));  // landed, but not yet at rest for 2 s
+  while (world.time() < 4.0) world.Step();
+  ASSERT_TRUE(world.IsBodySleeping(box));
+  const Eigen::Isometry3d X_rest = world.world_pose(box);
+  for (int i = 0; i < 240; ++i) world.Step();
+  EXPECT_EQ(world.world_pose(box).matrix(), X_rest.matrix());  // asleep: not integrated at all
+  EXPECT_NEAR(X_rest.translation().z(), 0.05, 0.005);          // resting on the floor
+  // a throw wakes it
+  world.SetBodyState(box, X_rest, Eigen::Vector3d(0, 0, 1.0), Eigen::Vector3d::Zero());
+  world.Step();
+  EXPECT_FALSE(world.IsBodySleeping(box));
+  EXPECT_GT(world.world_pose(box).translation().z(), X_rest.translation().z());
+}
+
 TEST(PhysicsWorldTest, AttachedChildrenFollowTheirBody) {
   const Scene scene = LoadInline(R"(
 nodes:

@@ -25,6 +25,8 @@ struct GraspOutcome {
   double slip_during_hold_m = 0.0;  // cup motion relative to the TCP over the 5 s hold
   double place_error_m = 0.0;       // distance of the placed cup from its target (horizontal)
   double tilt_rad = 0.0;            // the placed cup's tilt from upright
+  int iterations_free = 0;          // solver iterations with the hand open above the cup
+  int iterations_held = 0;          // ... and while it holds the cup
 };
 
 // The counter top is at z = 0.9; the cup (7 cm across, 9 cm tall, 0.25 kg) stands on it.
@@ -120,6 +122,7 @@ robots:
     }
   };
   settle(0.5);
+  out.iterations_free = world.solver_iterations_last_step();
   move(q_at[0], q_at[1]);           // down around the cup
   robot.CommandGripper(0.0, 20.0);  // squeeze with 20 N
   settle(0.8);
@@ -128,6 +131,7 @@ robots:
   out.lift_m = world.world_pose(cup).translation().z() - z_before;
   const Eigen::Isometry3d X_TC_start = world.world_pose(tcp_node).inverse() * world.world_pose(cup);
   settle(5.0);  // hold
+  out.iterations_held = world.solver_iterations_last_step();
   const Eigen::Isometry3d X_TC_end = world.world_pose(tcp_node).inverse() * world.world_pose(cup);
   out.slip_during_hold_m = (X_TC_end.translation() - X_TC_start.translation()).norm();
   move(q_at[2], q_at[3]);            // carry 0.3 m
@@ -168,6 +172,9 @@ TEST(GraspTest, ScriptedPickHoldAndPlaceWithFrictionOnly) {
     // static friction holds the cup: 2 pads x 0.9 x 20 N = 36 N against its 2.5 N weight, so
     // anything above solver noise (well under a millimetre) is creep
     EXPECT_LT(o.slip_during_hold_m, 1e-3) << "seed " << seed;
+    // the solver works hard only while the hand holds something
+    EXPECT_EQ(o.iterations_free, PhysicsConfig{}.free_solver_iterations) << "seed " << seed;
+    EXPECT_EQ(o.iterations_held, PhysicsConfig{}.solver_iterations) << "seed " << seed;
   }
 }
 
