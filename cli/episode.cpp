@@ -74,8 +74,10 @@ RobotColumns DeclareRobotColumns(const sim::Scene& scene, int robot_index,
     }
   }
   c.gripper = trace.AddColumn(p + "gripper_width_m");
-  c.first_pad = trace.AddColumn(p + "left_pad_force_N");
-  trace.AddColumn(p + "right_pad_force_N");
+  for (const std::string& pad : placement.sensors.tactile_pads) {
+    const int col = trace.AddColumn(p + pad + "_force_N");
+    if (c.first_pad < 0) c.first_pad = col;
+  }
   return c;
 }
 
@@ -316,7 +318,7 @@ bool Episode::RecordRow(double t_s) {
     if (c.tcp_node >= 0) RecordPose(world_.world_pose(c.tcp_node), c.first_tcp, trace_);
     trace_.Set(c.gripper, robots_[r]->gripper_width());
     const auto pads = robots_[r]->Pads();
-    for (std::size_t k = 0; k < pads.size() && k < 2; ++k) {
+    for (std::size_t k = 0; k < pads.size() && c.first_pad >= 0; ++k) {
       trace_.Set(c.first_pad + static_cast<int>(k), pads[k].normal_force_N);
     }
   }

@@ -8,11 +8,18 @@
 
 namespace kitchensim::cli {
 
-const std::vector<std::string>& KnownSensorNames() {
-  static const std::vector<std::string> kNames = {"head_left", "head_right", "palm",
-                                                  "head_mics", "wrist_ft",   "left_pad",
-                                                  "right_pad", "gripper"};
-  return kNames;
+std::vector<std::string> SensorNames(const sim::Scene& scene,
+                                     const std::vector<sim::CameraSpec>& cameras) {
+  std::vector<std::string> names;
+  for (const sim::CameraSpec& c : cameras) names.push_back(c.name);
+  for (const sim::RobotPlacement& robot : scene.robots()) {
+    const sim::RobotSensors& s = robot.sensors;
+    for (const std::string* name : {&s.microphone_array, &s.force_torque_frame, &s.gripper}) {
+      if (!name->empty()) names.push_back(robot.prefix + *name);
+    }
+    for (const std::string& pad : s.tactile_pads) names.push_back(robot.prefix + pad);
+  }
+  return names;
 }
 
 std::filesystem::path AssetsDirectory() {
@@ -32,7 +39,7 @@ Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenar
   const std::filesystem::path path = root.file();
   if (!root.IsMap()) root.Fail("expected a scenario map with at least 'scene'");
   root.ExpectKeys({"name", "description", "scene", "seed", "duration_s", "physics", "control",
-                   "disturbances", "cameras", "audio", "task"});
+                   "disturbances", "cameras", "stereo_pairs", "audio", "task"});
   Scenario s;
   s.file = path;
   s.name = root.GetString("name", path.stem().string());
@@ -78,11 +85,13 @@ Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenar
   } else {
     s.scene = std::make_shared<const sim::Scene>(sim::LoadScene(s.scene_file, meshes));
   }
-  if (auto d = root.Find("disturbances")) {
-    s.disturbances = sim::ReadDisturbances(*d, *s.scene, KnownSensorNames());
-  }
   const std::optional<YamlNode> cameras = root.Find("cameras");
   s.cameras = sim::ReadCameraSpecs(cameras ? &*cameras : nullptr, *s.scene);
+  const std::optional<YamlNode> pairs = root.Find("stereo_pairs");
+  s.stereo_pairs = sim::ReadStereoPairs(pairs ? &*pairs : nullptr, *s.scene, s.cameras);
+  if (auto d = root.Find("disturbances")) {
+    s.disturbances = sim::ReadDisturbances(*d, *s.scene, SensorNames(*s.scene, s.cameras));
+  }
   if (const auto task = root.Find("task")) {
     s.task = ReadTaskConfig(*task, *s.scene, base && base->task ? &*base->task : nullptr);
   }

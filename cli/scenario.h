@@ -11,15 +11,16 @@
 #include "common/yaml_node.h"
 #include "sim/disturbances/disturbance_schedule.h"
 #include "sim/physics/physics_config.h"
-#include "sim/render/camera_sensor.h"
+#include "sim/render/camera_config.h"
 #include "sim/scene/mesh_loader.h"
 #include "sim/scene/scene.h"
 
 namespace kitchensim::cli {
 
-/// The sensors a scenario's faults may name: the default robot's cameras, microphone array,
-/// wrist force-torque sensor and finger pads.
-const std::vector<std::string>& KnownSensorNames();
+/// The sensors a scenario's faults may name: its cameras, and the microphone arrays,
+/// force-torque frames, grippers and pads of the scene's robots' sensors files.
+std::vector<std::string> SensorNames(const sim::Scene& scene,
+                                     const std::vector<sim::CameraSpec>& cameras);
 
 /// An experiment as the user wrote it (model, immutable after loading). Format (YAML):
 ///   name: text                         optional
@@ -30,8 +31,9 @@ const std::vector<std::string>& KnownSensorNames();
 ///   physics: {rate_hz: 240, solver_iterations: 20, impact_threshold_Ns: 0.01}
 ///   control: {rate_hz: 100}            the episode loop's tick (trace rows are written per tick)
 ///   disturbances: [ ... ]              see sim::DisturbanceSpecs
-///   cameras: {head_left: {...}, ...}   see sim::ReadCameraSpecs; head_left, head_right and palm
-///                                      exist with defaults wherever the scene has such a node
+///   cameras: {head_left: {...}, ...}   see sim::ReadCameraSpecs: over the cameras of the scene's
+///                                      robots' sensors files
+///   stereo_pairs: [[left, right]]      pairs of those cameras beyond the robots' (a camera rig)
 ///   audio: {...}                       the microphone array and scheduled sounds; see
 ///                                      ScenarioAudio (cli/scenario_audio.h)
 struct Scenario {
@@ -44,10 +46,11 @@ struct Scenario {
   sim::PhysicsConfig physics;
   double control_rate_hz = 100.0;
   sim::DisturbanceSpecs disturbances;
-  std::vector<sim::CameraSpec> cameras;     ///< in name order
-  ScenarioAudio audio;                      ///< the microphone array and scheduled sounds
-  std::optional<TaskConfig> task;           ///< the case study's task (`task:`), if any
-  std::shared_ptr<const sim::Scene> scene;  ///< loaded with the scenario, shared read-only
+  std::vector<sim::CameraSpec> cameras;       ///< in name order
+  std::vector<sim::StereoPair> stereo_pairs;  ///< the robots' and the scenario's own
+  ScenarioAudio audio;                        ///< the microphone array and scheduled sounds
+  std::optional<TaskConfig> task;             ///< the case study's task (`task:`), if any
+  std::shared_ptr<const sim::Scene> scene;    ///< loaded with the scenario, shared read-only
 };
 
 /// Loads a scenario and its scene. @throws InputError with file, line and key.

@@ -80,7 +80,13 @@ sim::UnknownSource ReadUnknown(const YamlNode& u, const sim::Scene& scene) {
 ScenarioAudio ReadScenarioAudio(const YamlNode* audio, const sim::Scene& scene,
                                 const ScenarioAudio* base) {
   ScenarioAudio out;
-  out.array_file = AssetsDirectory() / "robots" / "head_mics.yaml";
+  // by default the first robot's microphone array, as its sensors file places it
+  for (const sim::RobotPlacement& robot : scene.robots()) {
+    if (robot.sensors.microphone_array.empty()) continue;
+    out.array_node = robot.prefix + robot.sensors.microphone_array;
+    out.array_file = robot.sensors.microphone_geometry;
+    break;
+  }
   out.classifier_file = AssetsDirectory() / "audio" / "sound_classifier.yaml";
   bool enabled = true;
   std::optional<YamlNode> array_node_key;
@@ -131,7 +137,13 @@ ScenarioAudio ReadScenarioAudio(const YamlNode* audio, const sim::Scene& scene,
       }
     }
   }
-  if (const std::optional<int> node = scene.Find(out.array_node)) {
+  if (out.array_node.empty()) {
+    if (audio && enabled) {
+      audio->Fail(
+          "expected an array_node and an array: the scene's robots have no microphone "
+          "array in their sensors files");
+    }
+  } else if (const std::optional<int> node = scene.Find(out.array_node)) {
     out.array_node_index = *node;
   } else if (audio && enabled) {
     // the user asked for audio: a missing array node is their mistake, not a silent switch-off
@@ -140,6 +152,10 @@ ScenarioAudio ReadScenarioAudio(const YamlNode* audio, const sim::Scene& scene,
   }
   out.enabled = enabled && out.array_node_index >= 0;
   if (!out.enabled) return out;
+  if (out.array_file.empty()) {
+    audio->Fail("expected an array: the array node '" + out.array_node +
+                "' is no robot's microphone array, so its geometry file must be given");
+  }
 
   // the models: array geometry, classifier (shared with the base scenario when it is the same)
   out.array = perception::LoadMicrophoneArray(out.array_file);

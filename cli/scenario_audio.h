@@ -28,8 +28,9 @@ using ScenarioSound = std::variant<sim::AlarmSource, sim::UnknownSource>;
 ///     background_coherence: 0.7        share arriving as plane waves, [0, 1]
 ///     self_noise_db_spl: 30            each microphone's self-noise [dB SPL]; below -100: none
 ///     array: ../robots/head_mics.yaml  the array geometry, relative to the scenario file
-///                                      (default: assets/robots/head_mics.yaml)
 ///     array_node: head_mics            the scene node whose frame is the array frame M
+///                                      (both default to the first robot's microphone array in
+///                                      its sensors file, sim/scene/robot_sensors.h)
 ///     classifier: ../audio/sound_classifier.yaml   (default: assets/audio/sound_classifier.yaml)
 ///     sounds:
 ///       - alarm: {time: 3.0, node: microwave, frequency_hz: 2500, harmonic_fraction: 0.1,
@@ -41,14 +42,14 @@ using ScenarioSound = std::variant<sim::AlarmSource, sim::UnknownSource>;
 /// [s] is when it starts. The room is the scene's (sim::RoomFromScene), or the standard kitchen
 /// when the scene tags no room.
 ///
-/// Without an `audio:` key the episode has the default array wherever the scene has the node
-/// `head_mics`; with one, the scene must have the array node.
+/// Without an `audio:` key the episode has the robot's array when its sensors file has one; with
+/// one, the scene must have the array node.
 struct ScenarioAudio {
   bool enabled = false;  ///< true when the episode renders and listens
   sim::AcousticSceneConfig acoustics;
   std::filesystem::path array_file;
   perception::MicrophoneArray array;
-  std::string array_node = "head_mics";
+  std::string array_node;     ///< empty: no array
   int array_node_index = -1;  ///< in the scene; -1 when the scene has no such node
   std::filesystem::path classifier_file;
   std::shared_ptr<const perception::SoundClassifier> classifier;

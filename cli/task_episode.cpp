@@ -52,7 +52,18 @@ sim::SensorSuiteSpec TaskEpisode::SensorsFor(const Scenario& scenario) {
   for (const sim::CameraSpec& c : scenario.cameras) {
     if (std::find(wanted.begin(), wanted.end(), c.name) != wanted.end()) spec.cameras.push_back(c);
   }
+  // the other sensors are the robot's, as its sensors file names them
+  const std::vector<std::string> known = SensorNames(*scenario.scene, scenario.cameras);
   for (const control::TaskResource& r : model.resources().all()) {
+    if (control::IsCamera(r.kind)) continue;
+    for (const std::string& name : r.sensors) {
+      if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw InputError(r.file, r.line, "resources." + r.id + ".sensors",
+                       "the scenario " + scenario.file.string() + " has no sensor '" + name +
+                           "' (its sensors: " + (names.empty() ? "none" : names) + ")");
+    }
     if (r.kind == control::ResourceKind::kForceTorque) spec.force_noise_N = r.noise_N;
   }
   spec.force_torque = SensorOf(model, control::ResourceKind::kForceTorque);

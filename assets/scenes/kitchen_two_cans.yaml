@@ -18,4 +18,5 @@ nodes:
 robots:
   - name: robot
     urdf: ../robots/kitchen_robot.urdf
+    sensors: ../robots/kitchen_robot_sensors.yaml
     pose: {xyz: [0, 0, 0]}

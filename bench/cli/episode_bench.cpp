@@ -53,7 +53,7 @@ double BareBulletSeconds(const cli::Scenario& scenario, long steps) {
 // head-camera frames of the counter, one ray at a time or (packets) 4x4 rays at a time.
 double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets, long* hits) {
   const BareEmbreeKitchen bare(*scenario.scene);
-  const sim::CameraRays frame(sim::DefaultCameraSpec("head_left").model);
+  const sim::CameraRays frame(sim::DefaultCameraSpec("reference").model);
   const long per_frame = static_cast<long>(frame.directions().size());
   const long frames = (rays + per_frame / 2) / per_frame;
   const auto start = std::chrono::steady_clock::now();
@@ -108,16 +108,16 @@ void BM_DefaultEpisode(benchmark::State& state) {
   SetStageCounters(p, sim_s, state);
 }
 
-// The default scenario with head_left, head_right and palm at 160x120, each keeping its rate,
-// field of view and distortion.
+// The default scenario with every camera at 160x120, each keeping its rate, field of view and
+// distortion.
 void BM_QuarterRaysEpisode(benchmark::State& state) {
   static sim::MeshCache meshes;
   static const cli::Scenario scenario = [] {
     const YamlNode root = YamlNode::LoadFile(cli::DefaultScenarioPath());
     YAML::Node cameras = root.raw()["cameras"];
-    for (const char* name : {"head_left", "head_right", "palm"}) {
-      cameras[name]["width_px"] = 160;
-      cameras[name]["height_px"] = 120;
+    for (const sim::CameraSpec& camera : cli::LoadScenario(root, meshes).cameras) {
+      cameras[camera.name]["width_px"] = 160;
+      cameras[camera.name]["height_px"] = 120;
     }
     return cli::LoadScenario(root, meshes);
   }();

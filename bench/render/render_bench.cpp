@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -28,7 +29,7 @@ const sim::Scene& Kitchen() {
 }
 
 const sim::CameraRays& HeadRays() {
-  static const sim::CameraRays rays(sim::DefaultCameraSpec("head_left").model);
+  static const sim::CameraRays rays(sim::DefaultCameraSpec("reference").model);
   return rays;
 }
 
@@ -59,7 +60,11 @@ void BM_RenderHeadFrame(benchmark::State& state) {
 // Whole camera frames as an episode takes them: poses, render, exposure and noise, copies.
 void CameraFrames(benchmark::State& state, const std::string& name) {
   sim::Renderer renderer(std::make_shared<const sim::RenderGeometry>(Kitchen()));
-  sim::CameraSensor camera(sim::DefaultCameraSpec(name), 1);
+  // the kitchen robot's camera, as its sensors file defines it
+  const std::vector<sim::CameraSpec> specs = sim::ReadCameraSpecs(nullptr, Kitchen());
+  const auto spec = std::find_if(specs.begin(), specs.end(),
+                                 [&](const sim::CameraSpec& s) { return s.name == name; });
+  sim::CameraSensor camera(*spec, 1);
   const sim::SensorFaults faults(1);
   std::size_t delivered = 0;
   for (auto _ : state) {

@@ -187,9 +187,11 @@ void Run(const RenderOptions& o, CommandContext& context) {
               << spec->model.height_px << ", t = " << world.time() << " s, light " << light
               << ") and " << calib.string() << "\n";
   // a camera of a stereo pair also gets the pair's calibration, R and T from the mounts' poses
-  if (const auto partner_name = sim::StereoPartner(spec->name); partner_name && !posed) {
-    if (const auto partner = find_camera(*partner_name)) {
-      const bool left = spec->name == "head_left";
+  const std::vector<sim::StereoPair> pairs =
+      scenario ? scenario->stereo_pairs : sim::ReadStereoPairs(nullptr, *scene, cameras);
+  if (const auto pair = sim::StereoPartner(pairs, spec->name); pair && !posed) {
+    if (const auto partner = find_camera(pair->partner)) {
+      const bool left = pair->left;
       const sim::CameraSpec& l = left ? *spec : *partner;
       const sim::CameraSpec& r = left ? *partner : *spec;
       const std::filesystem::path stereo =

@@ -25,7 +25,7 @@ VisualEstimate PalmCameraLocalizer::Locate(
   if (!(size_m > 0.0)) throw std::invalid_argument("PalmCameraLocalizer: size_m must be positive");
   VisualEstimate estimate;
   estimate.time_s = time_s;
-  estimate.camera = "palm";
+  estimate.camera = "monocular";  // the caller names the camera
   estimate.features.illumination_image = MeanBrightness(image);
   estimate.features.illumination = estimate.features.illumination_image;
 

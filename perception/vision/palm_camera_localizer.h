@@ -33,7 +33,7 @@ struct PalmCameraLocalizerOptions {
 /// undistorted point by point, so wide-angle distortion does not bias the range.
 ///
 /// A silhouette cut by the image border gives no estimate: its size would be wrong.
-/// p_CO and the covariance are in the camera frame C (OpenCV optical); camera name "palm".
+/// p_CO and the covariance are in the camera frame C (OpenCV optical).
 class PalmCameraLocalizer {
  public:
   /// @throws InputError (source "<camera calibration>") for an invalid model.

@@ -70,7 +70,7 @@ VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right
   }
   VisualEstimate estimate;
   estimate.time_s = time_s;
-  estimate.camera = "head_stereo";
+  estimate.camera = "stereo";  // the caller names the pair
   estimate.features.illumination_image = MeanBrightness(left);
   estimate.features.illumination = estimate.features.illumination_image;
 

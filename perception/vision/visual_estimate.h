@@ -41,7 +41,7 @@ struct VisualEstimate {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
   double time_s = 0.0;  ///< when the image(s) were taken
-  std::string camera;   ///< e.g. "head_stereo", "palm"
+  std::string camera;   ///< the camera or pair, as the caller names it (default: the method)
   std::string object;   ///< e.g. "red_cup"
   bool detected = false;
   Eigen::Vector3d p_CO = Eigen::Vector3d::Constant(kNaN);  ///< object in the camera frame C [m]

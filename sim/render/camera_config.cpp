@@ -21,30 +21,24 @@ CameraSpec DefaultCameraSpec(const std::string& name) {
   CameraSpec s;
   s.name = name;
   s.mount = name;
-  if (name == "palm") {
-    s.model = PinholeFromFov(320, 240, kPalmFovDeg);
-    // a wide-angle lens: mild barrel distortion that perception must undo
-    s.model.dist = cv::Vec<double, 5>(-0.08, 0.012, 0.0, 0.0, 0.0);
-    s.rate_hz = 30.0;
-    s.good_range_near_m = 0.1;
-    s.good_range_far_m = 0.4;
-  } else {
-    s.model = PinholeFromFov(640, 480, kHeadFovDeg);
-    s.rate_hz = 15.0;
-    s.good_range_near_m = 0.4;
-    s.good_range_far_m = 1.5;
-  }
+  s.model = PinholeFromFov(640, 480, kDefaultFovDeg);
+  s.rate_hz = 15.0;
+  s.good_range_near_m = 0.4;
+  s.good_range_far_m = 1.5;
   return s;
 }
 
 namespace {
 
-void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec) {
+// `mount_prefix`: a robot's sensors file names links, which are scene nodes with the robot's
+// prefix.
+void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec,
+                const std::string& mount_prefix = "") {
   node.ExpectKeys({"mount", "width_px", "height_px", "fx", "fy", "cx", "cy", "fov_deg",
                    "distortion", "rate_hz", "exposure", "read_noise", "shot_noise", "latency_s",
                    "good_range_m"});
   if (auto m = node.Find("mount")) {
-    spec->mount = m->AsString();
+    spec->mount = mount_prefix + m->AsString();
   }
   if (!scene.Find(spec->mount)) {
     const YamlNode at = node.Find("mount").value_or(node);
@@ -107,8 +101,15 @@ void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec) {
 
 std::vector<CameraSpec> ReadCameraSpecs(const YamlNode* cameras, const Scene& scene) {
   std::vector<CameraSpec> out;
-  for (const char* name : {"head_left", "head_right", "palm"}) {
-    if (scene.Find(name)) out.push_back(DefaultCameraSpec(name));
+  for (const RobotPlacement& robot : scene.robots()) {
+    if (!robot.sensors.cameras) continue;
+    const YamlNode& listed = *robot.sensors.cameras;
+    for (const std::string& name : listed.Keys()) {
+      CameraSpec spec = DefaultCameraSpec(robot.prefix + name);
+      const YamlNode node = listed.Get(name);
+      if (!node.IsNull()) ReadCamera(node, scene, &spec, robot.prefix);
+      out.push_back(std::move(spec));
+    }
   }
   if (cameras && !cameras->IsNull()) {
     if (!cameras->IsMap()) cameras->Fail("expected a map of camera name -> settings");
@@ -148,9 +149,41 @@ perception::StereoCameraModel MakeStereoModel(const perception::CameraModel& lef
   return m;
 }
 
-std::optional<std::string> StereoPartner(const std::string& camera) {
-  if (camera == "head_left") return "head_right";
-  if (camera == "head_right") return "head_left";
+std::vector<StereoPair> ReadStereoPairs(const YamlNode* pairs, const Scene& scene,
+                                        const std::vector<CameraSpec>& cameras) {
+  std::vector<StereoPair> out;
+  for (const RobotPlacement& robot : scene.robots()) {
+    for (const auto& [left, right] : robot.sensors.stereo_pairs) {
+      out.push_back({robot.prefix + left, robot.prefix + right});
+    }
+  }
+  if (!pairs || pairs->IsNull()) return out;
+  const auto paired = [&](const std::string& name) {
+    return std::any_of(out.begin(), out.end(),
+                       [&](const StereoPair& p) { return p[0] == name || p[1] == name; });
+  };
+  for (const YamlNode& pair : pairs->Elements()) {
+    const std::vector<YamlNode> sides = pair.Elements();
+    if (sides.size() != 2) pair.Fail("expected [left, right] camera names");
+    const StereoPair names{sides[0].AsString(), sides[1].AsString()};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const bool known = std::any_of(cameras.begin(), cameras.end(),
+                                     [&](const CameraSpec& c) { return c.name == names[k]; });
+      if (!known) sides[k].Fail("expected one of the scenario's cameras, found '" + names[k] + "'");
+      if (paired(names[k])) sides[k].Fail("camera '" + names[k] + "' is in a stereo pair already");
+    }
+    if (names[0] == names[1]) pair.Fail("expected two different cameras");
+    out.push_back(names);
+  }
+  return out;
+}
+
+std::optional<StereoSide> StereoPartner(const std::vector<StereoPair>& pairs,
+                                        const std::string& camera) {
+  for (const auto& [left, right] : pairs) {
+    if (left == camera) return StereoSide{right, true};
+    if (right == camera) return StereoSide{left, false};
+  }
   return std::nullopt;
 }
 

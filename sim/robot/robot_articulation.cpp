@@ -346,7 +346,10 @@ RobotArticulation::RobotArticulation(PhysicsWorld& world, int robot_index,
       if (beyond[k]) m.distal.push_back(k);
     }
   }
-  if (auto node = scene.Find(m.config.prefix + m.config.ft_frame)) m.ft_frame_node = *node;
+  if (m.config.ft_frame.empty()) {
+  } else if (auto node = scene.Find(m.config.prefix + m.config.ft_frame)) {
+    m.ft_frame_node = *node;
+  }
   m.RefreshTransforms();
   world.SyncWorldPoses();
 }
@@ -574,14 +577,22 @@ std::vector<RobotContact> RobotArticulation::Contacts() const {
   return out;
 }
 
+ArticulationConfig ConfigFromSensors(const RobotPlacement& robot) {
+  ArticulationConfig config;
+  config.prefix = robot.prefix;
+  config.pad_links = robot.sensors.tactile_pads;
+  config.finger_joints = robot.sensors.finger_joints;
+  config.ft_link = robot.sensors.force_torque_link;
+  config.ft_frame = robot.sensors.force_torque_frame;
+  return config;
+}
+
 std::vector<std::unique_ptr<RobotArticulation>> PlaceSceneRobots(PhysicsWorld& world) {
   const Scene& scene = world.scene();
   std::vector<std::unique_ptr<RobotArticulation>> robots;
   for (int r = 0; r < static_cast<int>(scene.robots().size()); ++r) {
-    ArticulationConfig config;
-    config.prefix = scene.robots()[r].prefix;
-    robots.push_back(
-        std::make_unique<RobotArticulation>(world, r, *scene.robots()[r].description, config));
+    robots.push_back(std::make_unique<RobotArticulation>(world, r, *scene.robots()[r].description,
+                                                         ConfigFromSensors(scene.robots()[r])));
     robots.back()->ResetPositions(Eigen::VectorXd::Zero(robots.back()->num_joints()));
   }
   return robots;

@@ -21,14 +21,14 @@ struct ArticulationConfig {
   double velocity_gain = 1.0;
   /// Effort used for joints whose URDF gives none (0 or missing) [N m or N].
   double default_effort = 50.0;
-  /// Links that are tactile pads, and the two prismatic finger joints of the gripper (their
-  /// positions add up to the opening width).
-  std::vector<std::string> pad_links = {"left_pad", "right_pad"};
-  std::vector<std::string> finger_joints = {"left_finger_joint", "right_finger_joint"};
+  /// Links that are tactile pads, and the prismatic finger joints of the gripper (their
+  /// positions add up to the opening width); none by default (see ConfigFromSensors).
+  std::vector<std::string> pad_links;
+  std::vector<std::string> finger_joints;
   /// The link whose fixed joint to its parent is the wrist force-torque sensor, and the frame
-  /// the wrench is expressed in.
-  std::string ft_link = "hand";
-  std::string ft_frame = "wrist_ft";
+  /// the wrench is expressed in; empty: no such sensor.
+  std::string ft_link;
+  std::string ft_frame;
 };
 
 /// A wrench measured by a force-torque sensor, in the sensor frame S, acting on the tool.
@@ -122,5 +122,9 @@ class RobotArticulation {
 /// Every robot the world's scene places, as an episode starts: each in its zero configuration,
 /// held there by its joint motors, its nodes under the placement's prefix. In scene order.
 std::vector<std::unique_ptr<RobotArticulation>> PlaceSceneRobots(PhysicsWorld& world);
+
+/// The articulation of a robot placement: its prefix, and its pads, fingers and force-torque
+/// sensor from its sensors file.
+ArticulationConfig ConfigFromSensors(const RobotPlacement& robot);
 
 }  // namespace kitchensim::sim

@@ -3,6 +3,7 @@ target_sources(kitchensim_sim PRIVATE
   gltf_export.cpp
   mesh_loader.cpp
   pose_yaml.cpp
+  robot_sensors.cpp
   scene.cpp
   scene_loader.cpp
   shape.cpp

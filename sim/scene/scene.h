@@ -10,6 +10,7 @@
 
 #include "common/robot_description.h"
 #include "sim/scene/acoustic_material.h"
+#include "sim/scene/robot_sensors.h"
 #include "sim/scene/shape.h"
 
 namespace kitchensim::sim {
@@ -73,6 +74,7 @@ struct RobotPlacement {
   std::filesystem::path urdf;  ///< resolved against the scene file's folder
   std::string prefix;          ///< node-name prefix of its links, empty by default
   std::shared_ptr<const RobotDescription> description;
+  RobotSensors sensors;  ///< its sensors file, or none
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   std::string file;
   int line = 0;

@@ -273,7 +273,7 @@ class SceneBuilder {
   }
 
   void ReadRobot(const YamlNode& r) {
-    r.ExpectKeys({"name", "urdf", "pose", "prefix"});
+    r.ExpectKeys({"name", "urdf", "pose", "prefix", "sensors"});
     RobotPlacement robot;
     robot.name = r.GetString("name", "robot");
     const YamlNode urdf = r.Get("urdf");
@@ -286,6 +286,8 @@ class SceneBuilder {
     robot.prefix = r.GetString("prefix", "");
     robot.description = std::make_shared<const RobotDescription>(
         LoadRobotDescription(robot.urdf, {robot.urdf.parent_path()}));
+    if (auto sensors = r.Find("sensors"))
+      robot.sensors = ReadRobotSensors(*sensors, *robot.description);
     robot.file = r.file();
     robot.line = r.line();
     for (const auto& other : scene_.robots()) {

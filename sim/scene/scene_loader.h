@@ -28,7 +28,8 @@ namespace kitchensim::sim {
 ///       children: [ ...nodes... ]
 ///     - include: props.yaml       a file whose `nodes:` list is inserted here
 ///   robots:
-///     - {name: robot, urdf: ../robots/kitchen_robot.urdf, pose: {...}}
+///     - {name: robot, urdf: ../robots/kitchen_robot.urdf, pose: {...},
+///        sensors: ../robots/kitchen_robot_sensors.yaml}   see sim/scene/robot_sensors.h
 ///
 /// Relative paths resolve against the folder of the file that names them.
 /// @throws InputError with file, line and key path for every malformed input, unknown keys,

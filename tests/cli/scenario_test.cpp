@@ -263,6 +263,7 @@ TEST(ScenarioTest, AnArmThatHitsSomethingFailsTheEpisode) {
 robots:
   - name: robot
     urdf: )" + (robots / "kitchen_robot.urdf").string() +
+                          "\n    sensors: " + (robots / "kitchen_robot_sensors.yaml").string() +
                           "\n    pose: {xyz: [0, 0, 0]}\n");
   std::string scenario = Relocated("01_pick_and_place.yaml");
   const std::string scene =

@@ -69,7 +69,10 @@ struct StereoRig {
         << "    shape: {mesh: {file: " << (kSource / "assets/meshes/mug_body.obj").string()
         << "}}\n"
         << "    look: {rgb: [0.8, 0.1, 0.08]}\n";
-    std::ofstream(dir / "scenario.yaml") << "scene: scene.yaml\nseed: 3\nduration_s: 1\n";
+    // a stereo rig without a robot: the scenario mounts the cameras and pairs them
+    std::ofstream(dir / "scenario.yaml")
+        << "scene: scene.yaml\nseed: 3\nduration_s: 1\n"
+        << "cameras: {head_left: {}, head_right: {}}\nstereo_pairs: [[head_left, head_right]]\n";
     return dir / "scenario.yaml";
   }
 };

@@ -34,7 +34,8 @@ GraspOutcome RunScriptedGrasp(std::uint64_t seed) {
   const Eigen::Vector3d p_cup(0.62 + dx, 0.1 + dy, 0.945);
   const fs::path urdf = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/robots/kitchen_robot.urdf";
   MeshCache meshes;
-  const Scene scene = LoadSceneFromString(R"(
+  const Scene scene =
+      LoadSceneFromString(R"(
 nodes:
   - name: floor
     pose: {xyz: [0, 0, -0.05]}
@@ -45,16 +46,20 @@ nodes:
     body: {type: static, friction: 0.6}
   - name: cup
     pose: {xyz: [)" + std::to_string(p_cup.x()) +
-                                              ", " + std::to_string(p_cup.y()) + ", " +
-                                              std::to_string(p_cup.z()) + R"(]}
+                              ", " + std::to_string(p_cup.y()) + ", " + std::to_string(p_cup.z()) +
+                              R"(]}
     shape: {cylinder: {radius: 0.035, length: 0.09}}
     body: {type: dynamic, mass: 0.25, friction: 0.9, restitution: 0.1, rolling_friction: 0.001}
 robots:
-  - {name: robot, urdf: )" + urdf.string() + R"(}
+  - {name: robot, urdf: )" + urdf.string() +
+                              R"(, sensors: )" +
+                              (urdf.parent_path() / "kitchen_robot_sensors.yaml").string() +
+                              R"(}
 )",
-                                          "grasp_scene.yaml", meshes);
+                          "grasp_scene.yaml", meshes);
   PhysicsWorld world(scene, PhysicsConfig{});
-  RobotArticulation robot(world, 0, *scene.robots().front().description);
+  RobotArticulation robot(world, 0, *scene.robots().front().description,
+                          ConfigFromSensors(scene.robots().front()));
   const control::KinematicModel model = control::KinematicModel::FromUrdfFile(urdf);
   const int base = model.LinkIndex("base_link"), tcp = model.LinkIndex("tcp");
   const int cup = *scene.Find("cup"), tcp_node = *scene.Find("tcp");

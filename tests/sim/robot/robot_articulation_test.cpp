@@ -26,18 +26,25 @@ const fs::path kIiwa = fs::path(KITCHENSIM_SHARED_DIR) / "data/robots/kuka_iiwa/
 
 Scene RobotScene(const fs::path& urdf, const std::string& extra_nodes = "") {
   MeshCache meshes;
-  return LoadSceneFromString(R"(
+  return LoadSceneFromString(
+      R"(
 nodes:
   - name: floor
     pose: {xyz: [0, 0, -0.05]}
     shape: {box: [4, 4, 0.1]}
-)" + extra_nodes + R"(
+)" + extra_nodes +
+          R"(
 robots:
   - name: robot
-    urdf: )" + urdf.string() + R"(
+    urdf: )" +
+          urdf.string() +
+          (urdf == kRobot
+               ? "\n    sensors: " + (urdf.parent_path() / "kitchen_robot_sensors.yaml").string()
+               : "") +
+          R"(
     pose: {xyz: [0.1, -0.2, 0.0], rpy_deg: [0, 0, 30]}
 )",
-                             (fs::temp_directory_path() / "robot_scene.yaml").string(), meshes);
+      (fs::temp_directory_path() / "robot_scene.yaml").string(), meshes);
 }
 
 // Bullet's link poses after ResetPositions must equal the control model's forward kinematics:
@@ -46,7 +53,7 @@ void ExpectForwardKinematicsAgree(const fs::path& urdf) {
   const Scene scene = RobotScene(urdf);
   PhysicsWorld world(scene, PhysicsConfig{});
   const auto& placement = scene.robots().front();
-  RobotArticulation robot(world, 0, *placement.description);
+  RobotArticulation robot(world, 0, *placement.description, ConfigFromSensors(placement));
   const control::KinematicModel model = control::KinematicModel::FromUrdfFile(urdf);
   // the articulation has every joint; the model's q leaves out mimic joints (they follow)
   ASSERT_GE(robot.num_joints(), model.num_positions());
@@ -92,7 +99,8 @@ TEST(RobotArticulationTest, ForwardKinematicsMatchesTheControlModelIiwa) {
 TEST(RobotArticulationTest, AMimicJointFollowsItsLeaderAndHasNoDriveOfItsOwn) {
   const Scene scene = RobotScene(kRobot);
   PhysicsWorld world(scene, PhysicsConfig{});
-  RobotArticulation robot(world, 0, *scene.robots().front().description);
+  RobotArticulation robot(world, 0, *scene.robots().front().description,
+                          ConfigFromSensors(scene.robots().front()));
   const int left = *robot.JointIndex("left_finger_joint");
   const int right = *robot.JointIndex("right_finger_joint");
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_joints());
@@ -142,7 +150,8 @@ TEST(RobotArticulationTest, ALinkStrikingABodyIsAnImpactAtTheLinksSpeed) {
     body: {type: dynamic, mass: 0.2, friction: 0.5}
 )");
   PhysicsWorld world(scene, PhysicsConfig{});
-  RobotArticulation robot(world, 0, *scene.robots().front().description);
+  RobotArticulation robot(world, 0, *scene.robots().front().description,
+                          ConfigFromSensors(scene.robots().front()));
   robot.ResetPositions(Eigen::VectorXd::Zero(1));
   for (int i = 0; i < 24; ++i) world.Step();  // the box settles on the floor, silently
   world.TakeImpacts();
@@ -170,7 +179,7 @@ TEST(RobotArticulationTest, TheCartesianControllerDrivesTheSimulatedTcpAlongALin
   const Scene scene = RobotScene(kRobot);
   PhysicsWorld world(scene, PhysicsConfig{});
   const auto& placement = scene.robots().front();
-  RobotArticulation robot(world, 0, *placement.description);
+  RobotArticulation robot(world, 0, *placement.description, ConfigFromSensors(placement));
   const control::KinematicModel model = control::KinematicModel::FromUrdfFile(kRobot);
   const int tcp = model.LinkIndex("tcp");
   const int tcp_node = *robot.LinkNode("tcp");
@@ -238,7 +247,8 @@ TEST(RobotArticulationTest, TheCartesianControllerDrivesTheSimulatedTcpAlongALin
 TEST(RobotArticulationTest, MotorsHoldAPostureAgainstGravity) {
   const Scene scene = RobotScene(kRobot);
   PhysicsWorld world(scene, PhysicsConfig{});
-  RobotArticulation robot(world, 0, *scene.robots().front().description);
+  RobotArticulation robot(world, 0, *scene.robots().front().description,
+                          ConfigFromSensors(scene.robots().front()));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_joints());
   q[*robot.JointIndex("arm_joint2")] = 0.6;
   q[*robot.JointIndex("arm_joint4")] = -1.2;
@@ -252,7 +262,7 @@ TEST(RobotArticulationTest, ForceTorqueSensorWeighsTheHand) {
   const Scene scene = RobotScene(kRobot);
   PhysicsWorld world(scene, PhysicsConfig{});
   const auto& description = *scene.robots().front().description;
-  RobotArticulation robot(world, 0, description);
+  RobotArticulation robot(world, 0, description, ConfigFromSensors(scene.robots().front()));
   robot.ResetPositions(Eigen::VectorXd::Zero(robot.num_joints()));
   for (int i = 0; i < 240; ++i) world.Step();
   // hanging free, the tool beyond the sensor weighs m g: hand, fingers, pads
