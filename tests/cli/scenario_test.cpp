@@ -83,6 +83,27 @@ TEST(ScenarioTest, PlainPickAndPlaceReachesBThroughEverySkill) {
   EXPECT_EQ(LastValue(trace, "robot_gripper_width_m") > 0.07, true);
 }
 
+// README "Writing a task": the minimal task (six skills, one camera, no listener) runs the pick
+// and place from files alone, through its own names, and only its stereo pair is rendered.
+TEST(ScenarioTest, TheReadmesMinimalTaskPicksAndPlaces) {
+  const fs::path dir = TestDir();
+  std::string out;
+  ASSERT_EQ(RunCli({"run", (kScenarios / "minimal_pick.yaml").string(), "--out", dir.string()},
+                   &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+  EXPECT_EQ(Transitions(dir / "events.csv"),
+            (std::vector<std::string>{"located", "reached", "grasped", "arrived", "put_down_done",
+                                      "done"}));
+  const fs::path trace = dir / "trace.csv";
+  EXPECT_NEAR(LastValue(trace, "target_true_x_m"), 0.72, 0.03);
+  EXPECT_NEAR(LastValue(trace, "target_true_y_m"), -0.22, 0.03);
+  const std::string header = ReadFile(trace).substr(0, ReadFile(trace).find('\n'));
+  EXPECT_EQ(header.find("palm_camera"), std::string::npos);
+  EXPECT_NE(header.find("localise_stereo_memory"), std::string::npos);
+}
+
 // Fig. 12: the approach starts on the head stereo camera, switches to the palm camera as the
 // hand comes over the can, and is back on stereo for the grasp.
 TEST(ScenarioTest, ApproachSwitchesStereoPalmStereo) {
