@@ -21,6 +21,10 @@
 #include "cli/sweep/episode_draw.h"
 #include "cli/sweep/sweep_runner.h"
 #include "cli/sweep/sweep_spec.h"
+#include "common/random.h"
+#include "control/arm/inverse_kinematics.h"
+#include "control/task/start_posture.h"
+#include "control/task/task_model.h"
 
 namespace kitchensim::bench {
 namespace {
@@ -114,6 +118,71 @@ void BM_EpisodeSetup(benchmark::State& state) {
 }
 BENCHMARK(BM_EpisodeSetup)->Repetitions(5)->Unit(benchmark::kMillisecond);
 
+// The start posture of the default scenario's first sweep episode: StartPosture() as an episode
+// calls it (the restarts shared between the seeds, InverseKinematics::SolveEach), against the
+// search as it was, one Solve() per seed, kept here as the reference. Both pick the same q.
+struct StartPostureProblem {
+  sim::MeshCache meshes;
+  cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
+  const control::TaskModel& model = *scenario.task->model;
+  Eigen::Isometry3d X_WB = scenario.scene->robots().front().X_WB;
+  std::uint64_t seed = scenario.seed;
+};
+
+Eigen::VectorXd StartPosturePerSeed(const StartPostureProblem& p) {
+  const control::KinematicModel& kinematics = p.model.kinematics();
+  Eigen::Isometry3d X_WE = Eigen::Isometry3d::Identity();
+  X_WE.linear() = control::TopDownGraspRotation();
+  X_WE.translation() = p.scenario.task->p_WE_start;
+  control::IkOptions ik_options;
+  ik_options.seed = p.seed;
+  const control::InverseKinematics ik(kinematics, 0, p.model.robot().tcp_link, ik_options);
+  RandomStream seeds(DeriveSeed(p.seed, "start_posture"));
+  Eigen::VectorXd q_start = kinematics.MidRangePositions();
+  double lowest_z = 1e300;
+  for (int attempt = 0; attempt < p.model.robot_names().start_ik_seeds; ++attempt) {
+    Eigen::VectorXd q_seed = kinematics.MidRangePositions();
+    if (attempt > 0) {
+      for (int i = 0; i < q_seed.size(); ++i) {
+        const double lo = kinematics.lower_limits()[i], hi = kinematics.upper_limits()[i];
+        q_seed[i] = seeds.Uniform(0.75 * lo + 0.25 * hi, 0.25 * lo + 0.75 * hi);
+      }
+    }
+    const control::IkResult r = ik.Solve(p.X_WB.inverse() * X_WE, q_seed);
+    if (!r.converged) continue;
+    bool margin = true;
+    for (int i : ik.chain().position_indices) {
+      margin = margin && r.q[i] > kinematics.lower_limits()[i] + 0.5 &&
+               r.q[i] < kinematics.upper_limits()[i] - 0.5;
+    }
+    if (!margin) continue;
+    const double z = kinematics.FramePose(r.q, p.model.robot().posture_link).translation().z();
+    if (z < lowest_z) {
+      lowest_z = z;
+      q_start = r.q;
+    }
+  }
+  return q_start;
+}
+
+void BM_StartPosture(benchmark::State& state) {
+  static const StartPostureProblem p;
+  const Eigen::VectorXd reference = StartPosturePerSeed(p);
+  for (auto _ : state) {
+    const Eigen::VectorXd q =
+        control::StartPosture(p.model, p.X_WB, p.scenario.task->p_WE_start, p.seed);
+    if (q != reference) state.SkipWithError("StartPosture differs from the per-seed reference");
+    benchmark::DoNotOptimize(q.data());
+  }
+}
+BENCHMARK(BM_StartPosture)->Repetitions(5)->Unit(benchmark::kMillisecond);
+
+void BM_StartPosturePerSeed(benchmark::State& state) {
+  static const StartPostureProblem p;
+  for (auto _ : state) benchmark::DoNotOptimize(StartPosturePerSeed(p).data());
+}
+BENCHMARK(BM_StartPosturePerSeed)->Repetitions(5)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace kitchensim::bench
 
@@ -140,5 +209,9 @@ int main(int argc, char** argv) {
         std::printf(
             "sweep: per-episode setup (scenario, world, sensors, task, first tick) %.1f ms\n",
             reporter.Median("BM_EpisodeSetup"));
+        std::printf(
+            "start posture: %.1f ms (restarts shared) vs %.1f ms one solve per seed (%.2fx)\n",
+            reporter.Median("BM_StartPosture"), reporter.Median("BM_StartPosturePerSeed"),
+            reporter.Median("BM_StartPosturePerSeed") / reporter.Median("BM_StartPosture"));
       });
 }

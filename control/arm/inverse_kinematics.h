@@ -3,7 +3,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <vector>
 
+#include "common/random.h"
 #include "control/arm/kinematic_model.h"
 
 namespace kitchensim::control {
@@ -59,9 +61,21 @@ class InverseKinematics {
   /// @param q_seed num_positions entries; clamped into the limits first.
   IkResult Solve(const Eigen::Isometry3d& X_AE_desired, const Eigen::VectorXd& q_seed) const;
 
+  /// Solve() from each of `seeds` for one pose: the same results, bit for bit, for less work.
+  /// The restarts after a seed's own attempt draw every chain joint from the same stream and the
+  /// pose depends on the chain alone, so they are run once for all seeds whose own attempt fails.
+  std::vector<IkResult> SolveEach(const Eigen::Isometry3d& X_AE_desired,
+                                  const std::vector<Eigen::VectorXd>& seeds) const;
+
   const KinematicChain& chain() const { return chain_; }
 
  private:
+  template <class Stop>
+  bool RunAttempt(const Eigen::Isometry3d& X_AD, Eigen::VectorXd& q, int* iterations,
+                  Stop stop) const;
+  void DrawRestart(RandomStream& random, Eigen::VectorXd& q) const;
+  bool Converged(double position, double orientation) const;
+
   const KinematicModel& model_;
   KinematicChain chain_;
   IkOptions options_;

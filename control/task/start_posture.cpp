@@ -1,5 +1,7 @@
 #include "control/task/start_posture.h"
 
+#include <vector>
+
 #include "common/random.h"
 #include "control/arm/inverse_kinematics.h"
 
@@ -16,8 +18,7 @@ Eigen::VectorXd StartPosture(const TaskModel& model, const Eigen::Isometry3d& X_
   const InverseKinematics ik(kinematics, 0, model.robot().tcp_link, ik_options);
   const int low_link = model.robot().posture_link;
   RandomStream seeds(DeriveSeed(seed, "start_posture"));
-  Eigen::VectorXd q_start = kinematics.MidRangePositions();
-  double lowest_z = 1e300;
+  std::vector<Eigen::VectorXd> q_seeds;
   for (int attempt = 0; attempt < model.robot_names().start_ik_seeds; ++attempt) {
     Eigen::VectorXd q_seed = kinematics.MidRangePositions();
     if (attempt > 0) {
@@ -26,7 +27,12 @@ Eigen::VectorXd StartPosture(const TaskModel& model, const Eigen::Isometry3d& X_
         q_seed[i] = seeds.Uniform(0.75 * lo + 0.25 * hi, 0.25 * lo + 0.75 * hi);
       }
     }
-    const IkResult r = ik.Solve(X_WB.inverse() * X_WE, q_seed);
+    q_seeds.push_back(std::move(q_seed));
+  }
+  // the lowest posture link among the solutions clear of the joint limits
+  Eigen::VectorXd q_start = kinematics.MidRangePositions();
+  double lowest_z = 1e300;
+  for (const IkResult& r : ik.SolveEach(X_WB.inverse() * X_WE, q_seeds)) {
     if (!r.converged) continue;
     bool margin = true;
     for (int i : ik.chain().position_indices) {

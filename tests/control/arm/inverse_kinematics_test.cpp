@@ -85,5 +85,42 @@ TEST(InverseKinematicsTest, UnreachablePoseIsReportedNotConverged) {
   EXPECT_EQ(result.attempts, 3);
 }
 
+// SolveEach() shares the restarts between seeds; its results must be Solve()'s, bit for bit, for
+// seeds that converge on their own and for seeds that need the restarts.
+TEST(InverseKinematicsTest, SolveEachEqualsSolveForEverySeed) {
+  const KinematicModel model = KinematicModel::FromUrdfFile(kDefaultRobot);
+  const int tcp = model.LinkIndex("tcp");
+  IkOptions options;
+  options.seed = 7;
+  const InverseKinematics ik(model, 0, tcp, options);
+  RandomStream random(11);
+  Eigen::VectorXd q_true = model.MidRangePositions();
+  q_true.head<7>() << 0.3, 0.6, -0.2, -1.2, 0.4, 0.9, 0.1;
+  const Eigen::Isometry3d X_AD = model.FramePose(q_true, tcp);
+  std::vector<Eigen::VectorXd> seeds;
+  for (int k = 0; k < 40; ++k) {
+    Eigen::VectorXd q(model.num_positions());
+    for (int i = 0; i < q.size(); ++i) {
+      q[i] = random.Uniform(model.lower_limits()[i], model.upper_limits()[i]);
+    }
+    seeds.push_back(q);
+  }
+  const std::vector<IkResult> each = ik.SolveEach(X_AD, seeds);
+  ASSERT_EQ(each.size(), seeds.size());
+  int restarted = 0;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const IkResult one = ik.Solve(X_AD, seeds[k]);
+    EXPECT_EQ(each[k].converged, one.converged);
+    EXPECT_EQ(each[k].attempts, one.attempts);
+    EXPECT_EQ(each[k].iterations, one.iterations);
+    EXPECT_EQ(each[k].position_error, one.position_error);
+    EXPECT_EQ(each[k].orientation_error, one.orientation_error);
+    ASSERT_EQ(each[k].q.size(), one.q.size());
+    for (int i = 0; i < one.q.size(); ++i) EXPECT_EQ(each[k].q[i], one.q[i]) << k << " " << i;
+    if (one.attempts > 1) ++restarted;
+  }
+  EXPECT_GT(restarted, 0);  // the case the sharing is for occurred
+}
+
 }  // namespace
 }  // namespace kitchensim::control
