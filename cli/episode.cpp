@@ -292,6 +292,8 @@ void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord
     const StageTimer timer(profile_ ? &profile_->decision_s : nullptr);
     command = task.executive().Tick(observation, dt);
   }
+  // the next tick's frames: only what a skill may read is rendered
+  if (!overrides_.render_every_frame) task.RequestFrames();
   // 4. act: the commands to the joint motors and the gripper's drive
   task.drive().Apply(task.DriveCommandOf(command), disturbances_.faults(), t_s, dt);
   task.recorder().Record(t_s, task.executive(), observation, world_, trace_, events_);
@@ -400,7 +402,9 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
                           const EpisodeOutputs& outputs) {
   EpisodeProfile* const profile = overrides.profile;
   const StageTimer total_timer(profile ? &profile->total_s : nullptr);
+  const double setup_start_s = profile ? ProcessCpuSeconds() : 0.0;
   Episode episode(scenario, overrides, outputs);
+  if (profile) profile->setup_s += ProcessCpuSeconds() - setup_start_s;
   const double duration = overrides.duration_s.value_or(scenario.duration_s);
   const double control_dt = 1.0 / scenario.control_rate_hz;
   const long n_ticks = std::lround(duration * scenario.control_rate_hz);

@@ -46,6 +46,8 @@ struct EpisodeOverrides {
   /// `*cancel` is true the episode stops and is reported failed with the reason.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
   const std::atomic<bool>* cancel = nullptr;
+  /// Render every due frame in full, read or not (render on demand off): for comparisons.
+  bool render_every_frame = false;
   /// When set, the stages' wall times are added to it (the episode benchmark).
   EpisodeProfile* profile = nullptr;
 };

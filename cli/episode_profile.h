@@ -1,10 +1,18 @@
 #pragma once
 
-#include <chrono>
+#include <time.h>
 
 namespace kitchensim::cli {
 
-/// Where an episode's wall time goes, stage by stage (DESIGN.md "One control tick"), for the
+/// The process's CPU time [s]: the episode benchmark's clock, so that other load on a shared
+/// machine does not count against the episode (an episode runs on one thread).
+inline double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// Where an episode's CPU time goes, stage by stage (DESIGN.md "One control tick"), for the
 /// episode benchmark. Clock readings never reach an episode's outputs, which stay deterministic.
 struct EpisodeProfile {
   double physics_s = 0.0;     ///< world steps with their disturbances and contact events
@@ -12,27 +20,26 @@ struct EpisodeProfile {
   double perception_s = 0.0;  ///< stereo and palm localisation, quality monitors
   double acoustics_s = 0.0;   ///< impact synthesis, propagation, sound events
   double decision_s = 0.0;    ///< the task executive: eqs. (5)-(8), the net, the arm control
+  double setup_s = 0.0;       ///< the episode's construction: world, robot, start posture, task
   double total_s = 0.0;       ///< the whole episode, recorders and setup included
   long physics_steps = 0;
   long camera_rays = 0;  ///< primary rays of every frame rendered (one per pixel)
 };
 
-/// Adds the wall time of its scope to `*seconds`; does nothing when `seconds` is null.
+/// Adds the CPU time of its scope to `*seconds`; does nothing when `seconds` is null.
 class StageTimer {
  public:
   explicit StageTimer(double* seconds)
-      : seconds_(seconds),
-        start_(seconds ? std::chrono::steady_clock::now() : Clock::time_point()) {}
+      : seconds_(seconds), start_(seconds ? ProcessCpuSeconds() : 0.0) {}
   ~StageTimer() {
-    if (seconds_) *seconds_ += std::chrono::duration<double>(Clock::now() - start_).count();
+    if (seconds_) *seconds_ += ProcessCpuSeconds() - start_;
   }
   StageTimer(const StageTimer&) = delete;
   StageTimer& operator=(const StageTimer&) = delete;
 
  private:
-  using Clock = std::chrono::steady_clock;
   double* seconds_;
-  Clock::time_point start_;
+  double start_;
 };
 
 }  // namespace kitchensim::cli

@@ -98,9 +98,17 @@ PerceptionStage::PerceptionStage(const control::TaskModel& model, const sim::Sen
     cameras_.push_back(std::move(c));
   }
   latest_.resize(specs.size());
+  skipped_.assign(specs.size(), false);
 }
 
 PerceptionStage::~PerceptionStage() = default;
+
+std::vector<int> PerceptionStage::CamerasOf(int resource) const {
+  for (const auto& c : cameras_) {
+    if (c->resource == resource) return c->cameras;
+  }
+  return {};
+}
 
 void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sample,
                                const control::ExpectedObject& expected) {
@@ -112,7 +120,11 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
   std::optional<sim::CameraFrame>& first = latest_[r.cameras.front()];
   std::optional<sim::CameraFrame>& second = latest_[r.cameras.back()];
   const bool pair_ready = first && second && first->index == second->index;
+  // a skipped slot (no skill could read it) goes through the monitor as a dark slot: freshness
+  // ages per slot as through a dropout, so a camera resumes warm (see sightings())
+  if (skipped_[r.cameras.front()] || skipped_[r.cameras.back()]) s.rendering = false;
   if (pair_ready) {
+    s.rendering = true;
     const Eigen::Vector3d p_C_expected = first->X_WC.inverse() * expected.p_W;
     perception::VisualEstimate e =
         r.stereo
@@ -139,7 +151,15 @@ control::TaskObservation PerceptionStage::Perceive(const sim::SensorSample& samp
                                                    std::vector<control::HeardSound> sounds,
                                                    const control::ExpectedObject& expected) {
   for (std::size_t c = 0; c < sample.cameras.size(); ++c) {
-    for (const sim::CameraFrame& f : sample.cameras[c].delivered) latest_[c] = f;
+    skipped_[c] = false;
+    for (const sim::CameraFrame& f : sample.cameras[c].delivered) {
+      if (f.rendered) {
+        latest_[c] = f;
+      } else {
+        latest_[c].reset();
+        skipped_[c] = true;
+      }
+    }
   }
   for (auto& r : cameras_) Localise(*r, sample, expected);
   control::TaskObservation o;

@@ -38,7 +38,13 @@ class PerceptionStage {
 
   /// The newest sighting of each resource (camera resources only), indexed like the task's
   /// resources.
+  /// A camera that skipped frames (no skill could read them) resumes warm: its skipped slots
+  /// went through the quality monitor as slots without a frame, so the measurement aged out of
+  /// freshness as through a dropout, the spread restarts after noise_window such slots as after
+  /// any gap, and the first rendered frame with a detection is fresh with its own features.
   const std::vector<control::ObjectSighting>& sightings() const { return sightings_; }
+  /// The sense stage's camera indices of camera resource `resource` (empty for another kind).
+  std::vector<int> CamerasOf(int resource) const;
 
  private:
   struct CameraResource;
@@ -52,6 +58,8 @@ class PerceptionStage {
   std::vector<control::ObjectSighting> sightings_;
   /// per suite camera: the newest delivered frame not yet processed
   std::vector<std::optional<sim::CameraFrame>> latest_;
+  /// per suite camera: this tick delivered a skipped (unrendered) frame
+  std::vector<bool> skipped_;
 };
 
 }  // namespace kitchensim::cli

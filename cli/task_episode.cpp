@@ -95,6 +95,18 @@ void TaskEpisode::Begin() {
   }
 }
 
+void TaskEpisode::RequestFrames() {
+  const std::vector<char> read = executive_.ReadResources();
+  std::vector<char> wanted(sensors_.spec().cameras.size(), 0);
+  for (int r = 0; r < model_.resources().size(); ++r) {
+    if (!read[r]) continue;
+    for (const int c : perception_.CamerasOf(r)) wanted[c] = 1;
+  }
+  for (std::size_t c = 0; c < wanted.size(); ++c) {
+    if (!wanted[c]) sensors_.RequestFrame(static_cast<int>(c), sim::FrameRequest::Skip());
+  }
+}
+
 sim::DriveCommand TaskEpisode::DriveCommandOf(const control::TaskCommand& command) const {
   return {command.q,
           command.v,

@@ -45,6 +45,11 @@ class TaskEpisode {
   control::TaskExecutive& executive() { return executive_; }
   const control::TaskExecutive& executive() const { return executive_; }
   TaskRecorder& recorder() { return recorder_; }
+  /// Render on demand: the cameras of the task's camera resources that the executive's next tick
+  /// cannot read (TaskExecutive::ReadResources) skip their next frames; their frame slots,
+  /// drops, latency and link faults go on unchanged. A camera shared by two resources renders
+  /// when either is read.
+  void RequestFrames();
   /// The drive's command from the executive's (the model's joint effort limits).
   sim::DriveCommand DriveCommandOf(const control::TaskCommand& command) const;
 

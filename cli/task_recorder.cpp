@@ -92,10 +92,16 @@ void TaskRecorder::RecordEvents(double t_s, const control::TaskExecutive& execut
 }
 
 void TaskRecorder::RecordResources(const control::TaskExecutive& executive,
+                                   const control::TaskObservation& observation,
                                    TraceRecorder& trace) const {
   const auto& utilities = executive.utilities();
   for (std::size_t k = 0; k < recorded_resources_.size(); ++k) {
-    const std::string& id = model_.resources()[recorded_resources_[k]].id;
+    const int r = recorded_resources_[k];
+    const std::string& id = model_.resources()[r].id;
+    // a camera that is not rendering measured nothing: its columns stay empty, not stale
+    if (control::IsCamera(model_.resources()[r].kind) && !observation.sightings[r].rendering) {
+      continue;
+    }
     const int col = c_first_resource_ + 6 * static_cast<int>(k);
     // the resource's eq. (5) as the first skill that uses it evaluated it
     bool found = false;
@@ -136,9 +142,10 @@ void TaskRecorder::Record(double t_s, const control::TaskExecutive& executive,
     trace.Set(col + 2, utilities[s].utility);
     trace.Set(col + 3, utilities[s].memory_factor);
   }
-  RecordResources(executive, trace);
+  RecordResources(executive, observation, trace);
   for (std::size_t k = 0; k < camera_resources_.size(); ++k) {
     const control::ObjectSighting& s = observation.sightings[camera_resources_[k]];
+    if (!s.rendering) continue;
     trace.Set(c_occluded_ + static_cast<int>(k), s.occluded ? 1.0 : 0.0);
     for (int i = 0; i < 3; ++i) {
       if (std::isfinite(s.p_WO[i]))

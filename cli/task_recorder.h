@@ -48,7 +48,8 @@ class TaskRecorder {
  private:
   void RecordEvents(double t_s, const control::TaskExecutive& executive,
                     const sim::PhysicsWorld& world, EventLog& events);
-  void RecordResources(const control::TaskExecutive& executive, TraceRecorder& trace) const;
+  void RecordResources(const control::TaskExecutive& executive,
+                       const control::TaskObservation& observation, TraceRecorder& trace) const;
   /// The largest horizontal distance of a placed object from its place [m].
   double PlaceError(const control::TaskExecutive& executive, const sim::PhysicsWorld& world) const;
 

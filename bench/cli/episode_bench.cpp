@@ -15,7 +15,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -33,9 +32,8 @@
 namespace kitchensim::bench {
 namespace {
 
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+// CPU time, as the episode's stages are measured: other load on the machine does not count.
+double SecondsSince(double start_s) { return cli::ProcessCpuSeconds() - start_s; }
 
 // The physics floor: the episode's bodies (robot held in its zero configuration by its motors, as
 // an episode starts) stepped `steps` times by Bullet alone.
@@ -44,7 +42,7 @@ double BareBulletSeconds(const cli::Scenario& scenario, long steps) {
   const auto robots = sim::PlaceSceneRobots(world);
   auto& bullet = world.bullet().world();
   const double dt = world.dt();
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cli::ProcessCpuSeconds();
   for (long i = 0; i < steps; ++i) bullet.stepSimulation(dt, 0);
   return SecondsSince(start);
 }
@@ -56,7 +54,7 @@ double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets,
   const sim::CameraRays frame(sim::DefaultCameraSpec("reference").model);
   const long per_frame = static_cast<long>(frame.directions().size());
   const long frames = (rays + per_frame / 2) / per_frame;
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cli::ProcessCpuSeconds();
   for (long f = 0; f < frames; ++f) {
     *hits +=
         packets ? bare.CastPackets(frame, KitchenHeadView()) : bare.Cast(frame, KitchenHeadView());
@@ -65,10 +63,12 @@ double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets,
 }
 
 // The stage times of one run of the episode, as benchmark counters.
-cli::EpisodeSummary RunProfiled(const cli::Scenario& scenario, cli::EpisodeProfile* p) {
+cli::EpisodeSummary RunProfiled(const cli::Scenario& scenario, cli::EpisodeProfile* p,
+                                bool every_frame = false) {
   *p = cli::EpisodeProfile{};
   cli::EpisodeOverrides overrides;
   overrides.profile = p;
+  overrides.render_every_frame = every_frame;
   return cli::RunEpisode(scenario, overrides, cli::EpisodeOutputs{});
 }
 
@@ -80,6 +80,7 @@ void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::Sta
   state.counters["perception_s"] = p.perception_s;
   state.counters["acoustics_s"] = p.acoustics_s;
   state.counters["decision_s"] = p.decision_s;
+  state.counters["setup_s"] = p.setup_s;
   state.counters["steps"] = static_cast<double>(p.physics_steps);
   state.counters["rays"] = static_cast<double>(p.camera_rays);
 }
@@ -108,6 +109,21 @@ void BM_DefaultEpisode(benchmark::State& state) {
   SetStageCounters(p, sim_s, state);
 }
 
+// The default episode as it ran before render on demand: every due frame of every camera
+// rendered in full, read or not.
+void BM_DefaultEpisodeEveryFrame(benchmark::State& state) {
+  static sim::MeshCache meshes;
+  static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
+  cli::EpisodeProfile p;
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const cli::EpisodeSummary s = RunProfiled(scenario, &p, true);
+    sim_s = s.sim_time_s;
+    benchmark::DoNotOptimize(s.impacts);
+  }
+  SetStageCounters(p, sim_s, state);
+}
+
 // The default scenario with every camera at 160x120, each keeping its rate, field of view and
 // distortion.
 void BM_QuarterRaysEpisode(benchmark::State& state) {
@@ -131,6 +147,7 @@ void BM_QuarterRaysEpisode(benchmark::State& state) {
   SetStageCounters(p, sim_s, state);
 }
 BENCHMARK(BM_DefaultEpisode)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_DefaultEpisodeEveryFrame)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_QuarterRaysEpisode)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
@@ -156,8 +173,12 @@ int main(int argc, char** argv) {
             std::printf("  %-13s %7.2f s  %5.1f %%\n", stage, k(stage), 100.0 * k(stage) / t);
           }
           std::printf("  %-13s %7.2f s  %5.1f %%\n", "other", t - staged, 100.0 * (t - staged) / t);
+          std::printf("  (of which setup %.3f s; %.2f M camera rays)\n", k("setup_s"),
+                      1e-6 * k("rays"));
         };
-        std::printf("\ndefault scenario, full sensing, one core (medians of the repetitions):\n");
+        std::printf(
+            "\ndefault scenario, full sensing, one core, CPU time (medians of the "
+            "repetitions):\n");
         stages("BM_DefaultEpisode");
         const double floor = c("floor_physics_s") + c("floor_render_s");
         std::printf("  floor: bare Bullet %.2f s + bare Embree %.2f s = %.2f s\n",
@@ -169,6 +190,10 @@ int main(int argc, char** argv) {
         std::printf("  %.0f physics steps (%.1f us each), %.2f M camera rays (%.1f ns each)\n",
                     c("steps"), 1e6 * c("physics_s") / c("steps"), 1e-6 * c("rays"),
                     1e9 * c("render_s") / c("rays"));
+        if (r.Counter("BM_DefaultEpisodeEveryFrame", "total_s") > 0) {
+          std::printf("\nthe same episode rendering every due frame (render on demand off):\n");
+          stages("BM_DefaultEpisodeEveryFrame");
+        }
         const double quarter = r.Counter("BM_QuarterRaysEpisode", "total_s");
         if (quarter <= 0) return;
         std::printf("\nthe same episode with every camera at 160x120 (%.2f M rays):\n",

@@ -19,6 +19,7 @@ struct RunOptions {
   std::string out = "out/run";
   std::string policy = "none";
   std::string memory_in, memory_out;
+  bool render_every_frame = false;
 };
 
 }  // namespace
@@ -42,6 +43,9 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
                   "as --memory-out writes it): learning across a sequence of episodes");
   cmd->add_option("--memory-out", options->memory_out,
                   "Write every skill's memory factor at the end of the episode to this file");
+  cmd->add_flag("--render-every-frame", options->render_every_frame,
+                "Render every due camera frame in full, whether a skill can read it or not "
+                "(render on demand off), to compare against");
   cmd->callback([options, &context] {
     const std::filesystem::path path = options->scenario.empty()
                                            ? DefaultScenarioPath()
@@ -56,6 +60,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
     overrides.seed = options->seed;
     overrides.duration_s = options->duration_s;
     overrides.policy = options->policy;
+    overrides.render_every_frame = options->render_every_frame;
     if (!options->memory_in.empty() || !options->memory_out.empty()) {
       if (!scenario.task) {
         throw InputError("<command line>", 0, "--memory-in",

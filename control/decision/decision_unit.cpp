@@ -113,6 +113,34 @@ std::vector<double> DecisionUnit::CostToGoal(int process, const std::vector<Plac
   return cost;
 }
 
+std::vector<char> DecisionUnit::ReadPlaces(const petri::Marking& marking) const {
+  const petri::PetriNet& net = *net_;
+  std::vector<int> token_enabled;
+  for (int t = 0; t < static_cast<int>(net.transitions().size()); ++t) {
+    if (net.IsTokenEnabled(marking, t)) token_enabled.push_back(t);
+  }
+  // a decision is made only for competing transitions or an optional switch (a lone transition
+  // fires whatever its score); competitors among the enabled ones compete among the
+  // token-enabled ones too, whatever the guards then hold
+  bool decides = std::any_of(token_enabled.begin(), token_enabled.end(),
+                             [&](int t) { return net.transitions()[t].optional_switch; });
+  for (const auto& group : net.Conflicts(marking, token_enabled)) decides |= group.size() > 1;
+  // global: the path costs to a goal weigh every place a path may cross
+  if (decides && options_.policy == DecisionPolicy::kGlobal) {
+    return std::vector<char>(net.places().size(), 1);
+  }
+  // staying, and the alternatives (a lone transition's target too: its skill moves this tick)
+  std::vector<char> read(net.places().size(), 0);
+  for (const int t : token_enabled) {
+    const int from = TaskInput(net, t);
+    if (from >= 0) read[from] = 1;
+    for (const petri::Arc& out : net.transitions()[t].outputs) {
+      if (!IsPermit(net, out.place)) read[out.place] = 1;
+    }
+  }
+  return read;
+}
+
 // The alternatives of one group that the decision compares: the highest priority's, optional
 // switches only once their place has been held for their dwell time, and not the ones a policy
 // excludes while another remains.

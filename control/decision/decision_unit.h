@@ -90,6 +90,15 @@ class DecisionUnit {
   std::vector<double> CostToGoal(int process, const std::vector<PlaceScore>& scores,
                                  const petri::NetSignals* signals = nullptr) const;
 
+  /// The places whose scores the next Decide() at `marking` may read, whatever the guards
+  /// then hold (per place, 1 or 0): every token-enabled transition's task input (staying) and
+  /// task outputs (its alternatives, the inactive ones included, and a lone transition's target,
+  /// whose skill moves in the tick it is entered); for the global policy, while token-enabled
+  /// transitions compete or an optional switch is token-enabled, every place (the path costs to
+  /// the goal may cross any). What is not here cannot change a decision: the sense stage need
+  /// not measure for it.
+  std::vector<char> ReadPlaces(const petri::Marking& marking) const;
+
   const DecisionOptions& options() const { return options_; }
 
  private:

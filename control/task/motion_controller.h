@@ -52,6 +52,9 @@ class MotionController {
   virtual bool hand_in_contact() const { return false; }
   /// A corrective move (Fig. 13): counted as a correction in the episode's summary.
   virtual bool corrective() const { return false; }
+  /// Its runs' Observe() reads the skill's measurements every tick the place is marked, its
+  /// process suspended or not (a search's evidence): the sense stage measures for it then too.
+  virtual bool observes() const { return false; }
   /// Where perception should associate detections while this runs, when the controller knows
   /// better than the task's default (a head searching after a sound: anything where it looks).
   virtual std::optional<ExpectedObject> Expectation(const TaskBelief& /*belief*/) const {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "control/task/tick_context.h"
 
 namespace kitchensim::control {
@@ -12,6 +14,10 @@ class TaskCondition {
  public:
   virtual ~TaskCondition() = default;
   virtual bool Holds(const TickContext& tick, const PlaceContext& place) const = 0;
+  /// The resources (indices into the task's resources) whose measurements Holds() reads by
+  /// name (a camera's occlusion evidence); the sense stage renders their cameras while the
+  /// condition may be evaluated.
+  virtual std::vector<int> resources() const { return {}; }
 };
 
 /// A transition's effect on the task's knowledge, applied when it fires, after the places it

@@ -147,12 +147,14 @@ class TaskDefinitionReader {
     for (const ResourceColumn& column : skill.resources) {
       for (const SkillResource& r : column.cooperative) {
         const int index = ResourceIndex(skill, r.id, r.line, "resources");
+        binding.reads.push_back(index);
         if (binding.camera < 0 && IsCamera(resources[index].kind)) binding.camera = index;
       }
     }
     for (const SkillCommand& c : skill.commands) {
       const int index = ResourceIndex(skill, c.resource, c.line, "commands");
       const ResourceKind kind = resources[index].kind;
+      if (c.verb == "activate") binding.reads.push_back(index);
       if (c.verb == "activate" && binding.camera < 0 && IsCamera(kind)) binding.camera = index;
       if ((c.verb == "open" || c.verb == "close") && kind != ResourceKind::kGripper) {
         throw InputError(
@@ -184,6 +186,10 @@ class TaskDefinitionReader {
                                   skill.name + ".leave_condition.condition");
     binding.leave =
         BuildAt(lc.line, [&] { return vocabulary_.BuildCondition(condition_name, leave, names_); });
+    for (const int r : binding.leave->resources()) binding.reads.push_back(r);
+    std::sort(binding.reads.begin(), binding.reads.end());
+    binding.reads.erase(std::unique(binding.reads.begin(), binding.reads.end()),
+                        binding.reads.end());
     task_->skills_.push_back(std::move(binding));
   }
 

@@ -20,6 +20,9 @@ struct SkillBinding {
   /// The camera resource the skill localises with: the first camera among its resources, else
   /// the first camera its commands activate (a corrective move watches one); -1 for none.
   int camera = -1;
+  /// The resources (indices, ascending) whose measurements the skill reads: its columns of
+  /// eq. (7), the cameras its commands activate, and those its leave condition names.
+  std::vector<int> reads;
   /// Resource indices of the resources its commands open (the gripper).
   bool opens_gripper = false;
 };

@@ -91,6 +91,31 @@ ExpectedObject TaskExecutive::expected_object() const {
   return {belief_.p_W_search, a.search_radius_m};
 }
 
+std::vector<char> TaskExecutive::ReadResources() const {
+  const TaskResources& resources = model_.resources();
+  std::vector<char> read(resources.size(), started_ ? 0 : 1);
+  if (!started_) return read;
+  const petri::PetriNet& net = model_.net();
+  const std::vector<int>& skill_of = model_.definition().skill_of_place();
+  std::vector<char> places = decision_.ReadPlaces(marking_);
+  for (const int p : net.ActiveSkillPlaces(marking_)) places[p] = 1;
+  for (int p = 0; p < static_cast<int>(marking_.size()); ++p) {
+    if (marking_[p] > 0 && skill_of[p] >= 0 && model_.skill(skill_of[p]).controller->observes()) {
+      places[p] = 1;
+    }
+  }
+  for (int p = 0; p < static_cast<int>(places.size()); ++p) {
+    if (!places[p] || skill_of[p] < 0) continue;
+    for (const int r : model_.skill(skill_of[p]).reads) read[r] = 1;
+  }
+  for (int t = 0; t < static_cast<int>(net.transitions().size()); ++t) {
+    const auto& condition = model_.definition().transition(t).condition;
+    if (!condition || !net.IsTokenEnabled(marking_, t)) continue;
+    for (const int r : condition->resources()) read[r] = 1;
+  }
+  return read;
+}
+
 TickContext TaskExecutive::Context(const TaskObservation& o, double dt) {
   TickContext tick{model_, o, belief_, gripper_, state_.utilities(), dt};
   tick.X_WE = o.X_WB * model_.kinematics().FramePose(o.q, model_.robot().tcp_link);

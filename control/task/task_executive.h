@@ -71,6 +71,13 @@ class TaskExecutive {
   /// looks), else the hand while it holds the object, else the approach's target, else where the
   /// task expects its object (radii from the task's `association:`).
   ExpectedObject expected_object() const;
+  /// The resources (per task resource, 1 or 0) whose measurements the next Tick() may read at
+  /// the current marking: those of the skills of the active places (not suspended), of every
+  /// place whose score the decision unit may compare (DecisionUnit::ReadPlaces: the alternatives,
+  /// inactive ones included), of marked places whose controller observes, and those the
+  /// token-enabled transitions' guard conditions name. A camera resource not here need not
+  /// render: nothing it delivered could change the tick. Before the first Tick(): all.
+  std::vector<char> ReadResources() const;
   /// Notes for events.csv (T4 reports, alarm notes, own contacts heard); cleared every tick.
   const std::vector<std::string>& notes() const { return belief_.notes; }
   const GripperLogic& gripper() const { return gripper_; }

@@ -14,6 +14,11 @@ namespace kitchensim::control {
 /// kinematics (the camera's pose when the frame was taken).
 struct ObjectSighting {
   bool link_up = false;  ///< the camera delivers frames
+  /// The camera renders for this resource. False from a frame slot that it skipped because no
+  /// skill could read it (TaskExecutive::ReadResources) until it delivers a rendered frame
+  /// again: the other fields are then a dark slot's (no detection, the quality monitor's
+  /// freshness ageing) and no trace column shows them.
+  bool rendering = true;
   /// The camera's newest frame slot: detection, quality features (fresh, availability, noise,
   /// illumination, range) as perception's quality monitor completed them.
   perception::VisualEstimate estimate;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "common/atomic_file.h"
@@ -53,6 +54,60 @@ double LastValue(const fs::path& trace_csv, const std::string& column) {
   return 0.0;
 }
 
+// Every row's cells of some columns of trace.csv, by column name.
+std::map<std::string, std::vector<std::string>> Columns(const fs::path& trace_csv,
+                                                        const std::vector<std::string>& wanted) {
+  std::istringstream in(ReadFile(trace_csv));
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream h(header);
+  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<std::string>> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+    cells.resize(names.size());
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (std::find(wanted.begin(), wanted.end(), names[i]) != wanted.end()) {
+        out[names[i]].push_back(cells[i]);
+      }
+    }
+  }
+  return out;
+}
+
+// Render on demand: while no skill can read the palm camera (the arm carries the can to B: no
+// approach is active or an alternative) it renders nothing and its trace columns are empty, not
+// stale; while the palm approach runs they are filled. The task still reaches B.
+TEST(ScenarioTest, ACameraNoSkillReadsRendersNothingAndLeavesItsColumnsEmpty) {
+  const fs::path dir = TestDir();
+  std::string out;
+  ASSERT_EQ(
+      RunCli({"run", (kScenarios / "02_approach_switching.yaml").string(), "--out", dir.string()},
+             &out),
+      0)
+      << out;
+  const auto c = Columns(dir / "trace.csv", {"active_skill", "palm_camera_av", "palm_camera_E",
+                                             "palm_camera_est_x_m", "palm_camera_occluded"});
+  ASSERT_EQ(c.size(), 5u);
+  int palm_rows = 0, dark_rows = 0;
+  for (std::size_t row = 0; row < c.at("active_skill").size(); ++row) {
+    const bool empty = c.at("palm_camera_av")[row].empty() && c.at("palm_camera_E")[row].empty() &&
+                       c.at("palm_camera_est_x_m")[row].empty() &&
+                       c.at("palm_camera_occluded")[row].empty();
+    if (c.at("active_skill")[row] == "approach_palm_camera") {
+      ++palm_rows;
+      EXPECT_FALSE(c.at("palm_camera_av")[row].empty()) << "row " << row;
+    }
+    if (empty) ++dark_rows;
+  }
+  EXPECT_GT(palm_rows, 0);
+  EXPECT_GT(dark_rows, 0);
+  EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
+}
+
 TEST(ScenarioTest, PlainPickAndPlaceReachesBThroughEverySkill) {
   const fs::path dir = TestDir();
   std::string out;
@@ -88,9 +143,8 @@ TEST(ScenarioTest, PlainPickAndPlaceReachesBThroughEverySkill) {
 TEST(ScenarioTest, TheReadmesMinimalTaskPicksAndPlaces) {
   const fs::path dir = TestDir();
   std::string out;
-  ASSERT_EQ(RunCli({"run", (kScenarios / "minimal_pick.yaml").string(), "--out", dir.string()},
-                   &out),
-            0)
+  ASSERT_EQ(
+      RunCli({"run", (kScenarios / "minimal_pick.yaml").string(), "--out", dir.string()}, &out), 0)
       << out;
   EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
   EXPECT_EQ(Transitions(dir / "events.csv"),

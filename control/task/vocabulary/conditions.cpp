@@ -35,6 +35,9 @@ class Condition : public TaskCondition {
   bool Holds(const TickContext& tick, const PlaceContext& place) const override {
     return predicate_(p_, tick, place);
   }
+  std::vector<int> resources() const override {
+    return p_.resource >= 0 ? std::vector<int>{p_.resource} : std::vector<int>{};
+  }
 
  private:
   Parameters p_;

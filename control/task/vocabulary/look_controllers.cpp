@@ -263,6 +263,7 @@ class LookAtSound : public MotionController {
     if (kind_ == SoundLook::kReport) return std::nullopt;
     return ExpectedObject{belief.p_W_look, std::numeric_limits<double>::infinity()};
   }
+  bool observes() const override { return true; }
 
  private:
   LookAtSoundParameters p_;

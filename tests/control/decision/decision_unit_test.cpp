@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <set>
 #include <string>
@@ -359,6 +360,77 @@ TEST(BindSkillsTest, APlaceNamingAnUnknownSkillIsAnInputError) {
     EXPECT_EQ(e.key(), "places.start.skill");
     EXPECT_GT(e.line(), 0);
   }
+}
+
+// Render on demand rests on this: a place ReadPlaces() leaves out cannot change a decision. At
+// every marking the tests' nets reach, scores of the unread places are scrambled and the unit
+// must decide exactly as with the true scores (the same transitions, the same records), for
+// every guard signal.
+void ExpectUnreadPlacesDoNotMatter(const PetriNet& net, DecisionPolicy policy) {
+  std::vector<Marking> markings{net.InitialMarking()};
+  for (std::size_t k = 0; k < markings.size() && markings.size() < 64; ++k) {
+    for (int t = 0; t < static_cast<int>(net.transitions().size()); ++t) {
+      if (!net.IsTokenEnabled(markings[k], t)) continue;
+      Marking next = markings[k];
+      net.Fire(next, t);
+      if (std::find(markings.begin(), markings.end(), next) == markings.end()) {
+        markings.push_back(next);
+      }
+    }
+  }
+  std::vector<PlaceScore> scores(net.places().size());
+  for (std::size_t p = 0; p < scores.size(); ++p) scores[p] = {0.1 + 0.13 * p, 0.9};
+  std::vector<NetSignals> all_signals(2);
+  all_signals[1].guard_holds.assign(net.transitions().size(), 1);
+  int unread_seen = 0;
+  for (const Marking& m : markings) {
+    for (const NetSignals& signals : all_signals) {
+      DecisionUnit unit(net, DecisionOptions{policy, 0.0, 0.0});
+      const std::vector<char> read = unit.ReadPlaces(m);
+      std::vector<PlaceScore> scrambled = scores;
+      for (std::size_t p = 0; p < read.size(); ++p) {
+        if (!read[p]) {
+          scrambled[p] = {1.0 - scores[p].efficiency, 0.5};
+          ++unread_seen;
+        }
+      }
+      const DecisionStep a = unit.Decide(m, signals, scores, 1.0);
+      DecisionUnit other(net, DecisionOptions{policy, 0.0, 0.0});
+      const DecisionStep b = other.Decide(m, signals, scrambled, 1.0);
+      EXPECT_EQ(a.fire, b.fire);
+      ASSERT_EQ(a.records.size(), b.records.size());
+      for (std::size_t r = 0; r < a.records.size(); ++r) {
+        EXPECT_EQ(DecisionCsvFields(a.records[r]), DecisionCsvFields(b.records[r]));
+      }
+    }
+  }
+  // the local unit has places no decision reads at some marking (the global one reads every
+  // place whenever it decides)
+  if (policy == DecisionPolicy::kLocal) {
+    EXPECT_GT(unread_seen, 0);
+  }
+}
+
+TEST(ReadPlacesTest, APlaceNoDecisionReadsCannotChangeOneLocal) {
+  ExpectUnreadPlacesDoNotMatter(petri::LoadNetString(kApproach, "approach.yaml"),
+                                DecisionPolicy::kLocal);
+  ExpectUnreadPlacesDoNotMatter(petri::LoadNetFile(kSource + "/assets/tasks/global_vs_local.yaml"),
+                                DecisionPolicy::kLocal);
+}
+
+TEST(ReadPlacesTest, APlaceNoDecisionReadsCannotChangeOneGlobal) {
+  ExpectUnreadPlacesDoNotMatter(petri::LoadNetString(kGiveUp, "give_up.yaml"),
+                                DecisionPolicy::kGlobal);
+  ExpectUnreadPlacesDoNotMatter(petri::LoadNetFile(kSource + "/assets/tasks/global_vs_local.yaml"),
+                                DecisionPolicy::kGlobal);
+}
+
+TEST(ReadPlacesTest, TheInactiveAlternativeOfASwitchIsRead) {
+  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+  const DecisionUnit unit(net, {});
+  const std::vector<char> read = unit.ReadPlaces(net.InitialMarking());
+  EXPECT_TRUE(read[net.PlaceIndex("head")]);  // staying
+  EXPECT_TRUE(read[net.PlaceIndex("hand")]);  // the alternative whose E*a is compared
 }
 
 }  // namespace
