@@ -77,6 +77,28 @@ sim::UnknownSource ReadUnknown(const YamlNode& u, const sim::Scene& scene) {
 
 }  // namespace
 
+namespace {
+
+// The room's acoustics of an `audio:` map: reflections, background and self-noise.
+void ReadAcoustics(const YamlNode& audio, sim::AcousticSceneConfig& acoustics) {
+  if (auto o = audio.Find("reflection_order")) {
+    const std::int64_t order = o->AsInt();
+    if (order < 0 || order > 4) o->Fail("expected an image-source order of 0 to 4");
+    acoustics.reflection_order = static_cast<int>(order);
+  }
+  if (auto b = audio.Find("background_level_db_spl")) {
+    acoustics.background_level_db_spl = b->AsDoubleIn(kSilentDbSpl, 120);
+  }
+  if (auto c = audio.Find("background_coherence")) {
+    acoustics.background_coherence = c->AsDoubleIn(0, 1);
+  }
+  if (auto s = audio.Find("self_noise_db_spl")) {
+    acoustics.self_noise_db_spl = s->AsDoubleIn(kSilentDbSpl, 120);
+  }
+}
+
+}  // namespace
+
 ScenarioAudio ReadScenarioAudio(const YamlNode* audio, const sim::Scene& scene,
                                 const ScenarioAudio* base) {
   ScenarioAudio out;
@@ -103,20 +125,7 @@ ScenarioAudio ReadScenarioAudio(const YamlNode* audio, const sim::Scene& scene,
         r->Fail("expected a multiple of 100 Hz (10 ms blocks of whole samples)");
       }
     }
-    if (auto o = audio->Find("reflection_order")) {
-      const std::int64_t order = o->AsInt();
-      if (order < 0 || order > 4) o->Fail("expected an image-source order of 0 to 4");
-      out.acoustics.reflection_order = static_cast<int>(order);
-    }
-    if (auto b = audio->Find("background_level_db_spl")) {
-      out.acoustics.background_level_db_spl = b->AsDoubleIn(kSilentDbSpl, 120);
-    }
-    if (auto c = audio->Find("background_coherence")) {
-      out.acoustics.background_coherence = c->AsDoubleIn(0, 1);
-    }
-    if (auto s = audio->Find("self_noise_db_spl")) {
-      out.acoustics.self_noise_db_spl = s->AsDoubleIn(kSilentDbSpl, 120);
-    }
+    ReadAcoustics(*audio, out.acoustics);
     if (auto a = audio->Find("array")) out.array_file = ExistingFile(*a);
     if (auto n = audio->Find("array_node")) {
       out.array_node = n->AsString();

@@ -91,6 +91,7 @@ class DecisionUnit {
                                  const petri::NetSignals* signals = nullptr) const;
 
   const DecisionOptions& options() const { return options_; }
+  const petri::PetriNet& net() const { return *net_; }
 
  private:
   std::vector<int> Alternatives(const std::vector<int>& group,

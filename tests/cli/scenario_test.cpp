@@ -88,9 +88,8 @@ TEST(ScenarioTest, PlainPickAndPlaceReachesBThroughEverySkill) {
 TEST(ScenarioTest, TheReadmesMinimalTaskPicksAndPlaces) {
   const fs::path dir = TestDir();
   std::string out;
-  ASSERT_EQ(RunCli({"run", (kScenarios / "minimal_pick.yaml").string(), "--out", dir.string()},
-                   &out),
-            0)
+  ASSERT_EQ(
+      RunCli({"run", (kScenarios / "minimal_pick.yaml").string(), "--out", dir.string()}, &out), 0)
       << out;
   EXPECT_NE(out.find("outcome: completed"), std::string::npos) << out;
   EXPECT_EQ(Transitions(dir / "events.csv"),

@@ -84,7 +84,8 @@ int FallenKind(const TickContext& tick) {
   return 1;
 }
 
-void RegisterLeaveConditions(Vocabulary& v) {
+// Leave conditions of the approach: the object seen, touched or reached, an occlusion over.
+void RegisterApproachConditions(Vocabulary& v) {
   Schema<Parameters> localised(Parameters{.min_held_s = 0.2});
   localised.Number("min_held_s", "", "s", 0.0, 3600.0,
                    "the skill must have looked at least this long (its camera's first frames)",
@@ -129,6 +130,10 @@ void RegisterLeaveConditions(Vocabulary& v) {
                (sees || (tick.p_WE() - tick.belief.p_W_correction).norm() < p.tolerance_m ||
                 held > p.timeout_s);
       });
+}
+
+// Leave conditions of the hand, of time and of hearing.
+void RegisterHandConditions(Vocabulary& v) {
   Add(v, "holding", "the gripper holds an object", MinHeld(0.4),
       [](const Parameters& p, const TickContext& tick, const PlaceContext& place) {
         return tick.gripper.holding() && Held(tick, place) > p.min_held_s;
@@ -248,7 +253,8 @@ void RegisterGuardConditions(Vocabulary& v) {
 }  // namespace
 
 void RegisterConditions(Vocabulary& v) {
-  RegisterLeaveConditions(v);
+  RegisterApproachConditions(v);
+  RegisterHandConditions(v);
   RegisterGuardConditions(v);
 }
 
