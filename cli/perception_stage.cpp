@@ -89,6 +89,7 @@ PerceptionStage::PerceptionStage(const control::TaskModel& model, const sim::Sen
     } else {
       perception::PalmCameraLocalizerOptions options;
       options.good_range = {first.good_range_near_m, first.good_range_far_m};
+      options.silhouette = static_cast<perception::SilhouetteModel>(resource.silhouette);
       c->mono = std::make_unique<perception::PalmCameraLocalizer>(first.model, options);
     }
     perception::QualityMonitorOptions quality;

@@ -33,8 +33,13 @@ control::TaskSpec ReadSpec(const YamlNode& node, const sim::Scene& scene,
   } else {
     spec.p_W_search = scene.node(object).X_PN.translation();
   }
-  const std::vector<double> xy = node.Get("place").AsDoubles(2);
-  spec.p_W_place = {xy[0], xy[1], spec.surface_z_m};
+  // B as [x, y] on the surface, or [x, y, z] on a support of its own height (a fixture)
+  const YamlNode place = node.Get("place");
+  const std::vector<double> p = place.AsDoubles(place.IsSequence() && place.size() == 3 ? 3 : 2);
+  spec.p_W_place = {p[0], p[1], p.size() == 3 ? p[2] : spec.surface_z_m};
+  if (p.size() == 3 && (p[2] < 0.0 || p[2] > 3.0)) {
+    place.Fail("expected the support's height z in [0, 3] m, found " + std::to_string(p[2]));
+  }
   if (const auto h = node.Find("carry_height_m")) spec.carry_height_m = h->AsDoubleIn(0.1, 0.5);
   if (const auto step = node.Find("place_step")) {
     const std::vector<double> d = step->AsDoubles(2);

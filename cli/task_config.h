@@ -23,10 +23,11 @@ namespace kitchensim::cli {
 ///   look: green_can                    its catalogue entry (what perception looks for)
 ///   start: {xyz: [x, y, z]}            optional: the object's pose at t = 0 (a sweep varies it)
 ///   search: [x, y, z]                  where the robot expects the object (default: start)
-///   place: [x, y]                      B on the support surface [m]
+///   place: [x, y] or [x, y, z]         B on the support surface, or on a support whose top is
+///                                      at z (a fixture) [m]
 ///   place_step: [dx, dy]               each further object (T2) goes this far from the last [m]
 ///   carry_height_m: 0.2                tcp above the surface while carrying (0.1 to 0.5)
-///   surface_z_m: 0.9                   the support's height at A and B
+///   surface_z_m: 0.9                   the support's height at A (and at B unless place has z)
 ///   policy: global                     default decision policy (--policy overrides it): global,
 ///                                      local, random or one of the task file's policies
 ///   robot_start: {xyz: [x, y, z]}      the tcp's start position, pointing down (IK)

@@ -145,6 +145,86 @@ std::vector<int> DecisionUnit::Alternatives(const std::vector<int>& group,
   return choices;
 }
 
+namespace {
+
+// The candidates of the decisions of one tick: what taking a transition or staying scores,
+// E, a and E*a of the place it leads to and, for the global policy, the path cost to the goal
+// (each process's costs computed once per tick).
+class CandidateBuilder {
+ public:
+  CandidateBuilder(const DecisionUnit& unit, const std::vector<PlaceScore>& scores,
+                   const petri::NetSignals& signals)
+      : unit_(unit),
+        net_(unit.net()),
+        scores_(scores),
+        signals_(signals),
+        global_(unit.options().policy == DecisionPolicy::kGlobal),
+        costs_(net_.processes().size()) {}
+
+  // a transition leads as far as its weakest branch
+  Candidate For(int t) {
+    Candidate c;
+    c.transition = net_.transitions()[t].name;
+    c.efficiency = c.affinity = c.utility = kInf;
+    c.path_cost = global_ ? -kInf : kNaN;
+    for (const petri::Arc& out : net_.transitions()[t].outputs) {
+      if (IsPermit(net_, out.place)) continue;
+      const PlaceScore& s = scores_.at(out.place);
+      if (s.utility() < c.utility) {
+        c.target = net_.places()[out.place].name;
+        c.efficiency = s.efficiency;
+        c.affinity = s.affinity;
+        c.utility = s.utility();
+      }
+      if (global_) c.path_cost = std::max(c.path_cost, Weight(out.place) + CostToGoal(out.place));
+    }
+    if (c.target.empty()) {  // no task output: it leads nowhere
+      c.efficiency = c.affinity = c.utility = 0.0;
+      if (global_) c.path_cost = kInf;
+    }
+    return c;
+  }
+
+  // staying: the current place's own score; globally its weight plus its cheapest continuation
+  // that does not switch
+  Candidate Stay(int current) {
+    Candidate c;
+    c.target = net_.places()[current].name;
+    c.efficiency = scores_.at(current).efficiency;
+    c.affinity = scores_.at(current).affinity;
+    c.utility = scores_.at(current).utility();
+    c.path_cost = kNaN;
+    if (global_) {
+      double continuation = kInf;
+      for (std::size_t t = 0; t < net_.transitions().size(); ++t) {
+        const petri::Transition& tr = net_.transitions()[t];
+        if (tr.optional_switch || TaskInput(net_, static_cast<int>(t)) != current) continue;
+        continuation = std::min(continuation, For(static_cast<int>(t)).path_cost);
+      }
+      if (continuation == kInf) continuation = CostToGoal(current);
+      c.path_cost = Weight(current) + continuation;
+    }
+    return c;
+  }
+
+ private:
+  double Weight(int place) const { return std::max(0.0, 1.0 - scores_.at(place).utility()); }
+  double CostToGoal(int place) {
+    std::vector<double>& c = costs_[net_.places()[place].process];
+    if (c.empty()) c = unit_.CostToGoal(net_.places()[place].process, scores_, &signals_);
+    return c[place];
+  }
+
+  const DecisionUnit& unit_;
+  const petri::PetriNet& net_;
+  const std::vector<PlaceScore>& scores_;
+  const petri::NetSignals& signals_;
+  bool global_;
+  std::vector<std::vector<double>> costs_;
+};
+
+}  // namespace
+
 DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::NetSignals& signals,
                                   const std::vector<PlaceScore>& scores, double time_s) {
   const petri::PetriNet& net = *net_;
@@ -161,81 +241,33 @@ DecisionStep DecisionUnit::Decide(const petri::Marking& marking, const petri::Ne
   }
   std::sort(groups.begin(), groups.end());
 
-  std::vector<std::vector<double>> costs(net.processes().size());
-  const auto cost_to_goal = [&](int place) {
-    std::vector<double>& c = costs[net.places()[place].process];
-    if (c.empty()) c = CostToGoal(net.places()[place].process, scores, &signals);
-    return c[place];
-  };
-  const auto weight = [&](int place) { return std::max(0.0, 1.0 - scores.at(place).utility()); };
-  // a transition leads as far as its weakest branch
-  const auto candidate_for = [&](int t) {
-    Candidate c;
-    c.transition = net.transitions()[t].name;
-    c.efficiency = c.affinity = c.utility = kInf;
-    c.path_cost = options_.policy == DecisionPolicy::kGlobal ? -kInf : kNaN;
-    for (const petri::Arc& out : net.transitions()[t].outputs) {
-      if (IsPermit(net, out.place)) continue;
-      const PlaceScore& s = scores.at(out.place);
-      if (s.utility() < c.utility) {
-        c.target = net.places()[out.place].name;
-        c.efficiency = s.efficiency;
-        c.affinity = s.affinity;
-        c.utility = s.utility();
-      }
-      if (options_.policy == DecisionPolicy::kGlobal) {
-        c.path_cost = std::max(c.path_cost, weight(out.place) + cost_to_goal(out.place));
-      }
-    }
-    if (c.target.empty()) {  // no task output: it leads nowhere
-      c.efficiency = c.affinity = c.utility = 0.0;
-      if (options_.policy == DecisionPolicy::kGlobal) c.path_cost = kInf;
-    }
-    return c;
-  };
-  // staying: the current place's own score; globally its weight plus its cheapest continuation
-  // that does not switch
-  const auto stay_candidate = [&](int current) {
-    Candidate c;
-    c.target = net.places()[current].name;
-    c.efficiency = scores.at(current).efficiency;
-    c.affinity = scores.at(current).affinity;
-    c.utility = scores.at(current).utility();
-    c.path_cost = kNaN;
-    if (options_.policy == DecisionPolicy::kGlobal) {
-      double continuation = kInf;
-      for (std::size_t t = 0; t < net.transitions().size(); ++t) {
-        const petri::Transition& tr = net.transitions()[t];
-        if (tr.optional_switch || TaskInput(net, static_cast<int>(t)) != current) continue;
-        continuation = std::min(continuation, candidate_for(static_cast<int>(t)).path_cost);
-      }
-      if (continuation == kInf) continuation = cost_to_goal(current);
-      c.path_cost = weight(current) + continuation;
-    }
-    return c;
-  };
-
+  CandidateBuilder candidates(*this, scores, signals);
   for (const std::vector<int>& group : groups) {
     const std::vector<int> choices = Alternatives(group, scores, time_s);
     if (choices.empty()) continue;
     const bool only_switches = std::none_of(
         choices.begin(), choices.end(), [&](int t) { return IsMandatory(net.transitions()[t]); });
     const int current = TaskInput(net, choices.front());
-    // one way on and no choice to stay: the net decides, not the unit
-    if (choices.size() == 1 && !only_switches) {
-      step.fire.push_back(choices.front());
-      continue;
-    }
     DecisionRecord record;
     record.time_s = time_s;
     record.policy = options_.policy;
     record.place = current >= 0 ? net.places()[current].name : std::string();
-    for (int t : choices) record.candidates.push_back(candidate_for(t));
+    for (int t : choices) record.candidates.push_back(candidates.For(t));
+    // one way on and no choice to stay: the net decides, not the unit, unless the net says the
+    // way needs its skill's E*a > 0 and it is 0 (the record says why the task waits)
+    if (choices.size() == 1 && !only_switches) {
+      const Candidate& only = record.candidates.front();
+      if (!net.transitions()[choices.front()].needs_utility || only.target.empty() ||
+          only.utility > 0.0) {
+        step.fire.push_back(choices.front());
+        continue;
+      }
+    }
     // staying is an alternative only when every alternative is optional: a guard that demands
     // leaving (the skill's goal, an occlusion, a sound) leaves staying out
     const int stay =
         only_switches && current >= 0 ? static_cast<int>(record.candidates.size()) : -1;
-    if (stay >= 0) record.candidates.push_back(stay_candidate(current));
+    if (stay >= 0) record.candidates.push_back(candidates.Stay(current));
     const int best = Choose(record, stay);
     if (best >= 0 && best != stay) step.fire.push_back(choices[best]);
     step.records.push_back(std::move(record));

@@ -57,6 +57,11 @@ struct Transition {
   /// it aborts them, left before their goal (their memory factors fall). By default a leave
   /// guard completes and every other guard aborts; the net may say otherwise (`completes:`).
   bool completes = false;
+  /// Taken only while the skill it leads to has E*a > 0, conflict or not: a lone way on into a
+  /// skill whose resources see nothing it can work with (the assembly's insert with the cell's
+  /// cameras dark) waits, as a conflict whose every alternative is at 0 does. Off by default:
+  /// a search or a listener starts with nothing seen yet, and must.
+  bool needs_utility = false;
   int line = 0;
 };
 

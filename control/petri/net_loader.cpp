@@ -183,7 +183,7 @@ class NetReader {
 
   void ReadTransition(const YamlNode& node) {
     node.ExpectKeys({"name", "from", "to", "guard", "switch", "preempts", "resumes", "inhibitors",
-                     "priority", "min_dwell_s", "completes", "effects"});
+                     "priority", "min_dwell_s", "completes", "needs_utility", "effects"});
     Transition t;
     t.name = Name(node.Get("name"));
     t.line = node.line();
@@ -202,6 +202,7 @@ class NetReader {
     if (auto g = node.Find("guard")) t.guard = ParseGuard(*g);
     t.optional_switch = node.GetBool("switch", false);
     t.completes = node.GetBool("completes", t.guard.kind == GuardKind::kLeave);
+    t.needs_utility = node.GetBool("needs_utility", false);
     if (auto i = node.Find("inhibitors")) t.inhibitors = ReadArcs(*i);
     if (auto p = node.Find("priority")) {
       const std::int64_t priority = p->AsInt();

@@ -32,7 +32,8 @@ namespace kitchensim::control::petri {
 /// permit of the preemptible process P (see petri::Process). `inhibitors: [places]` are
 /// inhibitor arcs, `priority: N` a fixed priority among competing transitions. `completes: true`
 /// says firing it completes its input places' skills (the default for a leave guard; every
-/// other transition aborts them: their memory factors fall).
+/// other transition aborts them: their memory factors fall). `needs_utility: true` says a lone
+/// way on waits while its skill's E*a is 0 (in a conflict every alternative does).
 ///
 /// A task file is a net with the task layer's sections beside it (skills, resources, robot,
 /// hearing, association, policies, conditions) and `effects` on transitions; this loader reads the

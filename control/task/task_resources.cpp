@@ -31,7 +31,11 @@ Schema<TaskResource> CameraSchema() {
       .Integer("occlusion_frames", "", 1, 100,
                "frames in a row missing an object the camera still points at that are an "
                "occlusion",
-               &TaskResource::occlusion_frames);
+               &TaskResource::occlusion_frames)
+      .Choice("silhouette", "", SilhouetteNames(),
+              "a single camera's range from the object's apparent size: a disc facing it (seen "
+              "from above), a sphere, or an upright cylinder's width (seen from the side)",
+              &TaskResource::silhouette);
   return s;
 }
 
@@ -43,6 +47,11 @@ Schema<TaskResource> ForceTorqueSchema() {
 }
 
 }  // namespace
+
+const std::vector<std::string>& SilhouetteNames() {
+  static const std::vector<std::string> kNames = {"disc", "sphere", "upright_cylinder"};
+  return kNames;
+}
 
 const char* ToString(ResourceKind kind) { return KindNames()[static_cast<int>(kind)].c_str(); }
 
@@ -60,10 +69,14 @@ TaskResources TaskResources::Read(const YamlNode& node) {
     TaskResource resource;
     resource.kind = static_cast<ResourceKind>(ChoiceIndex(kind_node, KindNames()));
     ParameterSource source{{{"", r}}, {"kind", "sensors"}, "resource '" + id + "'"};
+    if (resource.kind == ResourceKind::kStereoCamera && r.Find("silhouette")) {
+      r.Get("silhouette").Fail("a stereo camera triangulates: it has no silhouette model");
+    }
     if (IsCamera(resource.kind)) {
       const TaskResource p = CameraSchema().Read(source, {});
       resource.fresh_frames = p.fresh_frames;
       resource.occlusion_frames = p.occlusion_frames;
+      resource.silhouette = p.silhouette;
     } else if (resource.kind == ResourceKind::kForceTorque) {
       const TaskResource p = ForceTorqueSchema().Read(source, {});
       resource.noise_N = p.noise_N;

@@ -19,12 +19,15 @@ enum class ResourceKind {
 };
 const char* ToString(ResourceKind kind);
 bool IsCamera(ResourceKind kind);
+/// The silhouette models a camera resource may name, in perception::SilhouetteModel's order.
+const std::vector<std::string>& SilhouetteNames();
 
 /// One resource of a task, as its task file binds it to the robot's sensors:
 ///
 ///     resources:
 ///       head_stereo_camera: {kind: stereo_camera, sensors: [head_left, head_right]}
 ///       palm_camera: {kind: camera, sensors: [palm], fresh_frames: 2, occlusion_frames: 2}
+///       cell_camera: {kind: camera, sensors: [cell], silhouette: upright_cylinder}
 ///       microphone_array: {kind: microphone_array, sensors: [head_mics]}
 ///       wrist_force_torque: {kind: force_torque, sensors: [wrist_ft], noise_n: 0.2,
 ///                            range_n: 200}
@@ -43,6 +46,9 @@ struct TaskResource {
   /// Cameras: this many frames in a row that miss an object the camera saw and still points at
   /// are evidence of an occlusion.
   int occlusion_frames = 2;
+  /// Cameras of one lens: how the object's silhouette gives its range (perception::
+  /// SilhouetteModel, in the order of kSilhouetteNames: disc, sphere, upright_cylinder).
+  int silhouette = 0;
   /// Force-torque: the 1-sigma noise per axis and the measuring range [N]: the quality features
   /// are the reading's SNR and its saturation.
   double noise_N = 0.2;

@@ -9,12 +9,14 @@ namespace kitchensim::control {
 /// object, the geometry of the object and of the grasp. Positions are in the world frame W [m].
 /// A scenario's `task:` block fills it (cli/task_config.h); a sweep may vary it per episode.
 struct TaskSpec {
-  std::string object;                          ///< catalogue name of the object's look (perception)
-  Eigen::Vector3d p_W_search{0.6, 0, 0.9};     ///< where the object is expected (A's region)
-  Eigen::Vector3d p_W_place{0.6, -0.25, 0.9};  ///< B: the point on the surface to put it on
-  double object_height_m = 0.122;              ///< the object stands this tall on its support
-  double object_width_m = 0.066;  ///< its width between the pads (a touch search's check)
-  double surface_z_m = 0.9;       ///< height of the support surface at A and B
+  std::string object;                       ///< catalogue name of the object's look (perception)
+  Eigen::Vector3d p_W_search{0.6, 0, 0.9};  ///< where the object is expected (A's region)
+  /// B: the point on its support to put the object on (z the support's top: the surface, or a
+  /// fixture standing on it)
+  Eigen::Vector3d p_W_place{0.6, -0.25, 0.9};
+  double object_height_m = 0.122;  ///< the object stands this tall on its support
+  double object_width_m = 0.066;   ///< its width between the pads (a touch search's check)
+  double surface_z_m = 0.9;  ///< height of the support surface at A (and B unless it has its own)
   /// tcp above the surface while grasping: 3.5 cm below the object's top, where the pads hold
   /// it and the palm stays clear of its rim
   double grasp_height_m = 0.087;

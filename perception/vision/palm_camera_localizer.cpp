@@ -1,6 +1,8 @@
 #include "perception/vision/palm_camera_localizer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -9,6 +11,32 @@
 #include "perception/vision/calibration_file.h"
 
 namespace kitchensim::perception {
+
+namespace {
+
+// The median over image rows of a silhouette's width in normalised coordinates, from its contour
+// in pixels and undistorted (the same points in the same order). Off the principal point the
+// sides of an upright cylinder seen from above slant in the image (vertical lines converge to
+// the nadir), so its bounding box is wider than the cylinder; a row's cut across the slanted
+// band is not (cos of the slant: 2 % at 11 deg). The median row is near the axis' middle,
+// between the nearer top and the farther foot. The rim pixels' centres span one pixel less than
+// the silhouette.
+double MedianRowWidth(const std::vector<cv::Point2f>& contour_px,
+                      const std::vector<cv::Point2f>& contour_n, double fx) {
+  std::map<int, std::pair<float, float>> rows;  // pixel row -> min, max normalised x
+  for (std::size_t i = 0; i < contour_px.size(); ++i) {
+    const int row = static_cast<int>(std::lround(contour_px[i].y));
+    auto [it, fresh] = rows.try_emplace(row, contour_n[i].x, contour_n[i].x);
+    it->second.first = std::min(it->second.first, contour_n[i].x);
+    it->second.second = std::max(it->second.second, contour_n[i].x);
+  }
+  std::vector<double> widths;
+  for (const auto& [row, span] : rows) widths.push_back(span.second - span.first + 1.0 / fx);
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  return widths[widths.size() / 2];
+}
+
+}  // namespace
 
 PalmCameraLocalizer::PalmCameraLocalizer(CameraModel model, PalmCameraLocalizerOptions options)
     : model_(std::move(model)), options_(options), detector_(options.detector) {
@@ -62,6 +90,9 @@ VisualEstimate PalmCameraLocalizer::Locate(
   Eigen::Vector3d p_CO;
   if (options_.silhouette == SilhouetteModel::kDisc) {
     const double z = size_m / diameter_n;
+    p_CO = Eigen::Vector3d(x_n * z, y_n * z, z);
+  } else if (options_.silhouette == SilhouetteModel::kUprightCylinder) {
+    const double z = size_m / MedianRowWidth(contour_px, contour_n, model_.fx());
     p_CO = Eigen::Vector3d(x_n * z, y_n * z, z);
   } else {
     const double alpha = std::atan(0.5 * diameter_n);

@@ -17,6 +17,11 @@ enum class SilhouetteModel {
   /// A ball of diameter D: the silhouette's angular radius alpha gives the centre distance
   /// D / (2 sin alpha); exact on the optical axis, slightly short far off it.
   kSphere,
+  /// An upright cylinder of diameter D seen from the side or obliquely by a camera whose x axis
+  /// is horizontal (a fixed camera looking down at a counter): the silhouette's extent along
+  /// the image rows is f D / z at the depth of the axis, whatever the elevation, while its
+  /// height and area grow with the view of the side; z = D / w with w the undistorted width.
+  kUprightCylinder,
 };
 
 struct PalmCameraLocalizerOptions {

@@ -4,7 +4,7 @@ kitchensim_add_test(cli_test
 add_dependencies(cli_test kitchensim)
 # whole episodes of the numbered scenarios: in the default suite, not in the sanitizer one
 kitchensim_add_test(cli_scenario_test
-  SOURCES scenario_test.cpp task_rename_test.cpp
+  SOURCES assembly_test.cpp scenario_test.cpp task_rename_test.cpp
   LIBS kitchensim_experiment
   LABELS scenario)
 add_subdirectory(sweep)

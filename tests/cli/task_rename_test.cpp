@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "common/atomic_file.h"
 #include "tests/cli/case_study_support.h"
@@ -30,14 +32,24 @@ std::string Renamed(const std::string& kind, int index) {
 
 class Renaming {
  public:
-  // Writes the case study with every place, transition and skill renamed to `dir`.
-  explicit Renaming(const fs::path& dir) {
+  // Writes the shipped task `task` (a file of assets/tasks) with every place, transition and
+  // skill renamed to `dir`.
+  Renaming(const fs::path& dir, const std::string& task) {
     fs::create_directories(dir / "skills");
-    // skills: the `skill:` of each file, rule bases made absolute
-    int k = 0;
-    for (const auto& entry : fs::directory_iterator(kAssets / "skills")) {
-      if (entry.path().extension() == ".yaml") files_.insert(entry.path());
+    YAML::Node net = YAML::LoadFile((kAssets / "tasks" / task).string());
+    // skills: the files the net lists (a folder: each of its files)
+    for (const YAML::Node& entry : net["skills"]) {
+      const fs::path path = (kAssets / "tasks" / entry.as<std::string>()).lexically_normal();
+      if (!fs::is_directory(path)) {
+        files_.insert(path);
+        continue;
+      }
+      for (const auto& file : fs::directory_iterator(path)) {
+        if (file.path().extension() == ".yaml") files_.insert(file.path());
+      }
     }
+    // the `skill:` of each file, rule bases made absolute
+    int k = 0;
     for (const fs::path& file : files_) {
       YAML::Node skill = YAML::LoadFile(file.string());
       const std::string name = skill["skill"].as<std::string>();
@@ -54,7 +66,6 @@ class Renaming {
       Write(dir / "skills" / file.filename(), skill);
     }
     // the net: places, transitions, skills, goals
-    YAML::Node net = YAML::LoadFile((kAssets / "tasks/case_study.yaml").string());
     int p = 0;
     for (YAML::Node place : net["places"]) {
       const std::string name =
@@ -117,13 +128,14 @@ struct Episode {
   std::vector<std::string> transitions;
 };
 
-Episode RunScenario(const std::string& file, const fs::path& dir, const fs::path* task) {
+Episode RunScenario(const std::string& file, const std::string& task_name, const fs::path& dir,
+                    const fs::path* task) {
   std::string text = ReadFile(kAssets / "scenarios" / file);
   const std::string scene = "scene: ../scenes/";
   text.replace(text.find(scene), scene.size(), "scene: " + (kAssets / "scenes").string() + "/");
-  const std::string shipped = "file: ../tasks/case_study.yaml";
+  const std::string shipped = "file: ../tasks/" + task_name;
   text.replace(text.find(shipped), shipped.size(),
-               "file: " + (task ? task->string() : (kAssets / "tasks/case_study.yaml").string()));
+               "file: " + (task ? task->string() : (kAssets / "tasks" / task_name).string()));
   WriteFileAtomically(dir / file, text);
   std::string out;
   EXPECT_EQ(RunCli({"run", (dir / file).string(), "--out", (dir / "run").string()}, &out), 0)
@@ -140,24 +152,36 @@ Episode RunScenario(const std::string& file, const fs::path& dir, const fs::path
   return r;
 }
 
-// 06 renames the place `search` the consistency check once looked for by name: with its name
-// gone, the episode once failed in the approach after 3 transitions, with no error at load. 05
-// picks a second object after T2 (next_object) and 09 localises by touch.
-TEST(TaskRenameTest, RenamingEveryPlaceTransitionAndSkillChangesNothingButTheNames) {
+// Runs `scenarios` with the shipped task and with it renamed: the same outcome and the same
+// transitions under their new names.
+void ExpectSameEpisodes(const std::string& task, const std::vector<std::string>& scenarios,
+                        std::size_t min_transitions) {
   const fs::path dir = TestDir();
-  const Renaming renamed(dir / "renamed");
-  for (const char* scenario : {"06_nothing_found.yaml", "05_other_object_fell.yaml"}) {
+  const Renaming renamed(dir / "renamed", task);
+  for (const std::string& scenario : scenarios) {
     fs::create_directories(dir / "shipped");
     fs::create_directories(dir / "other");
-    const Episode shipped = RunScenario(scenario, dir / "shipped", nullptr);
-    const fs::path task = renamed.task();
-    const Episode other = RunScenario(scenario, dir / "other", &task);
+    const Episode shipped = RunScenario(scenario, task, dir / "shipped", nullptr);
+    const fs::path file = renamed.task();
+    const Episode other = RunScenario(scenario, task, dir / "other", &file);
     EXPECT_EQ(other.outcome, shipped.outcome) << scenario;
     std::vector<std::string> back;
     for (const std::string& t : other.transitions) back.push_back(renamed.Original(t));
     EXPECT_EQ(back, shipped.transitions) << scenario;
-    EXPECT_GE(shipped.transitions.size(), 10u) << scenario;
+    EXPECT_GE(shipped.transitions.size(), min_transitions) << scenario;
   }
+}
+
+// 06 renames the place `search` the consistency check once looked for by name: with its name
+// gone, the episode once failed in the approach after 3 transitions, with no error at load. 05
+// picks a second object after T2 (next_object) and 09 localises by touch.
+TEST(TaskRenameTest, RenamingEveryPlaceTransitionAndSkillChangesNothingButTheNames) {
+  ExpectSameEpisodes("case_study.yaml", {"06_nothing_found.yaml", "05_other_object_fell.yaml"}, 10);
+}
+
+// The second task through its global branch (the cell dark: carry steadily, place by feel).
+TEST(TaskRenameTest, TheAssemblyRenamedTakesTheSameBranch) {
+  ExpectSameEpisodes("assembly.yaml", {"assembly_03_cell_dark.yaml"}, 8);
 }
 
 }  // namespace

@@ -166,7 +166,7 @@ class PutDownRun : public MotionRun {
     const Eigen::Vector3d p_WE = tick.p_WE();
     MotionCommand c = HoldCommand(tick);
     c.X_WD.linear() = TopDownGraspRotation();
-    const double put_z = spec.surface_z_m + spec.grasp_height_m;
+    const double put_z = b.p_W_place.z() + spec.grasp_height_m;  // B's support
     const bool contact = by_ == ContactBy::kForce
                              ? tick.observation.f_W.z() - baseline_N_ > p_.contact_force_n
                              : p_WE.z() < put_z + p_.release_height_m;

@@ -240,6 +240,57 @@ transitions:
   EXPECT_FALSE(step.records[0].waiting);
 }
 
+// Where the net says a way needs its skill's E*a (needs_utility), a lone way on into a skill at
+// E*a = 0 is not taken either (the assembly's insert with the cell's cameras dark); without it,
+// and into a place without a skill (the goal), the net's one way on always fires.
+TEST(SwitchDecisionTest, ALoneWayIntoASkillAtZeroWaitsToo) {
+  const char* kLone = R"(net: lone
+goal: placed
+places:
+  - {name: carry, skill: transport, tokens: 1}
+  - {name: insert, skill: place_with_contact}
+  - placed
+transitions:
+  - {name: arrived, from: [carry], to: [insert], guard: leave, needs_utility: true}
+  - {name: done, from: [insert], to: [placed], guard: leave, needs_utility: true}
+)";
+  const PetriNet net = petri::LoadNetString(kLone, "lone.yaml");
+  const NetSignals arrived = petri::SignalsFromNames(net, {}, {}, {"transport"});
+  for (const DecisionPolicy policy : {DecisionPolicy::kLocal, DecisionPolicy::kGlobal}) {
+    DecisionUnit unit(net, {.policy = policy});
+    std::vector<PlaceScore> scores = {PlaceScore{}, PlaceScore{0.0, 1.0}, PlaceScore{}};
+    DecisionStep step = unit.Decide(net.InitialMarking(), arrived, scores, 0.0);
+    EXPECT_TRUE(step.fire.empty());
+    ASSERT_EQ(step.records.size(), 1u);
+    EXPECT_TRUE(step.records[0].waiting);
+    // the insert's cameras see again: the net's one way on fires, with no decision to record
+    scores[1].efficiency = 0.3;
+    step = unit.Decide(net.InitialMarking(), arrived, scores, 0.1);
+    EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("arrived")});
+    EXPECT_TRUE(step.records.empty());
+  }
+  // without needs_utility the net's way on fires at E*a = 0 (a search starts seeing nothing)
+  {
+    std::string plain = kLone;
+    for (std::size_t at; (at = plain.find(", needs_utility: true")) != std::string::npos;) {
+      plain.erase(at, std::string(", needs_utility: true").size());
+    }
+    const PetriNet other = petri::LoadNetString(plain, "plain.yaml");
+    DecisionUnit unit(other, {});
+    const DecisionStep step = unit.Decide(other.InitialMarking(), arrived,
+                                          {PlaceScore{}, PlaceScore{0.0, 1.0}, PlaceScore{}}, 0.0);
+    EXPECT_EQ(step.fire, std::vector<int>{other.TransitionIndex("arrived")});
+  }
+  // into the goal: fires whatever the scores
+  Marking at_insert(net.places().size(), 0);
+  at_insert[net.PlaceIndex("insert")] = 1;
+  const NetSignals done = petri::SignalsFromNames(net, {}, {}, {"place_with_contact"});
+  DecisionUnit unit(net, {});
+  const DecisionStep step =
+      unit.Decide(at_insert, done, {PlaceScore{}, PlaceScore{0.0, 1.0}, PlaceScore{}}, 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("done")});
+}
+
 TEST(SwitchDecisionTest, TiesAreRecordedAndGoToStayingThenToNetOrder) {
   const PetriNet net = petri::LoadNetString(kCorrection, "correction.yaml");
   DecisionUnit unit(net, {});
