@@ -1,6 +1,12 @@
-# Compile settings shared by every kitchensim target: warnings are errors for our own code.
+# Compile settings shared by every kitchensim target: every warning for our own code; warnings
+# are errors only where KITCHENSIM_WERROR is on (CI and scripts/test), never in a user's build,
+# where a newer or older compiler's new warning must not stop the build.
+option(KITCHENSIM_WERROR "Treat compiler warnings in kitchensim's own code as errors" OFF)
 function(kitchensim_target_defaults target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(KITCHENSIM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 

@@ -7,11 +7,13 @@ namespace {
 
 std::string Format(const std::string& file, int line, const std::string& key,
                    const std::string& message) {
+  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on `":" + std::to_string(line)`
+  // at -O2 and above
   std::string text = file.empty() ? std::string("<input>") : file;
-  if (line > 0) text += ":" + std::to_string(line);
-  text += ": ";
-  if (!key.empty()) text += key + ": ";
-  return text + message;
+  if (line > 0) text.append(":").append(std::to_string(line));
+  text.append(": ");
+  if (!key.empty()) text.append(key).append(": ");
+  return text.append(message);
 }
 
 }  // namespace
