@@ -21,6 +21,7 @@ if(KITCHENSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/KitchensimTarget.cmake)
 

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "common/input_error.h"
+
 namespace kitchensim {
 
 std::string FormatDouble(double value) {
@@ -12,6 +14,10 @@ std::string FormatDouble(double value) {
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), value);
   (void)ec;
   return std::string(buf, ptr);
+}
+
+std::string FormatOptionalDouble(double value) {
+  return std::isnan(value) ? std::string() : FormatDouble(value);
 }
 
 std::string CsvField(std::string_view text) {
@@ -56,6 +62,78 @@ std::vector<std::string> SplitCsvRow(std::string_view line) {
     }
   }
   return fields;
+}
+
+std::optional<std::size_t> CsvTable::Column(std::string_view name) const {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return i;
+  }
+  return std::nullopt;
+}
+
+CsvTable ParseCsvTable(std::string_view text, const std::string& source) {
+  CsvTable table;
+  std::vector<std::string> record(1);
+  bool quoted = false;
+  bool any = false;  // the record holds something (a blank line is no record)
+  int line = 1, record_line = 1;
+  auto finish = [&] {
+    if (any) {
+      if (table.header.empty()) {
+        table.header = std::move(record);
+      } else if (record.size() != table.header.size()) {
+        throw InputError(source, record_line, "",
+                         "expected " + std::to_string(table.header.size()) +
+                             " fields as in the header, found " + std::to_string(record.size()));
+      } else {
+        table.rows.push_back(std::move(record));
+        table.lines.push_back(record_line);
+      }
+    }
+    record.assign(1, std::string());
+    any = false;
+    record_line = line;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        record.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        record.back() += c;
+      }
+      continue;
+    }
+    if (c == '"') {
+      quoted = any = true;
+    } else if (c == ',') {
+      record.emplace_back();
+      any = true;
+    } else if (c == '\n') {
+      finish();
+    } else if (c != '\r') {
+      record.back() += c;
+      any = true;
+    }
+  }
+  finish();
+  if (table.header.empty()) throw InputError(source, 0, "", "expected a CSV header, found nothing");
+  return table;
+}
+
+double ParseCsvNumber(const std::string& field, const std::string& source, int line,
+                      const std::string& column) {
+  if (field.empty()) return std::nan("");
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (ec != std::errc() || end != field.data() + field.size()) {
+    throw InputError(source, line, column, "expected a number, found '" + field + "'");
+  }
+  return value;
 }
 
 }  // namespace kitchensim

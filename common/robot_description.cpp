@@ -1,9 +1,13 @@
 #include "common/robot_description.h"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -31,6 +35,39 @@ const char* JointTypeName(JointType type) {
   return "?";
 }
 
+std::vector<fs::path> RosPackagePath() {
+  std::vector<fs::path> out;
+  const char* env = std::getenv("ROS_PACKAGE_PATH");
+  if (!env) return out;
+  std::stringstream entries(env);
+  std::string entry;
+  while (std::getline(entries, entry, ':')) {
+    if (!entry.empty()) out.emplace_back(entry);
+  }
+  return out;
+}
+
+namespace {
+
+// ROS finds a package anywhere below a ROS_PACKAGE_PATH entry: a folder of the package's name
+// holding package.xml (or the older manifest.xml). Bounded, as rospack's crawl is in practice.
+void FindPackageFolders(const fs::path& dir, const std::string& package, int depth,
+                        std::vector<fs::path>& out) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_directory(ec)) continue;
+    const fs::path& sub = it->path();
+    if (sub.filename() == package &&
+        (fs::exists(sub / "package.xml", ec) || fs::exists(sub / "manifest.xml", ec))) {
+      out.push_back(sub);
+    } else if (depth > 0 && sub.filename().string().front() != '.') {
+      FindPackageFolders(sub, package, depth - 1, out);
+    }
+  }
+}
+
+}  // namespace
+
 std::optional<fs::path> ResolveUrdfResource(const std::string& uri, const fs::path& urdf_folder,
                                             const std::vector<fs::path>& search_path,
                                             std::vector<fs::path>* tried) {
@@ -43,13 +80,31 @@ std::optional<fs::path> ResolveUrdfResource(const std::string& uri, const fs::pa
     const std::string package = rest_of_uri.substr(0, slash);
     const fs::path rest =
         slash == std::string::npos ? fs::path() : fs::path(rest_of_uri.substr(slash + 1));
-    for (const fs::path& dir : search_path) {
+    // 1. the given search path (--package-path), then ROS_PACKAGE_PATH: NAME/REST in each, or
+    //    REST when the entry is the package itself
+    std::vector<fs::path> roots = search_path;
+    const std::vector<fs::path> ros = RosPackagePath();
+    roots.insert(roots.end(), ros.begin(), ros.end());
+    for (const fs::path& dir : roots) {
       candidates.push_back(dir / package / rest);
-      // a search-path entry may name the package folder itself
       if (dir.filename() == package) candidates.push_back(dir / rest);
     }
+    // 2. a package folder deeper below a ROS_PACKAGE_PATH entry
+    for (const fs::path& dir : ros) {
+      std::vector<fs::path> found;
+      FindPackageFolders(dir, package, 3, found);
+      for (const fs::path& f : found) candidates.push_back(f / rest);
+    }
+    // 3. the ROS layout NAME/urdf/robot.urdf: an ancestor of the URDF named NAME
     for (fs::path dir = fs::absolute(urdf_folder); !dir.empty(); dir = dir.parent_path()) {
       if (dir.filename() == package) candidates.push_back(dir / rest);
+      if (dir == dir.parent_path()) break;
+    }
+    // 4. PyBullet's fallback: what follows package:// (NAME/REST, as pybullet_data's
+    //    package://meshes/... means it) relative to the URDF's folder and each of its parents,
+    //    and REST in the URDF's folder
+    for (fs::path dir = fs::absolute(urdf_folder); !dir.empty(); dir = dir.parent_path()) {
+      candidates.push_back(dir / rest_of_uri);
       if (dir == dir.parent_path()) break;
     }
     candidates.push_back(urdf_folder / rest);
@@ -65,7 +120,14 @@ std::optional<fs::path> ResolveUrdfResource(const std::string& uri, const fs::pa
     std::error_code ec;
     if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal();
   }
-  if (tried) *tried = candidates;
+  if (tried) {
+    // each place once, in the order looked
+    tried->clear();
+    for (const fs::path& c : candidates) {
+      const fs::path n = c.lexically_normal();
+      if (std::find(tried->begin(), tried->end(), n) == tried->end()) tried->push_back(n);
+    }
+  }
   return std::nullopt;
 }
 
@@ -266,8 +328,12 @@ GeometryDescription ToGeometry(const urdf::Geometry& geometry, const urdf::Pose&
       if (!file) {
         std::string looked;
         for (const fs::path& p : tried) looked += (looked.empty() ? "" : ", ") + p.string();
+        const bool package = mesh.filename.rfind("package://", 0) == 0;
         u.Fail(MeshLine(u, link_index, mesh.filename), key + ".geometry.mesh.filename",
-               "mesh file '" + mesh.filename + "' not found (looked for " + looked + ")");
+               "mesh file '" + mesh.filename + "' not found (looked for " + looked + ")" +
+                   (package ? "; a package:// path is also looked for below --package-path "
+                              "and ROS_PACKAGE_PATH"
+                            : ""));
       }
       g.mesh_file = *file;
       break;
@@ -327,6 +393,47 @@ void CheckMovingLinksHaveMass(const RobotDescription& robot, const UrdfOutline& 
   }
 }
 
+// What urdfdom said while parsing, through console_bridge: each message once (urdfdom repeats
+// some for every visual), without the source file and line of urdfdom's own code that
+// console_bridge's default printer adds. Errors that urdfdom recovers from are warnings to the
+// user; when it rejects the file they say why.
+struct UrdfdomMessages {
+  std::vector<std::string> lines;
+};
+
+class CollectingHandler : public console_bridge::OutputHandler {
+ public:
+  explicit CollectingHandler(UrdfdomMessages& messages) : messages_(messages) {}
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+    std::string line = text;
+    while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
+    std::vector<std::string>& lines = messages_.lines;
+    if (std::find(lines.begin(), lines.end(), line) == lines.end()) lines.push_back(line);
+  }
+
+ private:
+  UrdfdomMessages& messages_;
+};
+
+UrdfdomMessages ParseWithUrdfdom(const std::string& text, urdf::ModelInterfaceSharedPtr* model,
+                                 std::string* reason) {
+  UrdfdomMessages messages;
+  CollectingHandler handler(messages);
+  // console_bridge's handler is one per process: parses that overlap (episodes loading their
+  // robots on several threads) take turns, so that each collects its own messages
+  static std::mutex console_bridge_handler;
+  const std::lock_guard<std::mutex> lock(console_bridge_handler);
+  console_bridge::useOutputHandler(&handler);
+  try {
+    *model = urdf::parseURDF(text);
+  } catch (const std::exception& e) {
+    *reason = std::string(": ") + e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  return messages;
+}
+
 }  // namespace
 
 RobotDescription LoadRobotDescription(const fs::path& urdf_file,
@@ -338,18 +445,14 @@ RobotDescription LoadRobotDescription(const fs::path& urdf_file,
 
   urdf::ModelInterfaceSharedPtr model;
   std::string reason;
-  try {
-    model = urdf::parseURDF(text);
-  } catch (const std::exception& e) {
-    reason = std::string(": ") + e.what();
-  }
+  const UrdfdomMessages messages = ParseWithUrdfdom(text, &model, &reason);
   if (!model) {
-    u.Fail(0, "",
-           "urdfdom rejected the robot description" +
-               (reason.empty() ? std::string(" (its message is printed above)") : reason));
+    for (const std::string& m : messages.lines) reason += (reason.empty() ? ": " : "; ") + m;
+    u.Fail(0, "", "urdfdom rejected the robot description" + reason);
   }
 
   RobotDescription robot;
+  robot.warnings = messages.lines;
   robot.name = model->getName();
   robot.file = urdf_file;
   robot.root_link = model->getRoot()->name;

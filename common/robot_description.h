@@ -87,15 +87,26 @@ struct RobotDescription {
   std::string root_link;                 ///< the one link that is no joint's child
   std::vector<LinkDescription> links;    ///< in document order
   std::vector<JointDescription> joints;  ///< in document order
+  /// What urdfdom warned about while parsing, each once, without urdfdom's source lines (the
+  /// command that loads the robot prints them).
+  std::vector<std::string> warnings;
 };
 
+/// The entries of $ROS_PACKAGE_PATH (colon-separated), in order; none when it is unset.
+std::vector<std::filesystem::path> RosPackagePath();
+
 /// Resolves a resource URI from a URDF: `package://NAME/REST`, `file://ABS`, an absolute path
-/// or a path relative to the URDF's folder. `package://NAME/REST` is looked for as
-/// SEARCH/NAME/REST for each search-path entry (or SEARCH/REST when the entry is the package
-/// folder NAME itself), then as ANCESTOR/REST for every ancestor folder of
-/// the URDF named NAME (the ROS layout NAME/urdf/robot.urdf), then as URDF_FOLDER/REST. Relative
-/// paths are tried against the URDF's folder, then each search-path entry.
-/// @return the first existing file, or nullopt with `tried` filled with every candidate.
+/// or a path relative to the URDF's folder. `package://NAME/REST` is looked for, in order:
+///   1. as ENTRY/NAME/REST for each entry of `search_path` (--package-path), then of
+///      ROS_PACKAGE_PATH (or ENTRY/REST when the entry is the package folder NAME itself);
+///   2. in a folder NAME with a package.xml up to three levels below a ROS_PACKAGE_PATH entry;
+///   3. as ANCESTOR/REST for every ancestor of the URDF named NAME (NAME/urdf/robot.urdf);
+///   4. as PyBullet does: NAME/REST relative to the URDF's folder and each of its parents
+///      (pybullet_data's `package://meshes/link0.obj` next to its meshes/ folder), then
+///      URDF_FOLDER/REST.
+/// Relative paths are tried against the URDF's folder, then each search-path entry.
+/// @return the first existing file, or nullopt with `tried` filled with every place looked,
+///         each once, in order.
 std::optional<std::filesystem::path> ResolveUrdfResource(
     const std::string& uri, const std::filesystem::path& urdf_folder,
     const std::vector<std::filesystem::path>& search_path,
