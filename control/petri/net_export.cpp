@@ -1,7 +1,12 @@
 #include "control/petri/net_export.h"
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
+#include <map>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace kitchensim::control::petri {
 namespace {
@@ -55,6 +60,91 @@ bool IsGoal(const PetriNet& net, int place) {
   return false;
 }
 
+std::string TokenText(int tokens) {
+  if (tokens > 3) return "\\n" + std::to_string(tokens) + " tokens";
+  std::string dots = tokens > 0 ? "\\n" : "";
+  for (int k = 0; k < tokens; ++k) dots += "\u2022";
+  return dots;
+}
+
+// Where the DOT picture puts things: the process each transition belongs to, the permit
+// places, and a rank along the main flow (breadth-first from the initial marking, permits
+// left out), so that arcs going back (a camera switch back, a loop to the start) can be told
+// from the flow and do not pull the layout into one column.
+struct DotLayout {
+  std::set<int> permits;
+  std::map<int, int> permit_reads;  // transitions of the permit's process that read it
+  std::map<int, int> first_reader;
+  std::vector<int> transition_process;
+  std::vector<int> place_rank, transition_rank;
+
+  // a read of a permit by a transition of its own process: an input and an output arc
+  bool IsPermitRead(const PetriNet& net, int transition, int place) const {
+    if (!permits.count(place)) return false;
+    const Transition& t = net.transitions()[transition];
+    bool in = false, out = false;
+    for (const Arc& a : t.inputs) in = in || a.place == place;
+    for (const Arc& a : t.outputs) out = out || a.place == place;
+    return in && out && transition_process[transition] == net.places()[place].process;
+  }
+};
+
+DotLayout LayOut(const PetriNet& net) {
+  DotLayout d;
+  for (const Process& p : net.processes()) {
+    if (p.permit >= 0) d.permits.insert(p.permit);
+  }
+  const std::size_t n_places = net.places().size();
+  const std::size_t n_transitions = net.transitions().size();
+  // a transition is drawn in the process of its first arc that is no permit
+  d.transition_process.assign(n_transitions, 0);
+  for (std::size_t k = 0; k < n_transitions; ++k) {
+    const Transition& t = net.transitions()[k];
+    std::vector<Arc> arcs = t.inputs;
+    arcs.insert(arcs.end(), t.outputs.begin(), t.outputs.end());
+    for (const Arc& a : arcs) {
+      if (!d.permits.count(a.place)) {
+        d.transition_process[k] = net.places()[a.place].process;
+        break;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < n_transitions; ++k) {
+    for (const int permit : d.permits) {
+      if (!d.IsPermitRead(net, static_cast<int>(k), permit)) continue;
+      if (d.permit_reads[permit]++ == 0) d.first_reader[permit] = static_cast<int>(k);
+    }
+  }
+  // ranks: places at even, transitions at odd steps from the initially marked places
+  constexpr int kUnranked = 1 << 20;
+  d.place_rank.assign(n_places, kUnranked);
+  d.transition_rank.assign(n_transitions, kUnranked);
+  std::deque<int> queue;
+  for (std::size_t i = 0; i < n_places; ++i) {
+    if (net.places()[i].initial_tokens > 0 && !d.permits.count(static_cast<int>(i))) {
+      d.place_rank[i] = 0;
+      queue.push_back(static_cast<int>(i));
+    }
+  }
+  while (!queue.empty()) {
+    const int place = queue.front();
+    queue.pop_front();
+    for (std::size_t k = 0; k < n_transitions; ++k) {
+      const Transition& t = net.transitions()[k];
+      const bool fed = std::any_of(t.inputs.begin(), t.inputs.end(),
+                                   [&](const Arc& a) { return a.place == place; });
+      if (!fed || d.transition_rank[k] != kUnranked) continue;
+      d.transition_rank[k] = d.place_rank[place] + 1;
+      for (const Arc& a : t.outputs) {
+        if (d.permits.count(a.place) || d.place_rank[a.place] != kUnranked) continue;
+        d.place_rank[a.place] = d.transition_rank[k] + 1;
+        queue.push_back(a.place);
+      }
+    }
+  }
+  return d;
+}
+
 }  // namespace
 
 std::string FormatNetText(const PetriNet& net) {
@@ -96,46 +186,79 @@ std::string FormatNetText(const PetriNet& net) {
 }
 
 std::string FormatNetDot(const PetriNet& net, const Marking& marking) {
+  const DotLayout layout = LayOut(net);
   std::ostringstream out;
   out << "digraph \"" << DotEscape(net.name()) << "\" {\n";
-  out << "  rankdir=LR;\n  node [fontname=\"Helvetica\"];\n";
+  // left to right along the main flow; compound: the permit's one edge ends at a cluster
+  out << "  rankdir=LR;\n  compound=true;\n  newrank=true;\n  nodesep=0.25;\n  ranksep=0.35;\n";
+  out << "  node [fontname=\"Helvetica\", fontsize=11];\n  edge [arrowsize=0.6];\n";
   for (std::size_t pr = 0; pr < net.processes().size(); ++pr) {
     out << "  subgraph \"cluster_" << DotEscape(net.processes()[pr].name) << "\" {\n";
     out << "    label=\"" << DotEscape(net.processes()[pr].name) << "\";\n";
     for (std::size_t i = 0; i < net.places().size(); ++i) {
       const Place& p = net.places()[i];
-      if (p.process != static_cast<int>(pr)) continue;
+      if (p.process != static_cast<int>(pr) || layout.permits.count(static_cast<int>(i))) continue;
       std::string label = DotEscape(p.name);
       if (!p.skill.empty() && p.skill != p.name) label += "\\n(" + DotEscape(p.skill) + ")";
-      const int tokens = marking.at(i);
-      if (tokens > 3) {
-        label += "\\n" + std::to_string(tokens) + " tokens";
-      } else if (tokens > 0) {
-        label += "\\n";
-        for (int k = 0; k < tokens; ++k) label += "\u2022";
-      }
+      label += TokenText(marking.at(i));
       out << "    \"p_" << DotEscape(p.name)
-          << "\" [shape=" << (IsGoal(net, static_cast<int>(i)) ? "doublecircle" : "circle")
+          << "\" [shape=" << (IsGoal(net, static_cast<int>(i)) ? "doublecircle" : "ellipse")
           << ", label=\"" << label << "\"];\n";
+    }
+    for (std::size_t k = 0; k < net.transitions().size(); ++k) {
+      if (layout.transition_process[k] != static_cast<int>(pr)) continue;
+      const Transition& t = net.transitions()[k];
+      std::string label = DotEscape(t.name);
+      if (t.guard.kind != GuardKind::kAlways) label += "\\n[" + DotEscape(Describe(t.guard)) + "]";
+      out << "    \"t_" << DotEscape(t.name) << "\" [shape=box, style=filled, fillcolor=black, "
+          << "fontcolor=white, height=0.2, label=\"" << label << "\"];\n";
     }
     out << "  }\n";
   }
-  for (const Transition& t : net.transitions()) {
-    std::string label = DotEscape(t.name);
-    if (t.guard.kind != GuardKind::kAlways) label += "\\n[" + DotEscape(Describe(t.guard)) + "]";
-    out << "  \"t_" << DotEscape(t.name) << "\" [shape=box, style=filled, fillcolor=black, "
-        << "fontcolor=white, height=0.2, label=\"" << label << "\"];\n";
-    for (const Arc& a : t.inputs) {
-      out << "  \"p_" << DotEscape(net.places()[a.place].name) << "\" -> \"t_" << DotEscape(t.name)
-          << "\"";
-      if (a.weight != 1) out << " [label=\"" << a.weight << "\"]";
+  // each permit once, with one edge to the cluster of the process whose every transition
+  // reads it (an input and an output arc each: drawn per transition they buried the net)
+  for (const int permit : layout.permits) {
+    const Place& p = net.places()[permit];
+    const std::string process = net.processes()[p.process].name;
+    out << "  \"p_" << DotEscape(p.name) << "\" [shape=ellipse, style=dashed, label=\""
+        << DotEscape(p.name) << TokenText(marking.at(permit)) << "\"];\n";
+    const int reads = layout.permit_reads.at(permit);
+    if (reads > 0) {
+      out << "  \"p_" << DotEscape(p.name) << "\" -> \"t_"
+          << DotEscape(net.transitions()[layout.first_reader.at(permit)].name)
+          << "\" [lhead=\"cluster_" << DotEscape(process)
+          << "\", style=dashed, constraint=false, label=\"read by all " << reads
+          << " transitions of " << DotEscape(process) << "\"];\n";
+    }
+  }
+  for (std::size_t k = 0; k < net.transitions().size(); ++k) {
+    const Transition& t = net.transitions()[k];
+    auto edge = [&](const std::string& from, const std::string& to, const Arc& a, bool back) {
+      out << "  \"" << from << "\" -> \"" << to << "\"";
+      std::vector<std::string> attributes;
+      if (a.weight != 1) attributes.push_back("label=\"" + std::to_string(a.weight) + "\"");
+      // an arc against the main flow (a switch back, a loop) does not rank the nodes
+      if (back) attributes.push_back("constraint=false");
+      if (!attributes.empty()) {
+        out << " [";
+        for (std::size_t i = 0; i < attributes.size(); ++i) out << (i ? ", " : "") << attributes[i];
+        out << "]";
+      }
       out << ";\n";
+    };
+    const std::string tn = "t_" + DotEscape(t.name);
+    // a permit stays out of the ranking: taking it (preempting) and giving it back (resuming)
+    // would otherwise rank one process after the other, side by side instead of stacked
+    for (const Arc& a : t.inputs) {
+      if (layout.IsPermitRead(net, static_cast<int>(k), a.place)) continue;
+      edge("p_" + DotEscape(net.places()[a.place].name), tn, a,
+           layout.permits.count(a.place) || layout.place_rank[a.place] > layout.transition_rank[k]);
     }
     for (const Arc& a : t.outputs) {
-      out << "  \"t_" << DotEscape(t.name) << "\" -> \"p_" << DotEscape(net.places()[a.place].name)
-          << "\"";
-      if (a.weight != 1) out << " [label=\"" << a.weight << "\"]";
-      out << ";\n";
+      if (layout.IsPermitRead(net, static_cast<int>(k), a.place)) continue;
+      edge(
+          tn, "p_" + DotEscape(net.places()[a.place].name), a,
+          layout.permits.count(a.place) || layout.place_rank[a.place] <= layout.transition_rank[k]);
     }
   }
   out << "}\n";

@@ -1,13 +1,15 @@
 #include "perception/audio/wav_file.h"
 
 #include <sndfile.h>
-#include <unistd.h>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "common/atomic_file.h"
 #include "common/input_error.h"
 
 namespace kitchensim::perception {
@@ -30,6 +32,36 @@ bool LogSaysTruncated(SNDFILE* file) {
   sf_command(file, SFC_GET_LOG_INFO, log, sizeof(log));
   const std::string text(log);
   return text.find("truncated") != std::string::npos || text.find("should be") != std::string::npos;
+}
+
+// libsndfile gives a WAVE_FORMAT_EXTENSIBLE file of 1, 2, 4, 6 or 8 channels the speaker
+// positions of mono, stereo, quad, 5.1 or 7.1 (and has no command to ask otherwise, short of
+// marking the file Ambisonic). A microphone array's channels are no speakers: dwChannelMask 0,
+// as array recorders write it, is set in the fmt chunk afterwards.
+void ClearChannelMask(const std::filesystem::path& file, const std::filesystem::path& target) {
+  std::fstream wav(file, std::ios::in | std::ios::out | std::ios::binary);
+  char riff[12];
+  if (!wav.read(riff, sizeof(riff)) || std::memcmp(riff, "RIFF", 4) != 0) {
+    throw OutputError(target, "libsndfile wrote no RIFF header");
+  }
+  for (;;) {
+    char header[8];
+    if (!wav.read(header, sizeof(header))) throw OutputError(target, "no fmt chunk written");
+    std::uint32_t size = 0;
+    std::memcpy(&size, header + 4, 4);  // little-endian, as RIFF is and x86 and ARM are
+    if (std::memcmp(header, "fmt ", 4) != 0) {
+      wav.seekg(size + (size & 1), std::ios::cur);
+      continue;
+    }
+    // WAVEFORMATEXTENSIBLE: the channel mask follows 20 bytes into the chunk
+    constexpr std::uint32_t kMaskOffset = 20;
+    if (size < kMaskOffset + 4) throw OutputError(target, "fmt chunk too short for a mask");
+    const std::streamoff mask = wav.tellg() + static_cast<std::streamoff>(kMaskOffset);
+    wav.seekp(mask);
+    const char zero[4] = {0, 0, 0, 0};
+    if (!wav.write(zero, sizeof(zero)).flush()) throw OutputError(target, "cannot set the mask");
+    return;
+  }
 }
 
 }  // namespace
@@ -84,14 +116,10 @@ void WriteWav(const std::filesystem::path& path, const MultichannelAudio& audio,
   info.format = (options.extensible ? SF_FORMAT_WAVEX : SF_FORMAT_WAV) |
                 (options.format == WavSampleFormat::kPcm16 ? SF_FORMAT_PCM_16 : SF_FORMAT_FLOAT);
 
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  std::filesystem::path tmp_path = path;
-  tmp_path += ".tmp." + std::to_string(::getpid());
+  AtomicFile out(path);
   {
-    SndfilePtr file(sf_open(tmp_path.c_str(), SFM_WRITE, &info));
-    if (!file) {
-      throw std::runtime_error("cannot write " + tmp_path.string() + ": " + sf_strerror(nullptr));
-    }
+    SndfilePtr file(sf_open(out.temporary_path().c_str(), SFM_WRITE, &info));
+    if (!file) throw OutputError(path, sf_strerror(nullptr));
     // without clipping, libsndfile wraps out-of-range floats around in integer formats
     sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
     std::vector<float> interleaved(audio.samples.size());
@@ -102,13 +130,11 @@ void WriteWav(const std::filesystem::path& path, const MultichannelAudio& audio,
       }
     }
     const sf_count_t written = sf_writef_float(file.get(), interleaved.data(), audio.frames);
-    if (written != audio.frames) {
-      std::filesystem::remove(tmp_path);
-      throw std::runtime_error("write failed: " + tmp_path.string());
-    }
+    if (written != audio.frames) throw OutputError(path, sf_strerror(file.get()));
     sf_write_sync(file.get());
   }
-  std::filesystem::rename(tmp_path, path);
+  if (options.extensible) ClearChannelMask(out.temporary_path(), path);
+  out.Commit();
 }
 
 }  // namespace kitchensim::perception

@@ -15,7 +15,8 @@ enum class WavSampleFormat {
 struct WavWriteOptions {
   WavSampleFormat format = WavSampleFormat::kFloat32;
   /// WAVE_FORMAT_EXTENSIBLE header (libsndfile SF_FORMAT_WAVEX): what multichannel files need for
-  /// most readers; plain WAVE_FORMAT_PCM/IEEE_FLOAT when false.
+  /// most readers; plain WAVE_FORMAT_PCM/IEEE_FLOAT when false. Its channel mask is 0: no
+  /// speaker positions, as for a microphone array's recording.
   bool extensible = true;
 };
 
@@ -25,8 +26,9 @@ struct WavWriteOptions {
 ///         samples, or is truncated (its data chunk promises more samples than the file holds).
 MultichannelAudio ReadWav(const std::filesystem::path& path);
 
-/// Writes `audio` atomically (temporary file, then rename). Samples are in full-scale units.
-/// @throws InputError when `audio` is empty or inconsistent; std::runtime_error on I/O failure.
+/// Writes `audio` through an AtomicFile. Samples are in full-scale units.
+/// @throws InputError when `audio` is empty or inconsistent; OutputError when it cannot be
+///         written.
 void WriteWav(const std::filesystem::path& path, const MultichannelAudio& audio,
               const WavWriteOptions& options = {});
 

@@ -58,16 +58,12 @@ class CalibrationReader {
   }
 
   bool Has(const std::string& key) const { return !storage_[key].empty(); }
+  cv::FileNode Node(const std::string& key) const { return storage_[key]; }
 
-  // The first of `keys` present in the file, or a failure naming the first (our layout's) key.
-  std::string FirstPresent(std::initializer_list<const char*> keys) const {
-    for (const char* key : keys) {
-      if (Has(key)) return key;
-    }
-    std::string alternatives;
-    for (const char* key : keys)
-      alternatives += std::string(alternatives.empty() ? "" : ", ") + key;
-    Fail(*keys.begin(), "missing key (expected one of: " + alternatives + ")");
+  // A ROS camera_info file: its matrices are plain {rows, cols, data} maps (no `dt`).
+  bool IsRosCameraInfo() const {
+    const cv::FileNode k = storage_["camera_matrix"];
+    return k.isMap() && !k["data"].empty() && k["dt"].empty();
   }
 
   int ReadPositiveInt(const std::string& key) const {
@@ -83,10 +79,14 @@ class CalibrationReader {
     const cv::FileNode node = storage_[key];
     if (node.empty()) Fail(key, "missing key (expected an !!opencv-matrix)");
     cv::Mat matrix;
-    try {
-      node >> matrix;
-    } catch (const cv::Exception& e) {
-      Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data: " + e.err);
+    if (node.isMap() && node["dt"].empty() && !node["data"].empty()) {
+      matrix = ReadRosMatrix(key, node);
+    } else {
+      try {
+        node >> matrix;
+      } catch (const cv::Exception& e) {
+        Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data: " + e.err);
+      }
     }
     if (matrix.empty()) Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data");
     if (matrix.channels() != 1) Fail(key, "expected a single-channel matrix");
@@ -110,6 +110,12 @@ class CalibrationReader {
     return cv::Matx33d(m);
   }
 
+  cv::Matx34d ReadMatx34(const std::string& key) const {
+    const cv::Mat m = ReadMatrix(key);
+    if (m.rows != 3 || m.cols != 4) Fail(key, "expected a 3x4 matrix, found " + SizeText(m));
+    return cv::Matx34d(m);
+  }
+
   cv::Vec3d ReadVec3(const std::string& key) const {
     const cv::Mat m = ReadMatrix(key);
     if (m.total() != 3 || (m.rows != 1 && m.cols != 1)) {
@@ -118,30 +124,26 @@ class CalibrationReader {
     return {m.at<double>(0), m.at<double>(1), m.at<double>(2)};
   }
 
-  cv::Vec<double, 5> ReadDistortion(const std::string& key) const {
+  // 4, 5, 8, 12 or 14 coefficients, as OpenCV's functions take them
+  cv::Vec<double, CameraModel::kDistortionTerms> ReadDistortion(const std::string& key) const {
     const cv::Mat m = ReadMatrix(key);
     const std::size_t n = m.total();
     if ((m.rows != 1 && m.cols != 1) || (n != 4 && n != 5 && n != 8 && n != 12 && n != 14)) {
       Fail(key,
            "expected 4, 5, 8, 12 or 14 coefficients in one row or column, found " + SizeText(m));
     }
-    cv::Vec<double, 5> dist{0, 0, 0, 0, 0};
-    for (std::size_t i = 0; i < std::min<std::size_t>(n, 5); ++i) {
+    auto dist = cv::Vec<double, CameraModel::kDistortionTerms>::all(0.0);
+    for (std::size_t i = 0; i < n; ++i) {
       dist[static_cast<int>(i)] = m.at<double>(static_cast<int>(i));
-    }
-    for (std::size_t i = 5; i < n; ++i) {
-      if (m.at<double>(static_cast<int>(i)) != 0.0) {
-        Fail(key, "only the 5-term model (k1, k2, p1, p2, k3) is supported; coefficient " +
-                      std::to_string(i + 1) + " is not zero");
-      }
     }
     return dist;
   }
 
-  cv::Size ReadImageSize() const {
-    if (Has("image_width") || Has("image_height") || !Has("image_size")) {
-      return {ReadPositiveInt("image_width"), ReadPositiveInt("image_height")};
+  std::optional<cv::Size> ReadImageSize() const {
+    if (Has("image_width") || Has("image_height")) {
+      return cv::Size(ReadPositiveInt("image_width"), ReadPositiveInt("image_height"));
     }
+    if (!Has("image_size")) return std::nullopt;
     const cv::FileNode node = storage_["image_size"];
     if (!node.isSeq() || node.size() != 2 || !node[0].isInt() || !node[1].isInt()) {
       Fail("image_size", "expected [width, height] in pixels");
@@ -149,17 +151,6 @@ class CalibrationReader {
     const cv::Size size(static_cast<int>(node[0]), static_cast<int>(node[1]));
     if (size.width <= 0 || size.height <= 0) Fail("image_size", "expected positive sizes");
     return size;
-  }
-
-  CameraModel ReadCamera(const std::string& matrix_key, const std::string& dist_key,
-                         cv::Size size) const {
-    CameraModel model;
-    model.K = ReadMatx33(matrix_key);
-    model.dist = ReadDistortion(dist_key);
-    model.width_px = size.width;
-    model.height_px = size.height;
-    CheckIntrinsics(model, matrix_key);
-    return model;
   }
 
   void CheckIntrinsics(const CameraModel& model, const std::string& key) const {
@@ -182,17 +173,214 @@ class CalibrationReader {
     const std::string model = node.isString() ? static_cast<std::string>(node) : std::string();
     if (model != "plumb_bob" && model != "radtan" && model != "rational_polynomial") {
       Fail("distortion_model",
-           "expected plumb_bob (OpenCV's k1, k2, p1, p2, k3), found '" + model + "'");
+           "expected plumb_bob or rational_polynomial (OpenCV's k1, k2, p1, p2, k3[, k4, k5, "
+           "k6]), found '" +
+               model + "'");
     }
   }
 
   const std::string& file() const { return file_; }
 
  private:
+  // camera_calibration_parsers' layout: rows, cols and a flat, row-major data list
+  cv::Mat ReadRosMatrix(const std::string& key, const cv::FileNode& node) const {
+    const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+    if (!rows.isInt() || !cols.isInt() || !data.isSeq()) {
+      Fail(key, "expected rows, cols and a data list (ROS camera_info)");
+    }
+    const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+    if (r <= 0 || c <= 0 || data.size() != static_cast<std::size_t>(r) * c) {
+      Fail(key, "expected rows x cols numbers in data, found " + std::to_string(data.size()));
+    }
+    cv::Mat m(r, c, CV_64F);
+    for (int i = 0; i < r * c; ++i) {
+      if (!data[i].isReal() && !data[i].isInt()) Fail(key, "expected numbers in data");
+      m.at<double>(i / c, i % c) = static_cast<double>(data[i]);
+    }
+    return m;
+  }
+
   std::string file_;
   std::string text_;
   cv::FileStorage storage_;
 };
+
+// The keys of one calibration, looked up in each of its files in turn.
+class CalibrationSet {
+ public:
+  explicit CalibrationSet(const std::vector<std::filesystem::path>& files) {
+    if (files.empty()) throw InputError("<command line>", 0, "--calib", "no calibration file");
+    for (const auto& f : files) readers_.emplace_back(f);
+  }
+
+  const std::vector<CalibrationReader>& readers() const { return readers_; }
+
+  // The reader with the key, or the first one (for a message about a missing key).
+  const CalibrationReader& With(const std::string& key) const {
+    for (const CalibrationReader& r : readers_) {
+      if (r.Has(key)) return r;
+    }
+    return readers_.front();
+  }
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
+    With(key).Fail(key, message);
+  }
+
+  // The first of `keys` present in any file, or a failure naming the first (our layout's) key.
+  std::string FirstPresent(std::initializer_list<const char*> keys) const {
+    for (const char* key : keys) {
+      for (const CalibrationReader& r : readers_) {
+        if (r.Has(key)) return key;
+      }
+    }
+    std::string alternatives;
+    for (const char* key : keys) {
+      alternatives += std::string(alternatives.empty() ? "" : ", ") + key;
+    }
+    Fail(*keys.begin(), "missing key (expected one of: " + alternatives + ")");
+  }
+
+  void CheckDistortionModels() const {
+    for (const CalibrationReader& r : readers_) r.CheckDistortionModel();
+  }
+
+  // The size in the files, else the images'.
+  cv::Size ImageSize(const CalibrationOptions& options) const {
+    for (const CalibrationReader& r : readers_) {
+      if (const auto size = r.ReadImageSize()) return *size;
+    }
+    if (options.image_size) return *options.image_size;
+    Fail("image_width",
+         "missing key (expected image_width and image_height, or image_size; with images, "
+         "their size is taken)");
+  }
+
+  CameraModel ReadCamera(const std::string& matrix_key, const std::string& dist_key,
+                         cv::Size size) const {
+    CameraModel model;
+    model.K = With(matrix_key).ReadMatx33(matrix_key);
+    model.dist = With(dist_key).ReadDistortion(dist_key);
+    model.width_px = size.width;
+    model.height_px = size.height;
+    With(matrix_key).CheckIntrinsics(model, matrix_key);
+    return model;
+  }
+
+ private:
+  std::vector<CalibrationReader> readers_;
+};
+
+void CheckRotation(const CalibrationReader& reader, const std::string& key, const cv::Matx33d& R) {
+  const double orthogonality = cv::norm(R * R.t() - cv::Matx33d::eye());
+  if (orthogonality > 1e-3 || cv::determinant(R) < 0.0) {
+    reader.Fail(key, "expected a rotation matrix (orthonormal, determinant +1)");
+  }
+}
+
+std::string VectorText(const cv::Vec3d& v) {
+  std::ostringstream out;
+  out << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+  return out.str();
+}
+
+// Camera 1 and camera 2 with p_2 = R p_1 + T, ordered into a left-right pair.
+StereoCameraModel OrderPair(const CameraModel& camera1, const CameraModel& camera2,
+                            const cv::Matx33d& R, cv::Vec3d T, StereoPairOrder order,
+                            std::vector<std::string>& notes) {
+  // camera 2's origin in camera 1's frame (x right): where the geometry puts it
+  const bool second_is_right = (-(R.t() * T))[0] > 0.0;
+  bool first_is_left = true;
+  switch (order) {
+    case StereoPairOrder::kDetect:
+      first_is_left = second_is_right;
+      if (!first_is_left) {
+        notes.push_back("camera 2 lies left of camera 1 (T = " + VectorText(T) +
+                        "): taken as the left camera, camera 1 as the right one (state the "
+                        "order to read T the other way)");
+      }
+      break;
+    case StereoPairOrder::kFirstIsLeft:
+    case StereoPairOrder::kFirstIsRight:
+      first_is_left = order == StereoPairOrder::kFirstIsLeft;
+      if (second_is_right != first_is_left) {
+        // T names camera 2's origin in camera 1's frame: OpenCV's T is -R times it
+        T = -(R * T);
+        notes.push_back(
+            "T points the other way for the stated order: read as camera 2's "
+            "origin in camera 1's frame (OpenCV's T is -R times it)");
+      }
+      break;
+  }
+  StereoCameraModel model;
+  if (first_is_left) {
+    model.left = camera1;
+    model.right = camera2;
+    model.R = R;
+    model.T = T;
+  } else {
+    // p_1 = R^T p_2 - R^T T: camera 2 is the left camera L, camera 1 the right one
+    model.left = camera2;
+    model.right = camera1;
+    model.R = R.t();
+    model.T = -(R.t() * T);
+  }
+  return model;
+}
+
+// A baseline beyond 5 m is no stereo head: most likely a calibration with the board's squares
+// given in millimetres.
+void NoteMillimetres(const StereoCameraModel& model, std::vector<std::string>& notes) {
+  if (model.Baseline() > 5.0) {
+    std::ostringstream out;
+    out << "the baseline |T| = " << model.Baseline()
+        << " looks like millimetres (the calibration board's squares given in mm?); kitchensim "
+           "reads metres, so distances would come out "
+        << "1000 times too large";
+    notes.push_back(out.str());
+  }
+}
+
+// Two ROS camera_info files: each camera's rectification R_i (p_rect_i = R_i p_i) and
+// projection P_i, whose fourth column is (-fx' * t_x, -fy' * t_y, 0) for the offset t of its
+// rectified frame from the reference camera's.
+StereoCameraModel LoadRosPair(const CalibrationSet& set, const CalibrationOptions& options,
+                              std::vector<std::string>& notes) {
+  struct RosCamera {
+    CameraModel model;
+    cv::Matx33d R_rect;
+    cv::Vec3d t_rect;
+  };
+  std::vector<RosCamera> cameras;
+  for (const CalibrationReader& r : set.readers()) {
+    RosCamera c;
+    const cv::Size size = r.ReadImageSize().value_or(options.image_size.value_or(cv::Size(0, 0)));
+    if (size.width <= 0) r.Fail("image_width", "missing key (expected image_width)");
+    c.model.K = r.ReadMatx33("camera_matrix");
+    c.model.dist = r.ReadDistortion("distortion_coefficients");
+    c.model.width_px = size.width;
+    c.model.height_px = size.height;
+    r.CheckIntrinsics(c.model, "camera_matrix");
+    c.R_rect = r.ReadMatx33("rectification_matrix");
+    CheckRotation(r, "rectification_matrix", c.R_rect);
+    const cv::Matx34d P = r.ReadMatx34("projection_matrix");
+    if (!(P(0, 0) > 0.0) || !(P(1, 1) > 0.0)) {
+      r.Fail("projection_matrix", "expected positive focal lengths fx', fy'");
+    }
+    c.t_rect = {-P(0, 3) / P(0, 0), -P(1, 3) / P(1, 1), 0.0};
+    cameras.push_back(c);
+  }
+  // camera 2 relative to camera 1: p_2 = R2^T (R1 p_1 - (t2 - t1))
+  const RosCamera& a = cameras[0];
+  const RosCamera& b = cameras[1];
+  const cv::Matx33d R = b.R_rect.t() * a.R_rect;
+  const cv::Vec3d T = -(b.R_rect.t() * (b.t_rect - a.t_rect));
+  if (cv::norm(T) <= 1e-6) {
+    set.readers()[1].Fail("projection_matrix",
+                          "expected the right camera's Tx = -fx' * baseline, found no baseline");
+  }
+  return OrderPair(a.model, b.model, R, T, options.order, notes);
+}
 
 std::string WriteYaml(const std::vector<std::pair<std::string, cv::Mat>>& matrices, cv::Size size) {
   cv::FileStorage fs("calibration.yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
@@ -202,56 +390,69 @@ std::string WriteYaml(const std::vector<std::pair<std::string, cv::Mat>>& matric
   return fs.releaseAndGetString();
 }
 
-cv::Mat DistRow(const cv::Vec<double, 5>& dist) { return cv::Mat(cv::Mat(dist).t()); }
-
 }  // namespace
 
-CameraModel LoadCameraModel(const std::filesystem::path& path) {
-  const CalibrationReader reader(path);
-  reader.CheckDistortionModel();
-  const std::string matrix_key = reader.FirstPresent({"camera_matrix", "cameraMatrix", "K"});
+CameraModel LoadCameraModel(const std::filesystem::path& path, const CalibrationOptions& options) {
+  const CalibrationSet set({path});
+  set.CheckDistortionModels();
+  const std::string matrix_key = set.FirstPresent({"camera_matrix", "cameraMatrix", "K"});
   const std::string dist_key =
-      reader.FirstPresent({"distortion_coefficients", "dist_coeffs", "distCoeffs", "D"});
-  return reader.ReadCamera(matrix_key, dist_key, reader.ReadImageSize());
+      set.FirstPresent({"distortion_coefficients", "dist_coeffs", "distCoeffs", "D"});
+  return set.ReadCamera(matrix_key, dist_key, set.ImageSize(options));
 }
 
-StereoCameraModel LoadStereoCameraModel(const std::filesystem::path& path) {
-  const CalibrationReader reader(path);
-  reader.CheckDistortionModel();
-  const cv::Size size = reader.ReadImageSize();
-  // keys looked up one after another, so the first missing one in file order is reported
-  const std::string left_matrix =
-      reader.FirstPresent({"camera_matrix_left", "M1", "K1", "cameraMatrix1", "camera_matrix_1"});
-  const std::string left_dist = reader.FirstPresent(
-      {"distortion_coefficients_left", "D1", "distCoeffs1", "distortion_coefficients_1"});
-  const std::string right_matrix =
-      reader.FirstPresent({"camera_matrix_right", "M2", "K2", "cameraMatrix2", "camera_matrix_2"});
-  const std::string right_dist = reader.FirstPresent(
-      {"distortion_coefficients_right", "D2", "distCoeffs2", "distortion_coefficients_2"});
+StereoCameraModel LoadStereoCameraModel(const std::vector<std::filesystem::path>& files,
+                                        const CalibrationOptions& options,
+                                        std::vector<std::string>* notes) {
+  const CalibrationSet set(files);
+  set.CheckDistortionModels();
+  std::vector<std::string> said;
   StereoCameraModel model;
-  model.left = reader.ReadCamera(left_matrix, left_dist, size);
-  model.right = reader.ReadCamera(right_matrix, right_dist, size);
-  model.R = reader.ReadMatx33("R");
-  const double orthogonality = cv::norm(model.R * model.R.t() - cv::Matx33d::eye());
-  if (orthogonality > 1e-3 || cv::determinant(model.R) < 0.0) {
-    reader.Fail("R", "expected a rotation matrix (orthonormal, determinant +1)");
+  const bool ros_pair = set.readers().size() == 2 && set.readers()[0].IsRosCameraInfo() &&
+                        set.readers()[1].IsRosCameraInfo();
+  if (ros_pair) {
+    model = LoadRosPair(set, options, said);
+  } else {
+    const cv::Size size = set.ImageSize(options);
+    // keys looked up one after another, so the first missing one in file order is reported
+    const std::string matrix1 =
+        set.FirstPresent({"camera_matrix_left", "M1", "K1", "cameraMatrix1", "camera_matrix_1"});
+    const std::string dist1 = set.FirstPresent(
+        {"distortion_coefficients_left", "D1", "distCoeffs1", "distortion_coefficients_1"});
+    const std::string matrix2 =
+        set.FirstPresent({"camera_matrix_right", "M2", "K2", "cameraMatrix2", "camera_matrix_2"});
+    const std::string dist2 = set.FirstPresent(
+        {"distortion_coefficients_right", "D2", "distCoeffs2", "distortion_coefficients_2"});
+    const CameraModel camera1 = set.ReadCamera(matrix1, dist1, size);
+    const CameraModel camera2 = set.ReadCamera(matrix2, dist2, size);
+    const cv::Matx33d R = set.With("R").ReadMatx33("R");
+    CheckRotation(set.With("R"), "R", R);
+    const cv::Vec3d T = set.With("T").ReadVec3("T");
+    if (cv::norm(T) <= 1e-6) set.Fail("T", "expected a non-zero baseline");
+    model = OrderPair(camera1, camera2, R, T, options.order, said);
   }
-  model.T = reader.ReadVec3("T");
-  if (cv::norm(model.T) <= 1e-6) reader.Fail("T", "expected a non-zero baseline");
+  NoteMillimetres(model, said);
+  if (notes) notes->insert(notes->end(), said.begin(), said.end());
   return model;
 }
 
+StereoCameraModel LoadStereoCameraModel(const std::filesystem::path& path,
+                                        const CalibrationOptions& options,
+                                        std::vector<std::string>* notes) {
+  return LoadStereoCameraModel(std::vector<std::filesystem::path>{path}, options, notes);
+}
+
 std::string CameraModelToYaml(const CameraModel& model) {
-  return WriteYaml(
-      {{"camera_matrix", cv::Mat(model.K)}, {"distortion_coefficients", DistRow(model.dist)}},
-      model.size());
+  return WriteYaml({{"camera_matrix", cv::Mat(model.K)},
+                    {"distortion_coefficients", model.DistortionCoefficients()}},
+                   model.size());
 }
 
 std::string StereoCameraModelToYaml(const StereoCameraModel& model) {
   return WriteYaml({{"camera_matrix_left", cv::Mat(model.left.K)},
-                    {"distortion_coefficients_left", DistRow(model.left.dist)},
+                    {"distortion_coefficients_left", model.left.DistortionCoefficients()},
                     {"camera_matrix_right", cv::Mat(model.right.K)},
-                    {"distortion_coefficients_right", DistRow(model.right.dist)},
+                    {"distortion_coefficients_right", model.right.DistortionCoefficients()},
                     {"R", cv::Mat(model.R)},
                     {"T", cv::Mat(model.T)}},
                    model.left.size());

@@ -62,6 +62,8 @@ class ObjectCatalogue {
   /// @throws InputError (file = the catalogue, key = name) when the object is not listed.
   const ObjectAppearance& Find(const std::string& name) const;
   const std::vector<ObjectAppearance>& objects() const { return objects_; }
+  /// The file the catalogue was loaded from.
+  const std::string& file() const { return file_; }
 
  private:
   std::string file_;

@@ -46,7 +46,8 @@ VisualEstimate PalmCameraLocalizer::Locate(
   // undistort the contour: area and centroid in normalised coordinates (focal length 1)
   std::vector<cv::Point2f> contour_px(blob->contour.begin(), blob->contour.end());
   std::vector<cv::Point2f> contour_n;
-  cv::undistortPoints(contour_px, contour_n, model_.K, model_.dist, cv::noArray(), cv::noArray(),
+  cv::undistortPoints(contour_px, contour_n, model_.K, model_.DistortionCoefficients(),
+                      cv::noArray(), cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 1e-9));
   const cv::Moments moments_n = cv::moments(contour_n);
   const double contour_area_px = cv::contourArea(blob->contour);

@@ -30,9 +30,9 @@ StereoLocalizer::StereoLocalizer(StereoCameraModel model, StereoLocalizerOptions
                      "left and right images must have the same size");
   }
   cv::Mat R1, R2, P1, P2, Q;
-  cv::stereoRectify(model_.left.K, model_.left.dist, model_.right.K, model_.right.dist,
-                    model_.left.size(), model_.R, model_.T, R1, R2, P1, P2, Q,
-                    cv::CALIB_ZERO_DISPARITY, -1.0);
+  cv::stereoRectify(model_.left.K, model_.left.DistortionCoefficients(), model_.right.K,
+                    model_.right.DistortionCoefficients(), model_.left.size(), model_.R, model_.T,
+                    R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, -1.0);
   R1_ = cv::Matx33d(R1);
   P1_ = cv::Matx34d(P1);
   P2_ = cv::Matx34d(P2);
@@ -43,10 +43,10 @@ StereoLocalizer::StereoLocalizer(StereoCameraModel model, StereoLocalizerOptions
                      "expected a horizontal stereo pair with the right camera to the right of "
                      "the left one (T[0] < 0)");
   }
-  cv::initUndistortRectifyMap(model_.left.K, model_.left.dist, R1, P1, model_.left.size(), CV_32FC1,
-                              map_left_x_, map_left_y_);
-  cv::initUndistortRectifyMap(model_.right.K, model_.right.dist, R2, P2, model_.right.size(),
-                              CV_32FC1, map_right_x_, map_right_y_);
+  cv::initUndistortRectifyMap(model_.left.K, model_.left.DistortionCoefficients(), R1, P1,
+                              model_.left.size(), CV_32FC1, map_left_x_, map_left_y_);
+  cv::initUndistortRectifyMap(model_.right.K, model_.right.DistortionCoefficients(), R2, P2,
+                              model_.right.size(), CV_32FC1, map_right_x_, map_right_y_);
 }
 
 cv::Mat StereoLocalizer::Rectify(const cv::Mat& image, int camera) const {

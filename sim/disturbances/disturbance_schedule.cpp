@@ -7,6 +7,10 @@
 namespace kitchensim::sim {
 namespace {
 
+// what a record does not have (a sensor fault has no place): NaN, an empty cell in events.csv
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+const Eigen::Vector3d kNowhere = Eigen::Vector3d::Constant(kNone);
+
 int ReadNode(const YamlNode& key, const Scene& scene, BodySpec::Type required, const char* what) {
   const std::string name = key.AsString();
   auto index = scene.Find(name);
@@ -198,7 +202,7 @@ std::vector<DisturbanceRecord> DisturbanceSchedule::BeforeStep(PhysicsWorld& wor
     world.SetBodyState(d.node, d.X_WN, d.v_W, d.w_W);
     d.done = true;
     records.push_back({std::max(t_now, d.time), d.spawn ? "spawn" : "drop",
-                       world.scene().node(d.node).name, 0.0, d.X_WN.translation()});
+                       world.scene().node(d.node).name, kNone, d.X_WN.translation()});
   }
   for (Move& m : moves_) {
     const auto& wps = m.waypoints;
@@ -222,16 +226,17 @@ std::vector<DisturbanceRecord> DisturbanceSchedule::BeforeStep(PhysicsWorld& wor
     if (!m.started && t_next_s > wps.front().first && wps.size() > 1) {
       m.started = true;
       records.push_back(
-          {wps.front().first, "move_start", name, 0.0, wps.front().second.translation()});
+          {wps.front().first, "move_start", name, kNone, wps.front().second.translation()});
     }
     if (!m.ended && t_next_s >= wps.back().first && wps.size() > 1) {
       m.ended = true;
-      records.push_back({wps.back().first, "move_end", name, 0.0, wps.back().second.translation()});
+      records.push_back(
+          {wps.back().first, "move_end", name, kNone, wps.back().second.translation()});
     }
   }
   while (light_reported_ < light_.size() && light_[light_reported_].first < t_next_s) {
     records.push_back({light_[light_reported_].first, "light", "scene",
-                       light_[light_reported_].second, Eigen::Vector3d::Zero()});
+                       light_[light_reported_].second, kNowhere});
     ++light_reported_;
   }
   for (std::size_t i = 0; i < off_.size(); ++i) {
@@ -239,11 +244,11 @@ std::vector<DisturbanceRecord> DisturbanceSchedule::BeforeStep(PhysicsWorld& wor
     if (off_[i].second.to_s <= off_[i].second.from_s) continue;
     if (!off_reported_start_[i] && off_[i].second.from_s < t_next_s) {
       off_reported_start_[i] = true;
-      records.push_back({off_[i].second.from_s, "sensor_off", off_[i].first, 0.0, {0, 0, 0}});
+      records.push_back({off_[i].second.from_s, "sensor_off", off_[i].first, kNone, kNowhere});
     }
     if (!off_reported_end_[i] && off_[i].second.to_s < t_next_s) {
       off_reported_end_[i] = true;
-      records.push_back({off_[i].second.to_s, "sensor_on", off_[i].first, 0.0, {0, 0, 0}});
+      records.push_back({off_[i].second.to_s, "sensor_on", off_[i].first, kNone, kNowhere});
     }
   }
   return records;

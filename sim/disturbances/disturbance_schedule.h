@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -73,8 +74,10 @@ struct DisturbanceRecord {
   double time_s = 0.0;
   std::string kind;     ///< drop, spawn, move_start, move_end, light, sensor_off, ...
   std::string subject;  ///< node or sensor
-  double value = 0.0;   ///< light level, drop probability; 0 otherwise
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  /// the light level; NaN (none) otherwise
+  double value = std::numeric_limits<double>::quiet_NaN();
+  /// where it happened (a drop's pose, a waypoint); NaN for light and sensor faults
+  Eigen::Vector3d p_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 /// One episode's disturbances with every random number drawn (state).

@@ -24,7 +24,7 @@ CameraSpec DefaultCameraSpec(const std::string& name) {
   if (name == "palm") {
     s.model = PinholeFromFov(320, 240, kPalmFovDeg);
     // a wide-angle lens: mild barrel distortion that perception must undo
-    s.model.dist = cv::Vec<double, 5>(-0.08, 0.012, 0.0, 0.0, 0.0);
+    s.model.dist = perception::MakeDistortion({-0.08, 0.012, 0.0, 0.0, 0.0});
     s.rate_hz = 30.0;
     s.good_range_near_m = 0.1;
     s.good_range_far_m = 0.4;
@@ -69,7 +69,7 @@ void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec) {
         2.0 * std::atan(0.5 * spec->model.width_px / spec->model.fx()) * 180.0 / std::numbers::pi;
     const double fov =
         node.Find("fov_deg") ? node.Get("fov_deg").AsDoubleIn(1.0, 170.0) : default_fov;
-    const cv::Vec<double, 5> dist = spec->model.dist;
+    const auto dist = spec->model.dist;
     spec->model = PinholeFromFov(w, h, fov);
     spec->model.dist = dist;
   }
@@ -81,12 +81,16 @@ void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec) {
   if (auto cx = node.Find("cx")) spec->model.K(0, 2) = cx->AsDoubleIn(-1e4, 1e4);
   if (auto cy = node.Find("cy")) spec->model.K(1, 2) = cy->AsDoubleIn(-1e4, 1e4);
   if (auto d = node.Find("distortion")) {
-    const std::vector<double> k = d->AsDoubles(5);
-    for (int i = 0; i < 5; ++i) {
-      if (std::abs(k[static_cast<std::size_t>(i)]) > 10.0) {
-        d->Fail("expected distortion coefficients k1, k2, p1, p2, k3 within +-10");
-      }
-      spec->model.dist[i] = k[static_cast<std::size_t>(i)];
+    // OpenCV's lengths: k1, k2, p1, p2[, k3[, k4, k5, k6[, s1 .. s4[, tauX, tauY]]]]
+    const std::vector<double> k = d->AsDoubles();
+    if (k.size() != 4 && k.size() != 5 && k.size() != 8 && k.size() != 12 && k.size() != 14) {
+      d->Fail("expected 4, 5, 8, 12 or 14 distortion coefficients (OpenCV's order), found " +
+              std::to_string(k.size()));
+    }
+    spec->model.dist = perception::MakeDistortion({});
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      if (std::abs(k[i]) > 10.0) d->Fail("expected distortion coefficients within +-10");
+      spec->model.dist[static_cast<int>(i)] = k[i];
     }
   }
   if (auto r = node.Find("rate_hz")) spec->rate_hz = r->AsDoubleIn(0.1, 1000.0);

@@ -30,7 +30,7 @@ CameraSpec DefaultCameraSpec(const std::string& name);
 ///   mount: node name              default: the camera's name
 ///   width_px, height_px: int      default 640x480 (palm 320x240)
 ///   fov_deg: horizontal field of view, or fx, fy, cx, cy [px] (not both)
-///   distortion: [k1, k2, p1, p2, k3]
+///   distortion: [k1, k2, p1, p2, k3]  4, 5, 8, 12 or 14 terms in OpenCV's order
 ///   rate_hz, exposure, read_noise [DN], shot_noise [DN], latency_s
 ///   good_range_m: [near, far]
 /// Every field is optional and overrides DefaultCameraSpec(name). Cameras `head_left`,

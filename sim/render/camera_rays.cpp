@@ -17,7 +17,8 @@ CameraRays::CameraRays(const perception::CameraModel& model) : model_(model) {
   // one batched call with the same termination as CameraModel::Normalize, so that a ray and the
   // perception side's bearing of the same pixel agree to the solver's precision
   std::vector<cv::Point2d> normalised;
-  cv::undistortPoints(pixels, normalised, model.K, model.dist, cv::noArray(), cv::noArray(),
+  cv::undistortPoints(pixels, normalised, model.K, model.DistortionCoefficients(), cv::noArray(),
+                      cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-12));
   d_C_.reserve(normalised.size());
   for (const cv::Point2d& n : normalised) {

@@ -39,7 +39,10 @@ TEST(WavFileTest, FloatWritesAndReadsBackIdentically) {
     EXPECT_EQ(back.frames, 4000);
     EXPECT_EQ(back.sample_rate_hz, 16000.0);
     EXPECT_EQ(back.samples, audio.samples);
-    EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp." + std::to_string(::getpid())));
+    for (const auto& e : std::filesystem::directory_iterator(path.parent_path())) {
+      EXPECT_EQ(e.path().filename().string().find(".kitchensim_wav_float"), std::string::npos)
+          << "a temporary file is left: " << e.path();
+    }
   }
 }
 
@@ -54,6 +57,35 @@ TEST(WavFileTest, Pcm16WritesAndReadsBackIdenticallyAndIsExtensible) {
   EXPECT_EQ(info.format & SF_FORMAT_TYPEMASK, SF_FORMAT_WAVEX);
   EXPECT_EQ(info.format & SF_FORMAT_SUBMASK, SF_FORMAT_PCM_16);
   sf_close(file);
+}
+
+// The dwChannelMask of a WAVE_FORMAT_EXTENSIBLE file's fmt chunk (RIFF header 12 bytes, fmt
+// chunk header 8, then 20 bytes of fields before the mask).
+std::uint32_t ChannelMask(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char bytes[44] = {};
+  in.read(bytes, sizeof(bytes));
+  EXPECT_EQ(std::string(bytes + 12, 4), "fmt ");
+  const auto tag = static_cast<unsigned char>(bytes[20]) | static_cast<unsigned char>(bytes[21])
+                                                               << 8;
+  EXPECT_EQ(tag, 0xFFFE) << "WAVE_FORMAT_EXTENSIBLE";
+  std::uint32_t mask = 0;
+  for (int k = 3; k >= 0; --k) mask = mask << 8 | static_cast<unsigned char>(bytes[40 + k]);
+  return mask;
+}
+
+TEST(WavFileTest, AnArraysChannelsHaveNoSpeakerPositions) {
+  // libsndfile would mark 4 channels quad (0x33) and 8 channels 7.1 (0xFF): a microphone array
+  // recording is neither; readers that map channels to speakers must leave them alone
+  for (const int channels : {2, 4, 8}) {
+    const auto path = Temp("mask" + std::to_string(channels) + ".wav");
+    const MultichannelAudio audio = Sweep(channels, 1000, true);
+    for (const WavSampleFormat format : {WavSampleFormat::kPcm16, WavSampleFormat::kFloat32}) {
+      WriteWav(path, audio, {format, true});
+      EXPECT_EQ(ChannelMask(path), 0u) << channels << " channels";
+      EXPECT_EQ(ReadWav(path).samples, audio.samples) << "still a file libsndfile reads";
+    }
+  }
 }
 
 TEST(WavFileTest, EmptyTruncatedAndForeignFilesAreInputErrors) {

@@ -9,6 +9,7 @@ kitchensim_add_test(perception_vision_test
     object_tracker_test.cpp
     palm_camera_localizer_test.cpp
     quality_monitor_test.cpp
+    opencv_stereo_calibration.cpp
     stereo_localizer_test.cpp
     synthetic_images.cpp
   LIBS kitchensim_perception)
@@ -17,5 +18,6 @@ kitchensim_add_test(perception_vision_test
 kitchensim_add_test(perception_vision_locate_test
   SOURCES
     locate_command_test.cpp
+    opencv_stereo_calibration.cpp
     synthetic_images.cpp
   LIBS kitchensim_experiment)

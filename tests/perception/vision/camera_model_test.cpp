@@ -51,7 +51,7 @@ TEST(CameraModelTest, DistortionMovesPointsOffTheOpticalAxisOnly) {
   EXPECT_NEAR(centre.y, palm.cy(), 1e-12);
   // barrel distortion (k1 < 0) pulls an off-axis point towards the centre
   CameraModel pinhole = palm;
-  pinhole.dist = {0, 0, 0, 0, 0};
+  pinhole.dist = MakeDistortion({0, 0, 0, 0, 0});
   const cv::Vec3d corner(0.5, 0.4, 1.0);
   EXPECT_LT(cv::norm(palm.Project(corner) - centre), cv::norm(pinhole.Project(corner) - centre));
 }
@@ -76,6 +76,35 @@ TEST(CameraModelTest, StereoExtrinsicsFollowStereoCalibrateConvention) {
   EXPECT_NEAR(cv::norm(p_R), 0.0, 1e-12);
   EXPECT_NEAR(p_LR[0], 0.12, 1e-12);
   EXPECT_NEAR(head.Baseline(), cv::norm(cv::Vec3d(0.12, 0.001, -0.0005)), 1e-12);
+}
+
+TEST(CameraModelTest, OpenCvsLongerDistortionModelsProjectAsOpenCvDoes) {
+  // the terms past k3 are zero unless given, and OpenCV sees only as many as are used
+  const auto five = MakeDistortion({-0.1, 0.02, 0.001, -0.002, 0.003});
+  for (int i = 5; i < CameraModel::kDistortionTerms; ++i) EXPECT_EQ(five[i], 0.0) << i;
+  CameraModel camera;
+  camera.K = cv::Matx33d(400, 0, 320, 0, 401, 240, 0, 0, 1);
+  camera.width_px = 640;
+  camera.height_px = 480;
+  camera.dist = five;
+  EXPECT_EQ(camera.DistortionTerms(), 5);
+  camera.dist[6] = 0.01;  // k5: the rational model
+  EXPECT_EQ(camera.DistortionTerms(), 8);
+  camera.dist[9] = 0.001;  // s2: thin prism
+  EXPECT_EQ(camera.DistortionTerms(), 12);
+  camera.dist[13] = 0.002;  // tauY: a tilted sensor
+  EXPECT_EQ(camera.DistortionTerms(), 14);
+  const std::vector<cv::Point3d> points = {{0.2, -0.1, 1.0}, {-0.3, 0.25, 0.9}};
+  std::vector<cv::Point2d> expected;
+  cv::projectPoints(points, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera.K, camera.dist,
+                    expected);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const cv::Point2d px = camera.Project(cv::Vec3d(points[k].x, points[k].y, points[k].z));
+    EXPECT_NEAR(px.x, expected[k].x, 1e-9);
+    EXPECT_NEAR(px.y, expected[k].y, 1e-9);
+    const cv::Vec3d u = cv::normalize(cv::Vec3d(points[k].x, points[k].y, points[k].z));
+    EXPECT_LT(cv::norm(camera.Bearing(px) - u), 1e-8);
+  }
 }
 
 }  // namespace

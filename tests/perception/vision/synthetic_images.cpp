@@ -159,12 +159,12 @@ void SyntheticImage::Capture(double light, double noise_levels, RandomStream& no
 StereoCameraModel HeadStereoModel() {
   StereoCameraModel model;
   model.left.K = cv::Matx33d(554.0, 0.0, 321.3, 0.0, 553.2, 238.1, 0.0, 0.0, 1.0);
-  model.left.dist = {-0.06, 0.03, 0.0004, -0.0003, 0.0};
+  model.left.dist = MakeDistortion({-0.06, 0.03, 0.0004, -0.0003, 0.0});
   model.left.width_px = 640;
   model.left.height_px = 480;
   model.right = model.left;
   model.right.K = cv::Matx33d(556.5, 0.0, 318.2, 0.0, 555.9, 241.4, 0.0, 0.0, 1.0);
-  model.right.dist = {-0.055, 0.025, -0.0002, 0.0005, 0.0};
+  model.right.dist = MakeDistortion({-0.055, 0.025, -0.0002, 0.0005, 0.0});
   cv::Matx33d R;
   cv::Rodrigues(cv::Vec3d(0.004, -0.008, 0.003), R);
   model.R = R;
@@ -176,7 +176,7 @@ StereoCameraModel HeadStereoModel() {
 CameraModel PalmCameraModel() {
   CameraModel model;
   model.K = cv::Matx33d(170.0, 0.0, 159.5, 0.0, 170.0, 119.5, 0.0, 0.0, 1.0);
-  model.dist = {-0.28, 0.09, 0.0, 0.0, -0.012};
+  model.dist = MakeDistortion({-0.28, 0.09, 0.0, 0.0, -0.012});
   model.width_px = 320;
   model.height_px = 240;
   return model;

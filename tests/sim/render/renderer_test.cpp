@@ -37,7 +37,7 @@ perception::CameraModel DistortedCamera() {
   m.K(1, 1) = 0.98 * m.K(0, 0);
   m.K(0, 2) += 3.0;
   m.K(1, 2) -= 2.0;
-  m.dist = cv::Vec<double, 5>(-0.12, 0.03, 0.002, -0.0015, -0.004);
+  m.dist = perception::MakeDistortion({-0.12, 0.03, 0.002, -0.0015, -0.004});
   return m;
 }
 
