@@ -5,13 +5,24 @@ add_library(kitchensim_experiment
   collision_monitor.cpp
   episode.cpp
   episode_audio.cpp
+  episode_view.cpp
   event_log.cpp
+  external_program.cpp
+  frame_export.cpp
+  frame_options.cpp
+  image_files.cpp
+  load_warnings.cpp
+  output_format.cpp
+  resolved_configuration.cpp
   run_manifest.cpp
+  run_summary.cpp
   scenario.cpp
   scenario_audio.cpp
   task_config.cpp
   task_runner.cpp
+  trace_columns.cpp
   trace_recorder.cpp
+  trace_states.cpp
   commands/commands.cpp
   commands/export_command.cpp
   commands/run_command.cpp
@@ -46,3 +57,14 @@ target_compile_definitions(kitchensim_experiment PRIVATE KITCHENSIM_ASSETS_DIR="
 add_executable(kitchensim main.cpp)
 kitchensim_target_defaults(kitchensim)
 target_link_libraries(kitchensim PRIVATE kitchensim_experiment)
+
+# `cmake --install build [--prefix P]`: the binary in P/bin, the assets it reads by default in
+# P/share/kitchensim/assets (found relative to the binary; KITCHENSIM_ASSETS overrides), the
+# plotting scripts in P/share/kitchensim/scripts
+install(TARGETS kitchensim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kitchensim/assets)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot-run ${PROJECT_SOURCE_DIR}/scripts/plot-sweep
+        ${PROJECT_SOURCE_DIR}/scripts/frame-strip
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/kitchensim/scripts)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/kitchensim_plotting.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/kitchensim/scripts)

@@ -13,6 +13,13 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   CLI::App app{"kitchensim: a kitchen robot simulator for dynamic decision making", "kitchensim"};
   app.set_version_flag("--version", std::string("kitchensim ") + kVersion);
   app.require_subcommand(0, 1);
+  // set before the commands are added: each inherits it, so every --help ends with it
+  app.footer(
+      "Exit codes: 0 the command did its job (for listen, render and export whatever the\n"
+      "task's outcome); 3 run or replay completed an episode whose task failed (all its files\n"
+      "written); 2 invalid input or usage, or an output that cannot be written (the message\n"
+      "names the file, the line and key where known, and the reason); 1 an internal error of\n"
+      "kitchensim only.");
   CommandContext context{out, err};
   AddAllCommands(app, context);
 

@@ -8,6 +8,7 @@
 #include "cli/event_log.h"
 #include "cli/run_manifest.h"
 #include "cli/task_runner.h"
+#include "cli/trace_columns.h"
 #include "cli/trace_recorder.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
@@ -29,10 +30,9 @@ std::vector<PoseColumns> DeclarePoseColumns(const sim::Scene& scene, TraceRecord
   for (int i = 0; i < static_cast<int>(scene.nodes().size()); ++i) {
     const sim::SceneNode& n = scene.node(i);
     if (!n.body || n.body->type == sim::BodySpec::Type::kStatic) continue;
-    const int first = trace.AddColumn(n.name + "_x_m");
-    for (const char* suffix : {"_y_m", "_z_m", "_qw", "_qx", "_qy", "_qz"}) {
-      trace.AddColumn(n.name + suffix);
-    }
+    const auto names = PoseColumnNames(n.name);
+    const int first = trace.AddColumn(names[0]);
+    for (std::size_t k = 1; k < names.size(); ++k) trace.AddColumn(names[k]);
     out.push_back({i, first});
   }
   return out;
@@ -61,7 +61,7 @@ RobotColumns DeclareRobotColumns(const sim::Scene& scene, int robot_index,
   const std::string p = placement.name + "_";
   RobotColumns c;
   for (const std::string& joint : robot.joint_names()) {
-    const int col = trace.AddColumn(p + joint + "_q");
+    const int col = trace.AddColumn(JointPositionColumn(placement, joint));
     if (c.first_joint < 0) c.first_joint = col;
   }
   if (auto tcp = scene.Find(placement.prefix + "tcp")) {
@@ -107,6 +107,8 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   sim::PhysicsWorld world(scene, scenario.physics);
   sim::DisturbanceSchedule disturbances(scenario.disturbances, random.Derive("disturbances"));
   summary.sampled = disturbances.sampled();
+  summary.policy = ResolvedPolicy(scenario, overrides.policy);
+  summary.configuration_hash = ConfigurationHash(scenario, IdentityOf(summary, duration));
   disturbances.Begin(world);
 
   // every robot of the scene stands in its zero configuration, held by its joint motors, until
@@ -125,12 +127,10 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   // the case study's task on the first robot, when the scenario has one
   std::unique_ptr<TaskRunner> task;
   if (scenario.task && !robots.empty()) {
-    const std::string policy = overrides.policy == "none" || overrides.policy.empty()
-                                   ? scenario.task->policy
-                                   : overrides.policy;
     task = std::make_unique<TaskRunner>(*scenario.task, scenario.cameras, world, *robots.front(),
-                                        summary.seed, *control::TaskPolicyFromName(policy));
+                                        summary.seed, *control::TaskPolicyFromName(summary.policy));
     task->set_profile(profile);
+    task->set_frame_sink(outputs.frames);
     task->Begin();
     task->DeclareColumns(trace);
   }
@@ -151,7 +151,8 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   const long n_ticks = std::lround(duration * scenario.control_rate_hz);
   summary.outcome = "completed";
   for (long tick = 1; tick <= n_ticks; ++tick) {
-    const double t_tick = tick * control_dt;
+    // tick / rate is the double nearest the tick's time (tick * dt drifts: 0.35000000000000003)
+    const double t_tick = static_cast<double>(tick) / scenario.control_rate_hz;
     if (overrides.deadline && std::chrono::steady_clock::now() > *overrides.deadline) {
       summary.outcome = "failed";
       summary.failure_reason = "wall-time limit";
@@ -178,8 +179,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
         if (collisions) {
           for (const Collision& c : collisions->Update(world.time(), robots.front()->Contacts(),
                                                        robots.front()->Pads())) {
-            events.Add({c.time_s, "collision", c.link, c.node, "", c.force_N,
-                        Eigen::Vector3d::Zero(), ""});
+            events.Add({c.time_s, "collision", c.link, c.node, "", c.force_N, kNoPoint, ""});
             if (first_collision.empty()) first_collision = c.link + " with " + c.node;
           }
         }
@@ -245,6 +245,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     if (task_done_s && t_tick >= *task_done_s + 0.5) break;
   }
   if (task) {
+    summary.has_task = true;
     const TaskCounts& c = task->counts();
     summary.switches = c.switches;
     summary.corrections = c.corrections;
@@ -275,6 +276,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   summary.sim_time_s = world.time();
   summary.physics_steps = world.step_count();
 
+  if (outputs.trace_text) *outputs.trace_text = trace.ToCsv();
   if (!outputs.dir.empty()) {
     if (outputs.trace) WriteFileAtomically(outputs.dir / "trace.csv", trace.ToCsv());
     if (outputs.events) WriteFileAtomically(outputs.dir / "events.csv", events.ToCsv());

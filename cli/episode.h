@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/episode_profile.h"
+#include "cli/frame_sink.h"
 #include "cli/scenario.h"
 #include "perception/audio/wav_file.h"
 
@@ -26,6 +27,10 @@ struct EpisodeOutputs {
   /// without `dir`; a scenario without an array is then an InputError.
   std::filesystem::path wav;
   perception::WavSampleFormat wav_format = perception::WavSampleFormat::kFloat32;
+  /// Receives every camera frame delivered to perception (null: none; see FrameSink).
+  FrameSink* frames = nullptr;
+  /// When set, also receives trace.csv's text (what `render` and `export` rebuild a time from).
+  std::string* trace_text = nullptr;
 };
 
 /// The decision policies an episode can run under (today only `none`: the case study adds its
@@ -48,14 +53,17 @@ struct EpisodeOverrides {
 /// What came of an episode: one summary row.
 struct EpisodeSummary {
   std::uint64_t seed = 0;
-  std::string outcome;         ///< completed | failed
-  std::string failure_reason;  ///< empty on success
+  std::string policy;              ///< as resolved: the override, else the task's, else none
+  std::string configuration_hash;  ///< ConfigurationHash of the episode (run.json's)
+  std::string outcome;             ///< completed | failed
+  std::string failure_reason;      ///< empty on success
   double sim_time_s = 0.0;
   long physics_steps = 0;
   long control_ticks = 0;
   std::size_t impacts = 0;
   std::size_t disturbances = 0;
   // the task's figures (scenarios with a `task:`)
+  bool has_task = false;
   int switches = 0;                     ///< approach switches between the cameras
   int corrections = 0;                  ///< corrective vertical and lateral moves
   int transitions = 0;                  ///< Petri-net transitions fired

@@ -5,29 +5,23 @@
 
 namespace kitchensim::cli {
 
+EpisodeIdentity IdentityOf(const EpisodeSummary& summary, double duration_s) {
+  return {summary.seed, summary.policy, duration_s, summary.sampled};
+}
+
 std::string RunManifest(const Scenario& scenario, const EpisodeSummary& summary,
                         double duration_s) {
   JsonWriter w;
   w.BeginObject();
   w.Key("program").String("kitchensim");
   w.Key("version").String(kVersion);
-  w.Key("scenario").String(scenario.file.string());
+  w.Key("git_commit").String(BuildCommit());
+  w.Key("scenario").String(std::filesystem::absolute(scenario.file).lexically_normal().string());
   w.Key("seed").Integer(static_cast<long long>(summary.seed));
-  w.Key("configuration").BeginObject();
-  w.Key("name").String(scenario.name);
-  w.Key("scene").String(scenario.scene_file.string());
-  w.Key("duration_s").Number(duration_s);
-  w.Key("physics").BeginObject();
-  w.Key("rate_hz").Number(scenario.physics.rate_hz);
-  w.Key("solver_iterations").Integer(scenario.physics.solver_iterations);
-  w.Key("impact_threshold_Ns").Number(scenario.physics.impact_threshold_Ns);
-  w.Key("impact_rise_factor").Number(scenario.physics.impact_rise_factor);
-  w.Key("impact_refractory_s").Number(scenario.physics.impact_refractory_s);
-  w.Key("impact_min_speed_mps").Number(scenario.physics.impact_min_speed_mps);
-  w.Key("collision_margin_m").Number(scenario.physics.collision_margin_m);
-  w.EndObject();
-  w.Key("control").BeginObject().Key("rate_hz").Number(scenario.control_rate_hz).EndObject();
-  w.EndObject();
+  w.Key("policy").String(summary.policy);
+  w.Key("configuration_hash").String(summary.configuration_hash);
+  w.Key("configuration");
+  WriteResolvedConfiguration(w, scenario, IdentityOf(summary, duration_s));
   w.Key("sampled").BeginObject();
   for (const auto& [name, value] : summary.sampled) w.Key(name).Number(value);
   w.EndObject();
@@ -36,6 +30,7 @@ std::string RunManifest(const Scenario& scenario, const EpisodeSummary& summary,
   w.Key("failure_reason").String(summary.failure_reason);
   w.Key("sim_time_s").Number(summary.sim_time_s);
   w.Key("physics_steps").Integer(summary.physics_steps);
+  w.Key("control_ticks").Integer(summary.control_ticks);
   w.Key("impacts").Integer(static_cast<long long>(summary.impacts));
   w.Key("disturbances").Integer(static_cast<long long>(summary.disturbances));
   w.EndObject();

@@ -16,7 +16,17 @@ const std::vector<std::string>& KnownSensorNames() {
 }
 
 std::filesystem::path AssetsDirectory() {
-  if (const char* env = std::getenv("KITCHENSIM_ASSETS")) return env;
+  if (const char* env = std::getenv("KITCHENSIM_ASSETS"); env && *env) return env;
+  // installed: PREFIX/bin/kitchensim next to PREFIX/share/kitchensim/assets (relocatable: the
+  // prefix is wherever the binary is now)
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share" / "kitchensim" / "assets";
+    if (std::filesystem::is_directory(installed, ec)) return installed;
+  }
+  // a build tree: the sources it was built from
   return std::filesystem::path(KITCHENSIM_ASSETS_DIR);
 }
 

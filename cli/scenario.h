@@ -60,7 +60,9 @@ Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenar
 
 /// The default scenario shipped in assets (assets/scenarios/default.yaml).
 std::filesystem::path DefaultScenarioPath();
-/// The assets folder: $KITCHENSIM_ASSETS if set, else the source tree's assets/.
+/// The assets folder: $KITCHENSIM_ASSETS if set; else, for an installed binary
+/// (PREFIX/bin/kitchensim), PREFIX/share/kitchensim/assets; else the source tree's assets/
+/// that the build came from.
 std::filesystem::path AssetsDirectory();
 
 }  // namespace kitchensim::cli

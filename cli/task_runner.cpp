@@ -197,6 +197,7 @@ void TaskRunner::Sense(double t_s, const sim::DisturbanceSchedule& disturbances)
         if (profile_) profile_->camera_rays += c->spec.model.width_px * c->spec.model.height_px;
       }
       for (sim::CameraFrame& f : c->sensor.Deliver(t_s, faults)) {
+        if (frame_sink_) frame_sink_->Deliver(f);
         c->latest = std::move(f);
       }
     }
@@ -353,7 +354,7 @@ void TaskRunner::Tick(double t_s, double dt, const sim::DisturbanceSchedule& dis
 
   // events: transitions fired, the decisions that fired them, notes
   for (const auto& f : executive_.fired()) {
-    events.Add({t_s, "transition", f.transition, f.from, f.to, 0.0, Eigen::Vector3d::Zero(), ""});
+    events.Add({t_s, "transition", f.transition, f.from, f.to, kNoValue, kNoPoint, ""});
     ++counts_.transitions;
     if (IsApproachSwitch(f.transition)) ++counts_.switches;
     if (f.to == "move_vertical" || f.to == "move_lateral") ++counts_.corrections;
@@ -361,11 +362,11 @@ void TaskRunner::Tick(double t_s, double dt, const sim::DisturbanceSchedule& dis
   for (const auto& d : executive_.decisions()) {
     if (!d.fires()) continue;
     const auto& c = d.candidates[d.chosen];
-    events.Add({t_s, "decision", c.transition, d.place, c.target, c.utility,
-                Eigen::Vector3d::Zero(), control::decision::DescribeDecision(d)});
+    events.Add({t_s, "decision", c.transition, d.place, c.target, c.utility, kNoPoint,
+                control::decision::DescribeDecision(d)});
   }
   for (const std::string& note : executive_.notes()) {
-    events.Add({t_s, "note", "report", config_.object_node, "", 0.0,
+    events.Add({t_s, "note", "report", config_.object_node, "", kNoValue,
                 world_.world_pose(object_node_).translation(), note});
   }
 

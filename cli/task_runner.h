@@ -6,6 +6,7 @@
 
 #include "cli/episode_profile.h"
 #include "cli/event_log.h"
+#include "cli/frame_sink.h"
 #include "cli/task_config.h"
 #include "cli/trace_recorder.h"
 #include "control/task/task_executive.h"
@@ -54,6 +55,8 @@ class TaskRunner {
   bool done() const { return executive_.done(); }
   /// Stage timing for the episode benchmark (null: none).
   void set_profile(EpisodeProfile* profile) { profile_ = profile; }
+  /// Receives every frame a camera delivers, before perception reads it (null: none).
+  void set_frame_sink(FrameSink* sink) { frame_sink_ = sink; }
   const TaskCounts& counts() const { return counts_; }
   const control::TaskExecutive& executive() const { return executive_; }
 
@@ -88,6 +91,7 @@ class TaskRunner {
       c_force_ = -1;
   std::vector<std::string> resource_ids_;
   EpisodeProfile* profile_ = nullptr;
+  FrameSink* frame_sink_ = nullptr;
 };
 
 }  // namespace kitchensim::cli

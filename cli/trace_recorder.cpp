@@ -17,7 +17,9 @@ int TraceRecorder::AddColumn(const std::string& name) {
 
 void TraceRecorder::BeginRow() { rows_.emplace_back(names_.size()); }
 
-void TraceRecorder::Set(int column, double value) { rows_.back().at(column) = FormatDouble(value); }
+void TraceRecorder::Set(int column, double value) {
+  rows_.back().at(column) = FormatOptionalDouble(value);
+}
 
 void TraceRecorder::Set(int column, const std::string& text) { rows_.back().at(column) = text; }
 

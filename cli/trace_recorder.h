@@ -16,6 +16,7 @@ class TraceRecorder {
 
   /// Starts a new row; cells default to empty.
   void BeginRow();
+  /// NaN, a value that does not exist, is an empty cell.
   void Set(int column, double value);
   void Set(int column, const std::string& text);
 

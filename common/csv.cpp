@@ -39,29 +39,59 @@ std::string CsvRow(const std::vector<std::string>& fields) {
   return line + "\n";
 }
 
-std::vector<std::string> SplitCsvRow(std::string_view line) {
-  std::vector<std::string> fields(1);
+namespace {
+
+struct Record {
+  std::vector<std::string> fields;
+  int line = 1;  // where it starts
+};
+
+// The RFC 4180 records of `text`: quoted fields may hold commas, doubled quotes and newlines;
+// a blank line is no record.
+std::vector<Record> Records(std::string_view text) {
+  std::vector<Record> records;
+  Record record{{std::string()}, 1};
   bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
+  bool any = false;  // the record holds something
+  int line = 1;
+  auto finish = [&] {
+    if (any) records.push_back(std::move(record));
+    record = Record{{std::string()}, line};
+    any = false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        record.fields.back() += '"';
         ++i;
       } else if (c == '"') {
         quoted = false;
       } else {
-        fields.back() += c;
+        record.fields.back() += c;
       }
     } else if (c == '"') {
-      quoted = true;
+      quoted = any = true;
     } else if (c == ',') {
-      fields.emplace_back();
-    } else if (c != '\n' && c != '\r') {
-      fields.back() += c;
+      record.fields.emplace_back();
+      any = true;
+    } else if (c == '\n') {
+      finish();
+    } else if (c != '\r') {
+      record.fields.back() += c;
+      any = true;
     }
   }
-  return fields;
+  finish();
+  return records;
+}
+
+}  // namespace
+
+std::vector<std::string> SplitCsvRow(std::string_view line) {
+  std::vector<Record> records = Records(line);
+  return records.empty() ? std::vector<std::string>(1) : std::move(records.front().fields);
 }
 
 std::optional<std::size_t> CsvTable::Column(std::string_view name) const {
@@ -72,56 +102,20 @@ std::optional<std::size_t> CsvTable::Column(std::string_view name) const {
 }
 
 CsvTable ParseCsvTable(std::string_view text, const std::string& source) {
+  std::vector<Record> records = Records(text);
+  if (records.empty()) throw InputError(source, 0, "", "expected a CSV header, found nothing");
   CsvTable table;
-  std::vector<std::string> record(1);
-  bool quoted = false;
-  bool any = false;  // the record holds something (a blank line is no record)
-  int line = 1, record_line = 1;
-  auto finish = [&] {
-    if (any) {
-      if (table.header.empty()) {
-        table.header = std::move(record);
-      } else if (record.size() != table.header.size()) {
-        throw InputError(source, record_line, "",
-                         "expected " + std::to_string(table.header.size()) +
-                             " fields as in the header, found " + std::to_string(record.size()));
-      } else {
-        table.rows.push_back(std::move(record));
-        table.lines.push_back(record_line);
-      }
+  table.header = std::move(records.front().fields);
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    if (records[r].fields.size() != table.header.size()) {
+      throw InputError(source, records[r].line, "",
+                       "expected " + std::to_string(table.header.size()) +
+                           " fields as in the header, found " +
+                           std::to_string(records[r].fields.size()));
     }
-    record.assign(1, std::string());
-    any = false;
-    record_line = line;
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') ++line;
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        record.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        record.back() += c;
-      }
-      continue;
-    }
-    if (c == '"') {
-      quoted = any = true;
-    } else if (c == ',') {
-      record.emplace_back();
-      any = true;
-    } else if (c == '\n') {
-      finish();
-    } else if (c != '\r') {
-      record.back() += c;
-      any = true;
-    }
+    table.rows.push_back(std::move(records[r].fields));
+    table.lines.push_back(records[r].line);
   }
-  finish();
-  if (table.header.empty()) throw InputError(source, 0, "", "expected a CSV header, found nothing");
   return table;
 }
 

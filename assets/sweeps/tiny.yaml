@@ -1,11 +1,14 @@
-# A sweep that runs in seconds: 12 short episodes on a grid of two durations.
-# Run: kitchensim sweep assets/sweeps/tiny.yaml --jobs 2 --out out/tiny
+# The first sweep to run: 6 draws of the quick case study (cameras at 160 x 120) under the
+# paper's global decision and the palm-camera-only baseline, on the same draws (12 episodes,
+# under a minute at --jobs 2). The can's start varies across A and the mug falls at a random
+# time: success per bin of each (success_*.png) and the task's times (time_distribution.png).
+# Run: kitchensim sweep assets/sweeps/tiny.yaml --jobs 2 --out out/sweep
+#      scripts/plot-sweep out/sweep
 name: tiny
-scenario: ../scenarios/default.yaml
-episodes: 12
+scenario: ../scenarios/quick_case_study.yaml
+episodes: 6
 seed: 7
-policies: [none]
+policies: [global, hand-only]
 parameters:
-  duration_s: {grid: [0.5, 1.0]}
-  disturbances[0].drop.pose.xyz[2]: {uniform: [1.1, 1.4]}
-  disturbances[0].drop.time: {uniform: [0.1, 0.5]}
+  task.start.xyz[1]: {uniform: [0.0, 0.16]}
+  disturbances[0].drop.time: {uniform: [1.0, 3.0]}

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/output_format.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
@@ -84,6 +85,7 @@ Sweep ParseSweep(const std::string& text) {
 }
 
 void Run(const FuzzyOptions& options, CommandContext& context) {
+  if (!options.out.empty()) CheckOutputExtension(options.out, "--out", {".csv"}, "CSV");
   const control::fuzzy::RuleBase rules = control::fuzzy::RuleBase::LoadFile(options.rules);
   control::fuzzy::FuzzyValues inputs;
   for (const std::string& set : options.sets) {

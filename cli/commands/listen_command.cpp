@@ -4,6 +4,8 @@
 #include <memory>
 
 #include "cli/episode.h"
+#include "cli/load_warnings.h"
+#include "cli/output_format.h"
 #include "cli/scenario.h"
 #include "common/input_error.h"
 
@@ -19,10 +21,12 @@ struct ListenOptions {
 };
 
 void RunListen(const ListenOptions& options, CommandContext& context) {
+  CheckOutputExtension(options.out, "--out", {".wav"}, "WAV");
   const std::filesystem::path path =
       options.scenario.empty() ? DefaultScenarioPath() : std::filesystem::path(options.scenario);
   sim::MeshCache meshes;
   const Scenario scenario = LoadScenario(path, meshes);
+  PrintUrdfWarnings(*scenario.scene, context.err);
   if (!scenario.audio.enabled) {
     throw InputError(
         scenario.file.string(), 0, "audio",
@@ -48,10 +52,9 @@ void RunListen(const ListenOptions& options, CommandContext& context) {
                 options.out.c_str(), scenario.audio.array.p_MMic.size(),
                 scenario.audio.acoustics.sample_rate_hz, options.format.c_str(), s.impacts);
   context.out << line;
-  if (s.outcome == "failed") {
-    context.out << "  outcome: failed (" << s.failure_reason << ")\n";
-    context.exit_code = 1;
-  }
+  // the recording is what was asked for; the task's outcome is reported, not an error
+  if (!s.failure_reason.empty())
+    context.out << "  task: " << s.outcome << " (" << s.failure_reason << ")\n";
 }
 
 }  // namespace
@@ -61,10 +64,13 @@ void AddListenCommand(CLI::App& app, CommandContext& context) {
   CLI::App* command = app.add_subcommand(
       "listen",
       "Run an episode and write what its microphone array heard as a multichannel WAV file\n"
-      "(one channel per microphone, full scale 20 Pa); `localize` reads it back.");
+      "(one channel per microphone, full scale 20 Pa, channel mask 0); `localize` reads it\n"
+      "back.\n"
+      "Exit codes: 0 written (whatever the task's outcome), 2 invalid input or an unwritable\n"
+      "output, 1 internal error.");
   command->add_option("scenario", options->scenario,
                       "Scenario file (YAML); without it the default scenario shipped in assets");
-  command->add_option("--out", options->out, "the WAV file to write")->required();
+  command->add_option("--out", options->out, "the WAV file to write (.wav)")->required();
   command->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
   command->add_option("--duration", options->duration_s, "Simulated duration in seconds")
       ->check(CLI::PositiveNumber);

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "cli/output_format.h"
+#include "cli/scenario.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
@@ -20,7 +22,7 @@ struct LocalizeOptions {
   std::string recording;
   std::string array;
   std::string out;
-  std::string classifier = KITCHENSIM_ASSETS_DIR "/audio/sound_classifier.yaml";
+  std::string classifier = (AssetsDirectory() / "audio" / "sound_classifier.yaml").string();
 };
 
 std::string EventsCsv(const std::vector<perception::SoundEvent>& events) {
@@ -39,6 +41,7 @@ std::string EventsCsv(const std::vector<perception::SoundEvent>& events) {
 }
 
 void RunLocalize(const LocalizeOptions& options, CommandContext& context) {
+  if (!options.out.empty()) CheckOutputExtension(options.out, "--out", {".csv"}, "CSV");
   const perception::MicrophoneArray array = perception::LoadMicrophoneArray(options.array);
   const perception::SoundClassifier classifier =
       perception::LoadSoundClassifier(options.classifier);

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/output_format.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "control/petri/net_export.h"
@@ -33,6 +34,13 @@ std::vector<std::string> Findings(const control::petri::PetriNet& net) {
 }
 
 void Run(const NetOptions& options, CommandContext& context) {
+  if (!options.out.empty()) {
+    if (options.format == "text") CheckOutputExtension(options.out, "--out", {".txt"}, "text");
+    if (options.format == "dot") CheckOutputExtension(options.out, "--out", {".dot", ".gv"}, "DOT");
+    if (options.format == "pnml") {
+      CheckOutputExtension(options.out, "--out", {".pnml", ".xml"}, "PNML");
+    }
+  }
   const control::petri::PetriNet net = control::petri::LoadNetFile(options.task);
   std::string text;
   if (options.format == "text") {
@@ -60,12 +68,16 @@ void Run(const NetOptions& options, CommandContext& context) {
 void AddNetCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<NetOptions>();
   CLI::App* command = app.add_subcommand(
-      "net", "Validate a Petri-net task and print it with its conflicts and dead ends");
+      "net",
+      "Validate a Petri-net task and print it with its conflicts and dead ends. Exit codes: 0\n"
+      "printed, 2 invalid input or an unwritable output, 1 internal error.");
   command->add_option("task", options->task, "the task net (YAML)")->required();
   command->add_option("--format", options->format, "text, dot (Graphviz) or pnml (ISO/IEC 15909-2)")
       ->check(CLI::IsMember({"text", "dot", "pnml"}))
       ->capture_default_str();
-  command->add_option("--out", options->out, "write here (atomically) instead of standard output");
+  command->add_option("--out", options->out,
+                      "write here (atomically; .txt, .dot or .gv, .pnml or .xml as --format says) "
+                      "instead of standard output");
   command->callback([options, &context]() { Run(*options, context); });
 }
 

@@ -3,21 +3,20 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
 
-#include "cli/scenario.h"
-#include "common/atomic_file.h"
+#include "cli/episode_view.h"
+#include "cli/image_files.h"
+#include "cli/load_warnings.h"
+#include "cli/output_format.h"
+#include "common/csv.h"
 #include "common/input_error.h"
-#include "common/random.h"
 #include "perception/vision/calibration_file.h"
-#include "sim/physics/physics_world.h"
 #include "sim/render/camera_config.h"
 #include "sim/render/camera_sensor.h"
 #include "sim/render/renderer.h"
 #include "sim/scene/pose_yaml.h"
-#include "sim/scene/scene_loader.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -28,22 +27,9 @@ struct RenderOptions {
   std::string file;
   std::string camera;
   double time_s = 0.0;
+  std::optional<std::uint64_t> seed;
   std::string out, depth, ids, calib, stereo_calib, pose;
 };
-
-void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) {
-    throw std::runtime_error("cannot encode " + path.string() + " as PNG");
-  }
-  WriteFileAtomically(path, std::string(bytes.begin(), bytes.end()));
-}
-
-void CheckPngPath(const std::string& path, const std::string& option) {
-  if (std::filesystem::path(path).extension() != ".png") {
-    throw InputError(kCommandLine, 0, option, "expected a .png file name, found '" + path + "'");
-  }
-}
 
 // --pose x,y,z,roll,pitch,yaw: a camera body frame (x forward, y left, z up) in the world, angles
 // in degrees (R = Rz(yaw) Ry(pitch) Rx(roll)); returns the optical frame C of that camera.
@@ -77,45 +63,21 @@ Eigen::Isometry3d ParsePose(const std::string& text) {
   return X_WB * X_BC;
 }
 
-cv::Mat DepthMillimetres(const cv::Mat& depth_C) {
-  cv::Mat out(depth_C.size(), CV_16U);
-  for (int v = 0; v < depth_C.rows; ++v) {
-    for (int u = 0; u < depth_C.cols; ++u) {
-      const double mm = std::round(1000.0 * depth_C.at<float>(v, u));
-      out.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::clamp(mm, 0.0, 65535.0));
-    }
-  }
-  return out;
-}
-
-cv::Mat IdsPlusOne(const cv::Mat& ids) {
-  cv::Mat out(ids.size(), CV_16U);
-  for (int v = 0; v < ids.rows; ++v) {
-    for (int u = 0; u < ids.cols; ++u) {
-      out.at<std::uint16_t>(v, u) =
-          static_cast<std::uint16_t>(std::clamp(ids.at<int>(v, u) + 1, 0, 65535));
-    }
-  }
-  return out;
-}
-
 void Run(const RenderOptions& o, CommandContext& context) {
-  CheckPngPath(o.out, "--out");
-  if (!o.depth.empty()) CheckPngPath(o.depth, "--depth");
-  if (!o.ids.empty()) CheckPngPath(o.ids, "--ids");
-  sim::MeshCache meshes;
-  // a scenario names its scene; a bare scene file renders too (with --pose)
-  const YamlNode root = YamlNode::LoadFile(o.file);
-  std::optional<Scenario> scenario;
-  std::shared_ptr<const sim::Scene> scene;
-  if (root.IsMap() && root.Has("scene")) {
-    scenario = LoadScenario(o.file, meshes);
-    scene = scenario->scene;
-  } else {
-    scene = std::make_shared<const sim::Scene>(sim::LoadScene(o.file, meshes));
+  CheckOutputExtension(o.out, "--out", {".png"}, "PNG");
+  if (!o.depth.empty()) CheckOutputExtension(o.depth, "--depth", {".png"}, "16-bit PNG");
+  if (!o.ids.empty()) CheckOutputExtension(o.ids, "--ids", {".png"}, "16-bit PNG");
+  const std::vector<std::string> yaml = {".yml", ".yaml"};
+  if (!o.calib.empty()) CheckOutputExtension(o.calib, "--calib", yaml, "OpenCV FileStorage YAML");
+  if (!o.stereo_calib.empty()) {
+    CheckOutputExtension(o.stereo_calib, "--stereo-calib", yaml, "OpenCV FileStorage YAML");
   }
+  sim::MeshCache meshes;
+  const std::unique_ptr<EpisodeView> view = EpisodeView::Open(o.file, o.time_s, o.seed, meshes);
+  PrintUrdfWarnings(view->scene(), context.err);
+  const sim::Scene& scene = view->scene();
   const std::vector<sim::CameraSpec> cameras =
-      scenario ? scenario->cameras : sim::ReadCameraSpecs(nullptr, *scene);
+      view->scenario() ? view->scenario()->cameras : sim::ReadCameraSpecs(nullptr, scene);
   auto find_camera = [&](const std::string& name) -> std::optional<sim::CameraSpec> {
     for (const sim::CameraSpec& c : cameras) {
       if (c.name == name) return c;
@@ -133,61 +95,57 @@ void Run(const RenderOptions& o, CommandContext& context) {
   }
   if (!spec) spec = sim::DefaultCameraSpec(o.camera);
 
-  // simulate to the requested time
-  const std::uint64_t seed = scenario ? scenario->seed : 1;
-  sim::PhysicsWorld world(*scene, scenario ? scenario->physics : sim::PhysicsConfig{});
-  std::optional<sim::DisturbanceSchedule> disturbances;
-  if (scenario) {
-    disturbances.emplace(scenario->disturbances, RandomStream(seed).Derive("disturbances"));
-    disturbances->Begin(world);
-  }
-  while (world.time() < o.time_s - 1e-9) {
-    if (disturbances) disturbances->BeforeStep(world, world.time() + world.dt());
-    world.Step();
-  }
-  if (disturbances && disturbances->faults().IsDown(spec->name, o.time_s)) {
-    context.err << "camera " << spec->name << " is switched off at t = " << o.time_s
-                << " s: no frame\n";
-    context.exit_code = 1;
-    return;
+  // the episode's state at the time asked for
+  const WorldState state = view->At(o.time_s);
+  if (view->states() && view->states()->faults().IsDown(spec->name, state.time_s)) {
+    std::ostringstream m;
+    m << "camera " << spec->name << " is switched off at t = " << state.time_s
+      << " s in this episode (a sensor_off disturbance): it took no frame";
+    throw InputError(kCommandLine, 0, "--time", m.str());
   }
 
   // render
-  auto geometry = std::make_shared<const sim::RenderGeometry>(*scene);
+  auto geometry = std::make_shared<const sim::RenderGeometry>(scene);
   sim::Renderer renderer(geometry);
-  for (int i = 0; i < static_cast<int>(scene->nodes().size()); ++i) {
-    const int owner = scene->BodyOwner(i);
-    if (owner >= 0 && scene->node(owner).body->type != sim::BodySpec::Type::kStatic) {
-      renderer.SetVisible(i, world.IsBodyEnabled(owner));
-    }
+  for (int i = 0; i < static_cast<int>(scene.nodes().size()); ++i) {
+    renderer.SetVisible(i, state.visible[static_cast<std::size_t>(i)]);
   }
-  renderer.SetPoses(world.world_poses());
+  renderer.SetPoses(state.X_WN);
   auto mount_pose = [&](const sim::CameraSpec& c) {
-    return world.world_pose(*scene->Find(c.mount));
+    return state.X_WN[static_cast<std::size_t>(*scene.Find(c.mount))];
   };
   const bool posed = !o.pose.empty();
   const Eigen::Isometry3d X_WC = posed ? ParsePose(o.pose) : mount_pose(*spec);
-  const double light = disturbances ? disturbances->LightLevel(o.time_s) : 1.0;
   const sim::CameraRays rays(spec->model);
-  sim::RenderedView view;
-  renderer.Render(rays, X_WC, light, &view);
-  const auto index = static_cast<std::uint64_t>(std::llround(o.time_s * spec->rate_hz));
-  const cv::Mat bgr =
-      sim::ExposeImage(view.radiance_rgb, *spec, sim::CameraFrameSeed(seed, spec->name, index));
+  sim::RenderedView rendered;
+  renderer.Render(rays, X_WC, state.light_level, &rendered);
+  // the noise of the camera's frame at that time, as the episode's camera drew it
+  const auto index = static_cast<std::uint64_t>(std::llround(state.time_s * spec->rate_hz));
+  const cv::Mat bgr = sim::ExposeImage(rendered.radiance_rgb, *spec,
+                                       sim::CameraFrameSeed(view->seed(), spec->name, index));
 
   // outputs, each written atomically
   WritePng(o.out, bgr);
-  if (!o.depth.empty()) WritePng(o.depth, DepthMillimetres(view.depth_C));
-  if (!o.ids.empty()) WritePng(o.ids, IdsPlusOne(view.ids));
-  const std::filesystem::path calib = o.calib.empty()
+  if (!o.depth.empty()) WritePng(o.depth, DepthMillimetres(rendered.depth_C));
+  if (!o.ids.empty()) WritePng(o.ids, IdsPlusOne(rendered.ids));
+  // the calibration beside the image, unless the image goes to a device or a FIFO (there is
+  // no "beside" /dev/null)
+  std::error_code ec;
+  const std::filesystem::file_status out_status = std::filesystem::status(o.out, ec);
+  const bool beside =
+      !std::filesystem::exists(out_status) || std::filesystem::is_regular_file(out_status);
+  const std::filesystem::path calib = !o.calib.empty() ? std::filesystem::path(o.calib)
+                                      : beside
                                           ? std::filesystem::path(o.out).replace_extension(".yml")
-                                          : std::filesystem::path(o.calib);
-  perception::SaveCameraModel(calib, spec->model);
+                                          : std::filesystem::path();
+  if (!calib.empty()) perception::SaveCameraModel(calib, spec->model);
   context.out << "wrote " << o.out << " (" << spec->name << ", " << spec->model.width_px << "x"
-              << spec->model.height_px << ", t = " << world.time() << " s, light " << light
-              << ") and " << calib.string() << "\n";
+              << spec->model.height_px << ", t = " << FormatDouble(state.time_s) << " s of the "
+              << view->description() << ", light " << FormatDouble(state.light_level) << ")"
+              << (calib.empty() ? "" : " and " + calib.string()) << "\n";
   // a camera of a stereo pair also gets the pair's calibration, R and T from the mounts' poses
-  if (const auto partner_name = sim::StereoPartner(spec->name); partner_name && !posed) {
+  if (const auto partner_name = sim::StereoPartner(spec->name);
+      partner_name && !posed && (beside || !o.stereo_calib.empty())) {
     if (const auto partner = find_camera(*partner_name)) {
       const bool left = spec->name == "head_left";
       const sim::CameraSpec& l = left ? *spec : *partner;
@@ -210,16 +168,25 @@ void AddRenderCommand(CLI::App& app, CommandContext& context) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render",
-      "Simulate a scenario to time T and render one camera: RGB PNG, optional depth (16-bit, mm) "
-      "and instance ids (16-bit, node index + 1, 0 = nothing), calibration YAML beside the image");
-  cmd->add_option("scenario", o->file, "Scenario file (YAML), or a scene file with --pose")
+      "Render one camera at time T of an episode: RGB PNG, optional depth (16-bit, mm) and\n"
+      "instance ids (16-bit, node index + 1, 0 = nothing), calibration YAML beside the image.\n"
+      "The episode's state at T (robot joints and head, objects, light): from a run folder's\n"
+      "trace.csv (as `run` wrote it), or by simulating the scenario with its task to T; a bare\n"
+      "scene is its bodies under gravity with the robots at zero joints.\n"
+      "Exit codes: 0 written (whatever the task's outcome), 2 invalid input or an unwritable\n"
+      "output, 1 internal error.");
+  cmd->add_option("file", o->file,
+                  "A run folder (trace.csv, run.json), a scenario file (YAML), or a scene file "
+                  "with --pose")
       ->required();
   cmd->add_option("--camera", o->camera,
                   "Camera name: head_left, head_right, palm (where the scene has that mount) or "
                   "one from the scenario's cameras: map")
       ->required();
-  cmd->add_option("--time", o->time_s, "Simulate this many seconds first [s]")
+  cmd->add_option("--time", o->time_s,
+                  "The episode's time to show [s]: the last control tick at or before it")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "Episode seed (overrides the scenario's or run.json's)");
   cmd->add_option("--out", o->out, "Colour image (.png, 8-bit)")->required();
   cmd->add_option("--depth", o->depth,
                   "Depth image (.png, 16-bit, millimetres along the optical "

@@ -4,6 +4,8 @@
 #include <memory>
 
 #include "cli/episode.h"
+#include "cli/frame_options.h"
+#include "cli/run_summary.h"
 #include "cli/sweep/episode_draw.h"
 #include "cli/sweep/episode_table.h"
 #include "cli/sweep/sweep_manifest.h"
@@ -20,6 +22,7 @@ struct ReplayOptions {
   std::int64_t episode = 0;
   std::string policy;
   std::string out = "out/replay";
+  FrameOptions frames;
 };
 
 }  // namespace
@@ -28,11 +31,16 @@ void AddReplayCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
       "replay",
-      "Run one episode of a sweep again with full traces (trace.csv, events.csv, run.json)");
+      "Run one episode of a sweep again with full traces (trace.csv, events.csv, run.json,\n"
+      "summary.csv) and, with --frames, the camera frames perception got.\n"
+      "Exit codes: 0 the episode's task succeeded, 3 it ran to its end but failed (every file\n"
+      "is written), 2 invalid input or an unwritable output, 1 internal error (also when the\n"
+      "replayed row differs from the sweep's: the run is not reproducible).");
   cmd->add_option("dir", options->dir, "The sweep's output folder (with sweep.json)")->required();
   cmd->add_option("--episode", options->episode, "Episode index (from 0)")->required();
   cmd->add_option("--policy", options->policy, "Policy (default: the sweep's first)");
   cmd->add_option("--out", options->out, "Folder for the run's outputs")->capture_default_str();
+  AddFrameOptions(*cmd, options->frames);
   cmd->callback([options, &context] {
     const SweepSpec spec = ReadSweepManifest(options->dir);
     if (options->episode < 0 || options->episode >= spec.episodes) {
@@ -53,8 +61,13 @@ void AddReplayCommand(CLI::App& app, CommandContext& context) {
     overrides.policy = policy;
     EpisodeOutputs outputs;
     outputs.dir = options->out;
-    std::filesystem::create_directories(outputs.dir);
+    CreateOutputFolder(outputs.dir);
+    RemoveStaleTemporaryFiles(outputs.dir);
+    const std::unique_ptr<FrameExporter> frames =
+        MakeFrameExporter(options->frames, scenario, outputs.dir, context.err);
+    outputs.frames = frames.get();
     const EpisodeSummary summary = RunEpisode(scenario, overrides, outputs);
+    if (frames) frames->Finish();
     const std::string row = EpisodeRow(draw, policy, summary);
     WriteFileAtomically(outputs.dir / "summary.csv", CsvRow(EpisodeHeader(spec)) + row);
 
@@ -63,7 +76,7 @@ void AddReplayCommand(CLI::App& app, CommandContext& context) {
                 << draw.seed << "): " << summary.outcome
                 << (summary.failure_reason.empty() ? "" : " (" + summary.failure_reason + ")")
                 << "\n  wrote " << (outputs.dir / "trace.csv").string() << ", events.csv, "
-                << "run.json, summary.csv\n";
+                << "run.json, summary.csv" << DescribeFrames(frames.get()) << "\n";
     if (recorded.empty()) {
       context.out << "  the sweep has no row for it yet: nothing to compare\n";
     } else if (recorded == row) {
@@ -72,7 +85,9 @@ void AddReplayCommand(CLI::App& app, CommandContext& context) {
       context.err << "kitchensim replay: the summary row differs from the sweep's\n  sweep:  "
                   << recorded << "  replay: " << row;
       context.exit_code = 1;
+      return;
     }
+    if (summary.outcome != kSuccessOutcome) context.exit_code = kTaskFailedExitCode;
   });
 }
 

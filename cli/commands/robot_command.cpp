@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/load_warnings.h"
 #include "control/arm/kinematic_model.h"
 
 namespace kitchensim::cli {
@@ -105,17 +106,21 @@ void AddRobotCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<RobotOptions>();
   CLI::App* command = app.add_subcommand(
       "robot",
-      "Load and check a URDF robot; print its links, joints, limits, mass, chains and "
-      "named frames");
+      "Load and check a URDF robot; print its links, joints, limits, mass, chains and named\n"
+      "frames. package:// mesh paths resolve through --package-path, $ROS_PACKAGE_PATH, the\n"
+      "ROS layout and PyBullet's fallbacks (the path after package:// relative to the URDF's\n"
+      "folder and its parents); urdfdom's warnings are printed once.\n"
+      "Exit codes: 0 loaded, 2 invalid input, 1 internal error.");
   command->add_option("urdf", options->urdf, "the URDF file")->required();
   command->add_option("--package-path", options->package_paths,
                       "folder where package:// and relative mesh URIs are also looked for "
-                      "(repeatable)");
+                      "(repeatable; before $ROS_PACKAGE_PATH and PyBullet's fallbacks)");
   command->callback([options, &context] {
     std::vector<std::filesystem::path> search_path(options->package_paths.begin(),
                                                    options->package_paths.end());
-    const control::KinematicModel model =
-        control::KinematicModel::FromUrdfFile(options->urdf, search_path);
+    const RobotDescription description = LoadRobotDescription(options->urdf, search_path);
+    PrintUrdfWarnings(description, context.err);
+    const control::KinematicModel model(description);
     PrintRobot(model, options->urdf, context.out);
   });
 }

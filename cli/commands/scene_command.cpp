@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/load_warnings.h"
 #include "sim/scene/scene_loader.h"
 
 namespace kitchensim::cli {
@@ -63,6 +64,7 @@ void AddSceneCommand(CLI::App& app, CommandContext& context) {
   cmd->callback([file, &context] {
     sim::MeshCache meshes;
     const sim::Scene scene = sim::LoadScene(*file, meshes);
+    PrintUrdfWarnings(scene, context.err);
     double total_mass = 0.0;
     int dynamic = 0;
     for (const auto& n : scene.nodes()) {

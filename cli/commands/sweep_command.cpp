@@ -11,6 +11,7 @@
 
 #include "cli/sweep/sweep_runner.h"
 #include "cli/sweep/sweep_spec.h"
+#include "common/atomic_file.h"
 #include "common/input_error.h"
 
 namespace kitchensim::cli {
@@ -56,7 +57,11 @@ std::pair<int, int> ResolveShard(const std::string& option) {
 void AddSweepCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<SweepCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "sweep", "Run (or resume) a Monte-Carlo sweep: episodes.csv, aggregate.csv, sweep.json");
+      "sweep",
+      "Run (or resume) a Monte-Carlo sweep: episodes.csv, aggregate.csv, sweep.json. Each row's\n"
+      "configuration_hash is the one its replay's run.json has. Exit codes: 0 the sweep ran\n"
+      "(whatever its episodes' outcomes), 2 invalid input or an unwritable output, 1 internal\n"
+      "error.");
   cmd->add_option("spec", options->spec, "Sweep file (YAML, see assets/sweeps)")->required();
   cmd->add_option("--jobs,-j", options->jobs, "Episodes run in parallel (one thread each)")
       ->check(CLI::Range(1, 1024))
@@ -81,6 +86,8 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
     run.progress = &context.err;
     // a bar only when the progress goes to the process's own stderr and that is a terminal
     run.progress_terminal = &context.err == &std::cerr && ::isatty(STDERR_FILENO);
+    // temporary files a killed run left (SIGKILL, a lost node) are not results
+    RemoveStaleTemporaryFiles(run.out);
     const auto start = std::chrono::steady_clock::now();
     const SweepReport r = RunSweep(spec, run);
     const double wall_s =

@@ -15,7 +15,12 @@ std::string NoNewlines(std::string text) {
 }
 
 // NaN (not measured) as an empty cell
-std::string FormatOptional(double value) { return std::isnan(value) ? "" : FormatDouble(value); }
+std::string FormatOptional(double value) { return FormatOptionalDouble(value); }
+
+// a task's count, empty for a scenario without a task (where it does not exist)
+std::string TaskCount(const EpisodeSummary& s, int count) {
+  return s.has_task ? std::to_string(count) : "";
+}
 
 }  // namespace
 
@@ -30,10 +35,10 @@ const std::vector<SummaryColumn>& EpisodeSummaryColumns() {
       {"disturbances", [](const EpisodeSummary& s) { return std::to_string(s.disturbances); }},
       // the task's figures, empty for scenarios without a task
       {"task_time_s", [](const EpisodeSummary& s) { return FormatOptional(s.task_time_s); }},
-      {"transitions", [](const EpisodeSummary& s) { return std::to_string(s.transitions); }},
-      {"switches", [](const EpisodeSummary& s) { return std::to_string(s.switches); }},
-      {"corrections", [](const EpisodeSummary& s) { return std::to_string(s.corrections); }},
-      {"collisions", [](const EpisodeSummary& s) { return std::to_string(s.collisions); }},
+      {"transitions", [](const EpisodeSummary& s) { return TaskCount(s, s.transitions); }},
+      {"switches", [](const EpisodeSummary& s) { return TaskCount(s, s.switches); }},
+      {"corrections", [](const EpisodeSummary& s) { return TaskCount(s, s.corrections); }},
+      {"collisions", [](const EpisodeSummary& s) { return TaskCount(s, s.collisions); }},
       {"place_error_m", [](const EpisodeSummary& s) { return FormatOptional(s.place_error_m); }},
       // the scenario's own random draws (name=value;...), one column whatever their number
       {"scenario_draws",
@@ -44,6 +49,8 @@ const std::vector<SummaryColumn>& EpisodeSummaryColumns() {
          }
          return text;
        }},
+      // the same hash as the episode's run.json: a row and its replay name one configuration
+      {"configuration_hash", [](const EpisodeSummary& s) { return s.configuration_hash; }},
   };
   return kColumns;
 }

@@ -14,8 +14,11 @@ Interval WilsonInterval(long successes, long n, double z) {
   const double z2 = z * z;
   const double centre = (p + z2 / (2 * nd)) / (1 + z2 / nd);
   const double half = z / (1 + z2 / nd) * std::sqrt(p * (1 - p) / nd + z2 / (4 * nd * nd));
-  // clamp the rounding error at the ends (p = 0 or 1 gives a bound of exactly 0 or 1)
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // at p = 0 (p = 1) the lower (upper) bound is exactly 0 (1); centre - half leaves a rounding
+  // residue such as 2.78e-17 there, which a reader takes for a number
+  const double lo = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  const double hi = successes == n ? 1.0 : std::min(1.0, centre + half);
+  return {lo, hi};
 }
 
 double Median(std::vector<double> values) {

@@ -32,29 +32,29 @@ std::vector<std::string> VisualEstimateCsvHeader() {
 
 std::vector<std::string> VisualEstimateCsvFields(const VisualEstimate& e) {
   const QualityFeatures& f = e.features;
-  return {FormatDouble(e.time_s),
+  return {FormatOptionalDouble(e.time_s),
           e.camera,
           e.object,
           e.detected ? "1" : "0",
-          FormatDouble(e.p_CO.x()),
-          FormatDouble(e.p_CO.y()),
-          FormatDouble(e.p_CO.z()),
-          FormatDouble(e.covariance(0, 0)),
-          FormatDouble(e.covariance(1, 1)),
-          FormatDouble(e.covariance(2, 2)),
-          FormatDouble(e.pixel_px.x),
-          FormatDouble(e.pixel_px.y),
-          FormatDouble(e.disparity_px),
-          FormatDouble(e.row_residual_px),
-          FormatDouble(e.apparent_diameter_px),
-          FormatDouble(f.illumination),
-          FormatDouble(f.illumination_image),
-          FormatDouble(f.noise_m),
-          FormatDouble(f.range_m),
-          FormatDouble(f.range_normalized),
+          FormatOptionalDouble(e.p_CO.x()),
+          FormatOptionalDouble(e.p_CO.y()),
+          FormatOptionalDouble(e.p_CO.z()),
+          FormatOptionalDouble(e.covariance(0, 0)),
+          FormatOptionalDouble(e.covariance(1, 1)),
+          FormatOptionalDouble(e.covariance(2, 2)),
+          FormatOptionalDouble(e.pixel_px.x),
+          FormatOptionalDouble(e.pixel_px.y),
+          FormatOptionalDouble(e.disparity_px),
+          FormatOptionalDouble(e.row_residual_px),
+          FormatOptionalDouble(e.apparent_diameter_px),
+          FormatOptionalDouble(f.illumination),
+          FormatOptionalDouble(f.illumination_image),
+          FormatOptionalDouble(f.noise_m),
+          FormatOptionalDouble(f.range_m),
+          FormatOptionalDouble(f.range_normalized),
           f.link_up ? "1" : "0",
           f.fresh ? "1" : "0",
-          FormatDouble(f.availability)};
+          FormatOptionalDouble(f.availability)};
 }
 
 }  // namespace kitchensim::perception

@@ -20,5 +20,16 @@ TEST(AppTest, UnknownOptionIsAUsageErrorWithExitCode2) {
   EXPECT_FALSE(err.empty());
 }
 
+TEST(AppTest, EveryCommandsHelpSaysTheExitCodes) {
+  for (const char* command : {"run", "replay", "sweep", "merge", "scene", "export", "render",
+                              "locate", "localize", "listen", "fuzzy", "net", "robot"}) {
+    std::string out;
+    EXPECT_EQ(RunCli({command, "--help"}, &out), 0) << command;
+    EXPECT_NE(out.find("Exit codes: 0 the command did its job"), std::string::npos) << command;
+    EXPECT_NE(out.find("3 run or replay completed an episode whose task failed"), std::string::npos)
+        << command;
+  }
+}
+
 }  // namespace
 }  // namespace kitchensim::cli

@@ -27,7 +27,7 @@ TEST(CaseStudyTest, FixedSensorPoliciesApproachWithTheirCameraAndTheSameSeedRepe
   for (const char* policy : {"hand-only", "head-only"}) {
     ASSERT_EQ(RunCli({"run", scenario, "--policy", policy, "--duration", "0.3", "--out",
                       (dir / policy).string()}),
-              1);  // 0.3 s is too short to place the object: reported as a failure
+              3);  // 0.3 s is too short to place the object: reported as a failure
   }
   const auto hand = Transitions(dir / "hand-only" / "events.csv");
   const auto head = Transitions(dir / "head-only" / "events.csv");
@@ -37,7 +37,7 @@ TEST(CaseStudyTest, FixedSensorPoliciesApproachWithTheirCameraAndTheSameSeedRepe
   EXPECT_EQ(head.front(), "located_head");
   ASSERT_EQ(RunCli({"run", scenario, "--policy", "head-only", "--duration", "0.3", "--out",
                     (dir / "again").string()}),
-            1);
+            3);
   for (const char* f : {"trace.csv", "events.csv"}) {
     EXPECT_EQ(ReadFile(dir / "head-only" / f), ReadFile(dir / "again" / f)) << f;
   }

@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// one row of events.csv, with its detail split into key=value pairs
+// one row of events.csv with the columns its detail pairs became
 struct SoundRow {
   double time_s = 0.0;
   std::string kind;
@@ -32,23 +32,19 @@ struct SoundRow {
 };
 
 std::vector<SoundRow> SoundRows(const std::string& csv, const std::string& category = "sound") {
+  const CsvTable table = ParseCsvTable(csv, "events.csv");
+  // the detail columns follow z_m, the prose note is last
+  const std::size_t first_detail = *table.Column("z_m") + 1, note = *table.Column("note");
   std::vector<SoundRow> rows;
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    const auto f = SplitCsvRow(line);
-    if (f.size() < 10 || f[1] != category) continue;
+  for (const auto& f : table.rows) {
+    if (f[1] != category) continue;
     SoundRow r;
     r.time_s = std::stod(f[0]);
     r.kind = f[2];
     r.other = f[4];
-    r.value = std::stod(f[5]);
-    std::istringstream detail(f[9]);
-    std::string pair;
-    while (std::getline(detail, pair, ';')) {
-      const auto eq = pair.find('=');
-      if (eq != std::string::npos) r.detail[pair.substr(0, eq)] = pair.substr(eq + 1);
+    r.value = f[5].empty() ? 0.0 : std::stod(f[5]);
+    for (std::size_t c = first_detail; c < note; ++c) {
+      if (!f[c].empty()) r.detail[table.header[c]] = f[c];
     }
     rows.push_back(r);
   }

@@ -85,7 +85,9 @@ TEST_F(ListenCommandTest, LocalizeOnTheRecordingFindsTheEpisodesEvents) {
                    &csv),
             0);
   std::vector<std::vector<std::string>> in_episode;
-  for (auto& row : Rows(ReadFile(dir_ / "run" / "events.csv"))) {
+  const CsvTable events = ParseCsvTable(ReadFile(dir_ / "run" / "events.csv"), "events.csv");
+  const std::size_t array_azimuth = *events.Column("array_azimuth_deg");
+  for (auto& row : events.rows) {
     if (row[1] == "sound") in_episode.push_back(row);
   }
   const auto offline = Rows(csv);
@@ -96,9 +98,7 @@ TEST_F(ListenCommandTest, LocalizeOnTheRecordingFindsTheEpisodesEvents) {
     // float32 full-scale units change nothing but rounding)
     EXPECT_NEAR(std::stod(offline[k][0]), std::stod(in_episode[k][0]), 1e-9);
     EXPECT_EQ(offline[k][3], in_episode[k][2]);
-    const std::string& detail = in_episode[k][9];
-    const auto at = detail.find("array_azimuth_deg=") + 18;
-    EXPECT_NEAR(std::stod(offline[k][1]), std::stod(detail.substr(at)), 0.01) << detail;
+    EXPECT_NEAR(std::stod(offline[k][1]), std::stod(in_episode[k][array_azimuth]), 0.01);
   }
   bool impact = false, alarm = false;
   for (const auto& row : offline) {
@@ -107,6 +107,18 @@ TEST_F(ListenCommandTest, LocalizeOnTheRecordingFindsTheEpisodesEvents) {
   }
   EXPECT_TRUE(impact) << csv;
   EXPECT_TRUE(alarm) << csv;
+}
+
+TEST_F(ListenCommandTest, TheRecordingIsTheJobWhateverTheTasksOutcome) {
+  // the default case study's first second: its task fails (run says 3), listen did its job (0)
+  const fs::path wav = dir_ / "short.wav";
+  std::string out;
+  EXPECT_EQ(RunCli({"listen", "--out", wav.string(), "--duration", "1"}, &out), 0) << out;
+  EXPECT_NE(out.find("task: failed"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(wav));
+  // and the name says WAV: nothing is written under another format's name
+  EXPECT_EQ(RunCli({"listen", "--out", (dir_ / "short.mp3").string(), "--duration", "1"}), 2);
+  EXPECT_FALSE(fs::exists(dir_ / "short.mp3"));
 }
 
 TEST_F(ListenCommandTest, BadInputIsExitCodeTwoAndNoFile) {

@@ -1,10 +1,18 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 
+#include "cli/sweep/episode_table.h"
 #include "common/atomic_file.h"
+#include "common/csv.h"
+#include "common/sha256.h"
+#include "common/version.h"
+#include "common/yaml_node.h"
 #include "tests/cli/cli_runner.h"
 
 namespace kitchensim::cli {
@@ -33,12 +41,12 @@ class RunCommandTest : public ::testing::Test {
 
 TEST_F(RunCommandTest, DefaultScenarioWritesItsOutputs) {
   std::string out;
-  // one second is too short for the case study: the task is reported unfinished (exit 1), and
-  // every output is written all the same
-  ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", (dir_ / "default").string()}, &out), 1)
+  // one second is too short for the case study: the task is reported unfinished (exit 3, not
+  // the 1 of an internal failure), and every output is written all the same
+  ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", (dir_ / "default").string()}, &out), 3)
       << out;
   EXPECT_NE(out.find("time limit in"), std::string::npos) << out;
-  for (const char* f : {"trace.csv", "events.csv", "run.json"}) {
+  for (const char* f : {"trace.csv", "events.csv", "run.json", "summary.csv"}) {
     EXPECT_TRUE(fs::exists(dir_ / "default" / f)) << f;
   }
   // one row per control tick (100 Hz) plus the header
@@ -142,6 +150,162 @@ TEST_F(RunCommandTest, MalformedScenariosExitWith2AndFileLine) {
   EXPECT_EQ(RunCli({"run", (dir_ / "missing.yaml").string()}, nullptr, &err), 2);
   EXPECT_EQ(RunCli({"scene", (dir_ / "missing.yaml").string()}, nullptr, &err), 2);
   EXPECT_EQ(RunCli({"run", "--duration", "-3"}, nullptr, &err), 2);
+}
+
+// The default case study's first second, written once for the tests that read its files.
+class CaseStudyRunTest : public RunCommandTest {
+ protected:
+  static void SetUpTestSuite() {
+    // per process: ctest runs each test of this file in a process of its own, in parallel
+    run_ = fs::temp_directory_path() / "kitchensim_run_outputs" /
+           ("case_study_" + std::to_string(::getpid()));
+    fs::remove_all(run_);
+    ASSERT_EQ(RunCli({"run", "--duration", "1", "--out", run_.string()}), 3);
+  }
+  static void TearDownTestSuite() { fs::remove_all(run_); }
+  static fs::path run_;
+};
+fs::path CaseStudyRunTest::run_;
+
+TEST_F(CaseStudyRunTest, TickTimesPrintAsTheDecimalsTheyAre) {
+  const CsvTable trace = ParseCsvTable(ReadFile(run_ / "trace.csv"), "trace.csv");
+  ASSERT_EQ(trace.rows.size(), 100u);
+  const std::size_t time = *trace.Column("time_s");
+  // tick k at k / 100 s, printed as the shortest decimal: 0.35, not 0.35000000000000003
+  for (std::size_t k = 1; k <= trace.rows.size(); ++k) {
+    std::string expected = k % 100 == 0 ? std::to_string(k / 100) : "0." + std::to_string(k);
+    if (k < 10) expected = "0.0" + std::to_string(k);
+    while (expected.find('.') != std::string::npos && expected.back() == '0') expected.pop_back();
+    EXPECT_EQ(trace.rows[k - 1][time], expected) << "tick " << k;
+  }
+}
+
+TEST_F(CaseStudyRunTest, AColumnNameMeansOneThing) {
+  const CsvTable trace = ParseCsvTable(ReadFile(run_ / "trace.csv"), "trace.csv");
+  // joint positions carry their unit; `_q` is a resource's quality only
+  EXPECT_TRUE(trace.Column("robot_arm_joint1_position_rad"));
+  EXPECT_TRUE(trace.Column("robot_head_tilt_joint_position_rad"));
+  EXPECT_TRUE(trace.Column("robot_left_finger_joint_position_m"));
+  for (const std::string& name : trace.header) {
+    if (name.size() > 2 && name.compare(name.size() - 2, 2, "_q") == 0) {
+      const std::string resource = name.substr(0, name.size() - 2);
+      EXPECT_TRUE(trace.Column(resource + "_av") && trace.Column(resource + "_E"))
+          << name << " is not a resource's quality";
+    }
+  }
+}
+
+TEST_F(CaseStudyRunTest, EventDetailsAreColumnsAndMissingValuesEmpty) {
+  const CsvTable events = ParseCsvTable(ReadFile(run_ / "events.csv"), "events.csv");
+  EXPECT_FALSE(events.Column("detail"));
+  ASSERT_TRUE(events.Column("note"));
+  const std::size_t category = *events.Column("category"), value = *events.Column("value"),
+                    x = *events.Column("x_m"), note = *events.Column("note");
+  int transitions = 0, decisions = 0;
+  for (const auto& row : events.rows) {
+    if (row[category] == "transition") {
+      // a transition has no value and no place: empty, not 0
+      EXPECT_EQ(row[value], "");
+      EXPECT_EQ(row[x], "");
+      ++transitions;
+    }
+    if (row[category] == "decision") {
+      EXPECT_NE(row[value], "") << "the chosen alternative's E*a";
+      EXPECT_NE(row[note], "") << "the decision's prose";
+      ++decisions;
+    }
+  }
+  EXPECT_GT(transitions, 0);
+  EXPECT_GT(decisions, 0);
+}
+
+TEST_F(CaseStudyRunTest, ImpactDetailsBecomeColumns) {
+  // a mug dropped at 0.2 s lands well within the second
+  const auto scenario = Write("drop.yaml", "scene: " + Kitchen() + R"(
+duration_s: 1
+disturbances:
+  - drop: {node: white_mug, time: 0.2, pose: {xyz: [0.4, -0.5, 1.2]}}
+)");
+  ASSERT_EQ(RunCli({"run", scenario.string(), "--out", (dir_ / "drop").string()}), 0);
+  const CsvTable events = ParseCsvTable(ReadFile(dir_ / "drop" / "events.csv"), "events.csv");
+  ASSERT_TRUE(events.Column("speed_mps"));
+  ASSERT_TRUE(events.Column("materials"));
+  const std::size_t category = *events.Column("category");
+  bool impact = false;
+  for (const auto& row : events.rows) {
+    if (row[category] != "impact") continue;
+    impact = true;
+    EXPECT_GT(std::stod(row[*events.Column("speed_mps")]), 0.0);
+    EXPECT_NE(row[*events.Column("materials")].find('/'), std::string::npos);
+    EXPECT_EQ(row[*events.Column("note")], "");
+  }
+  EXPECT_TRUE(impact);
+  // no task: the task's counts do not exist in the summary, so they are empty
+  const CsvTable summary = ParseCsvTable(ReadFile(dir_ / "drop" / "summary.csv"), "summary.csv");
+  for (const char* c : {"transitions", "switches", "task_time_s", "place_error_m"}) {
+    EXPECT_EQ(summary.rows.at(0)[*summary.Column(c)], "") << c;
+  }
+}
+
+TEST_F(CaseStudyRunTest, SummaryHasASweepRowsColumnsAndRunJsonItsProvenance) {
+  const CsvTable summary = ParseCsvTable(ReadFile(run_ / "summary.csv"), "summary.csv");
+  std::vector<std::string> expected = {"index", "policy", "seed"};
+  for (const SummaryColumn& c : EpisodeSummaryColumns()) expected.push_back(c.name);
+  EXPECT_EQ(summary.header, expected);
+  ASSERT_EQ(summary.rows.size(), 1u);
+  const auto& row = summary.rows[0];
+  EXPECT_EQ(row[*summary.Column("policy")], "global");
+  EXPECT_EQ(row[*summary.Column("outcome")], "failed");
+
+  const YamlNode run = YamlNode::LoadFile(run_ / "run.json");
+  EXPECT_EQ(row[*summary.Column("configuration_hash")], run.Get("configuration_hash").AsString());
+  EXPECT_EQ(run.Get("version").AsString(), kVersion);
+  const std::string commit = run.Get("git_commit").AsString();
+  EXPECT_TRUE(std::regex_match(commit, std::regex("[0-9a-f]{40}(-dirty)?|unknown"))) << commit;
+  const YamlNode config = run.Get("configuration");
+  // the hash is the configuration's: recomputed from the text, it agrees
+  EXPECT_EQ(config.Get("cameras").size(), 3u);
+  EXPECT_EQ(config.Get("cameras").Elements()[0].Get("camera_matrix").size(), 9u);
+  EXPECT_EQ(config.Get("task").Get("skills").size(), 17u);
+  EXPECT_EQ(config.Get("disturbances").Get("drops").Elements()[0].Get("node").AsString(),
+            "white_mug");
+  const YamlNode draws = config.Get("disturbances").Get("draws");
+  EXPECT_EQ(draws.Get("drop[0].time").AsDouble(),
+            run.Get("sampled").Get("drop[0].time").AsDouble());
+  // every input with its content hash, as sha256sum would print it
+  std::set<std::string> names;
+  for (const YamlNode& input : config.Get("inputs").Elements()) {
+    const fs::path file =
+        fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios" / input.Get("file").AsString();
+    EXPECT_EQ(input.Get("sha256").AsString(), Sha256HexOfFile(file)) << file;
+    names.insert(fs::path(input.Get("file").AsString()).filename());
+  }
+  for (const char* f : {"default.yaml", "kitchen.yaml", "kitchen_robot.urdf", "case_study.yaml",
+                        "camera_quality.fll", "approach_palm_camera.yaml", "objects.yaml"}) {
+    EXPECT_TRUE(names.count(f)) << f;
+  }
+}
+
+TEST_F(RunCommandTest, OutputsThatCannotBeWrittenAreExitCode2WithPathAndReason) {
+  std::string err;
+  // a file where the run folder should be
+  const auto file = Write("taken", "x");
+  EXPECT_EQ(RunCli({"run", "--duration", "0.1", "--out", file.string()}, nullptr, &err), 2);
+  EXPECT_NE(err.find(file.string()), std::string::npos) << err;
+  EXPECT_EQ(ReadFile(file), "x");
+  // a full disk: /dev/full refuses every write; /dev/null is written through, not replaced
+  const std::string net = std::string(KITCHENSIM_SOURCE_DIR) + "/assets/tasks/case_study.yaml";
+  EXPECT_EQ(RunCli({"net", net, "--format", "dot", "--out", "/dev/full"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("/dev/full: cannot write: No space left on device"), std::string::npos) << err;
+  EXPECT_EQ(RunCli({"net", net, "--format", "dot", "--out", "/dev/null"}), 0);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  // the format follows the name: no GLB bytes under .obj
+  EXPECT_EQ(RunCli({"export", Kitchen(), "--out", (dir_ / "a.obj").string()}, nullptr, &err), 2);
+  EXPECT_NE(err.find(".glb"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "a.obj"));
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().find("kitchensim-tmp"), std::string::npos) << e.path();
+  }
 }
 
 }  // namespace

@@ -230,7 +230,7 @@ TEST(ScenarioTest, DroppedStereoFramesAreNoOcclusion) {
   WriteFileAtomically(dir / "dropped.yaml", scenario);
   ASSERT_EQ(RunCli({"run", (dir / "dropped.yaml").string(), "--policy", "head-only", "--duration",
                     "7", "--out", (dir / "run").string()}),
-            1);  // 7 s reach the grasp, not the place
+            3);  // 7 s reach the grasp, not the place
   const auto fired = Transitions(dir / "run" / "events.csv");
   EXPECT_EQ(std::count(fired.begin(), fired.end(), "stereo_occluded"), 0);
   EXPECT_NE(std::find(fired.begin(), fired.end(), "reached_head"), fired.end());
@@ -262,7 +262,7 @@ robots:
   EXPECT_EQ(RunCli({"run", (dir / "post.yaml").string(), "--duration", "8", "--out",
                     (dir / "run").string()},
                    &out),
-            1);
+            3);
   EXPECT_NE(out.find("collision: "), std::string::npos) << out;
   EXPECT_NE(out.find(" with post"), std::string::npos) << out;
   const std::string events = ReadFile(dir / "run" / "events.csv");

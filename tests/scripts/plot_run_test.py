@@ -21,7 +21,10 @@ PLOT_RUN = os.path.join(SCRIPTS, "plot-run")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 # An empty 1000 x 500 canvas compresses to a few kB; four labelled plots are far above this.
 MIN_PNG_BYTES = 20000
-FIGURES = ("utilities.png", "efficiencies.png", "tcp.png", "timeline.png")
+FIGURES = ("utilities.png", "efficiencies.png", "tcp.png", "timeline.png", "joints.png")
+# the robot's joints as kitchensim names them: the unit in the name; `_q` is a resource's quality
+JOINTS = {"robot_arm_joint1_position_rad": 0.3, "robot_head_pan_joint_position_rad": -0.4,
+          "robot_head_tilt_joint_position_rad": 0.6, "robot_left_finger_joint_position_m": 0.04}
 
 CAMERAS = ("head_stereo_camera", "palm_camera")
 RESOURCES = CAMERAS + ("microphone_array", "force_torque", "tactile")
@@ -89,6 +92,7 @@ def case_study_header():
     header += [c + "_occluded" for c in CAMERAS]
     header += ["robot_tcp_" + a + "_m" for a in "xyz"]
     header += ["robot_tcp_q" + a for a in "wxyz"] + ["robot_gripper_width_m"]
+    header += list(JOINTS)
     header += [c + "_est_" + a + "_m" for c in CAMERAS for a in "xyz"]
     header += ["target_true_" + a + "_m" for a in "xyz"]
     return header
@@ -131,6 +135,7 @@ def case_study_rows():
         row.update({"robot_tcp_qw": 1.0, "robot_tcp_qx": 0.0, "robot_tcp_qy": 0.0,
                     "robot_tcp_qz": 0.0})
         row.update({"target_true_" + a + "_m": v for a, v in zip("xyz", TARGET)})
+        row.update({name: value * progress for name, value in JOINTS.items()})
         for camera, seen in (("head_stereo_camera", head_e > 0), ("palm_camera", palm_e > 0)):
             for k, (a, v) in enumerate(zip("xyz", TARGET)):
                 noise = 0.01 * math.sin(3.0 * t + k)  # empty cells when nothing was measured
@@ -139,8 +144,9 @@ def case_study_rows():
     return rows
 
 
+# events.csv: the fixed columns, the details' columns (an impact's speed and materials), the note
 EVENT_HEADER = ["time_s", "category", "kind", "subject", "other", "value", "x_m", "y_m", "z_m",
-                "detail"]
+                "materials", "speed_mps", "note"]
 
 
 def case_study_events():
@@ -216,7 +222,7 @@ class PlotRunTest(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
-    def test_case_study_run_writes_the_four_figures(self):
+    def test_case_study_run_writes_the_five_figures(self):
         run_dir = os.path.join(self.dir, "run")
         write_case_study_run(run_dir)
         result = run_script(run_dir)
@@ -254,7 +260,7 @@ class PlotRunTest(unittest.TestCase):
                   [{"time_s": i * 0.01} for i in range(10)])
         result = run_script(run_dir)
         self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertEqual(result.stdout.count("skipped "), 4, result.stdout)
+        self.assertEqual(result.stdout.count("skipped "), len(FIGURES), result.stdout)
         self.assertIn("no events.csv", result.stdout)
 
     def test_missing_folder_exits_2(self):
@@ -330,6 +336,15 @@ class PlotRunLogicTest(unittest.TestCase):
         self.assertAlmostEqual(off[0][0], PALM_OFF_S)
         self.assertAlmostEqual(off[0][1], 40.0)  # 400 rows of 0.1 s: the last one ends at 40 s
         self.assertEqual(off[0][2], "palm_camera")
+
+    def test_joint_columns_are_the_positions_not_the_qualities(self):
+        columns = self.plot_run.joint_columns(self.from_columns)
+        self.assertEqual(columns["_position_rad"],
+                         ["robot_arm_joint1_position_rad", "robot_head_pan_joint_position_rad",
+                          "robot_head_tilt_joint_position_rad"])
+        self.assertEqual(columns["_position_m"], ["robot_left_finger_joint_position_m"])
+        everything = [c for names in columns.values() for c in names]
+        self.assertFalse([c for c in everything if c.endswith("_q")])
 
     def test_empty_cells_read_as_nan(self):
         estimate = self.from_columns.values("palm_camera_est_x_m")

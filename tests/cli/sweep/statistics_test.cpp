@@ -20,6 +20,12 @@ TEST(WilsonIntervalTest, MatchesTextbookValues) {
   const Interval c = WilsonInterval(2, 10);
   EXPECT_NEAR(c.lo, 1 - a.hi, 1e-12);
   EXPECT_NEAR(c.hi, 1 - a.lo, 1e-12);
+  // the bound at p = 0 (p = 1) is exactly 0 (1) for every n: 0/7 once gave 2.78e-17, which
+  // aggregate.csv printed as if it were a number
+  for (long n = 1; n <= 200; ++n) {
+    EXPECT_EQ(WilsonInterval(0, n).lo, 0.0) << n;
+    EXPECT_EQ(WilsonInterval(n, n).hi, 1.0) << n;
+  }
   const Interval none = WilsonInterval(0, 0);
   EXPECT_EQ(none.lo, 0.0);
   EXPECT_EQ(none.hi, 1.0);

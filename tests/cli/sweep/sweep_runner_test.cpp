@@ -3,9 +3,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <set>
 
 #include "cli/sweep/sweep_spec.h"
 #include "common/atomic_file.h"
+#include "common/csv.h"
+#include "common/yaml_node.h"
 #include "tests/cli/sweep/sweep_test_support.h"
 
 namespace kitchensim::cli {
@@ -41,6 +44,46 @@ class SweepRunnerTest : public testing::SweepTest {
   fs::path spec_;
 };
 
+TEST_F(SweepRunnerTest, EachRowNamesItsConfigurationByTheHashOfItsReplaysRunJson) {
+  const std::string episodes = Run("hashed", {"--jobs", "2"});
+  const CsvTable table = ParseCsvTable(episodes, "episodes.csv");
+  const std::size_t hash = *table.Column("configuration_hash");
+  std::set<std::string> hashes;
+  for (const auto& row : table.rows) {
+    EXPECT_EQ(row[hash].size(), 64u) << "a SHA-256 in hex";
+    hashes.insert(row[hash]);
+  }
+  EXPECT_EQ(hashes.size(), table.rows.size()) << "every episode draws its own configuration";
+  std::string out, err;
+  ASSERT_EQ(RunCli({"replay", (dir_ / "hashed").string(), "--episode", "3", "--out",
+                    (dir_ / "replay3").string()},
+                   &out, &err),
+            0)
+      << err;
+  const YamlNode run = YamlNode::LoadFile(dir_ / "replay3" / "run.json");
+  EXPECT_EQ(run.Get("configuration_hash").AsString(), table.rows[3][hash]);
+}
+
+TEST_F(SweepRunnerTest, AReplayedEpisodeWhoseTaskFailedIsExitCode3) {
+  // the case study cut to 0.3 s: its task cannot finish, every row fails
+  const fs::path spec =
+      Write("failing.yaml",
+            "name: failing\nscenario: " +
+                (fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios/default.yaml").string() +
+                "\nepisodes: 1\nseed: 3\npolicies: [global]\n"
+                "parameters:\n  duration_s: {grid: [0.3]}\n");
+  std::string out, err;
+  ASSERT_EQ(RunCli({"sweep", spec.string(), "--out", (dir_ / "failing").string()}, &out, &err), 0)
+      << "a sweep did its job, whatever its rows' outcomes: " << err;
+  EXPECT_EQ(RunCli({"replay", (dir_ / "failing").string(), "--episode", "0", "--out",
+                    (dir_ / "replay").string()},
+                   &out, &err),
+            3)
+      << err;
+  EXPECT_NE(out.find("summary row identical to the sweep's"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir_ / "replay" / "trace.csv"));
+}
+
 TEST_F(SweepRunnerTest, SameRowsForAnyThreadCountShardSplitAndResume) {
   const std::string one = Run("jobs1", {"--jobs", "1"});
   // the header and one row per episode (one policy)
@@ -49,7 +92,7 @@ TEST_F(SweepRunnerTest, SameRowsForAnyThreadCountShardSplitAndResume) {
             "index,policy,seed,duration_s,disturbances[0].drop.time,physics.solver_iterations,"
             "outcome,failure_reason,sim_time_s,physics_steps,control_ticks,impacts,disturbances,"
             "task_time_s,transitions,switches,corrections,collisions,place_error_m,"
-            "scenario_draws");
+            "scenario_draws,configuration_hash");
   EXPECT_NE(one.find("\n0,none,"), std::string::npos);
   EXPECT_NE(one.find("\n5,none,"), std::string::npos);
   EXPECT_EQ(Run("jobs2", {"--jobs", "2"}), one);

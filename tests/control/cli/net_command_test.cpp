@@ -47,6 +47,24 @@ TEST(NetCommandTest, DotAndPnmlFormats) {
   EXPECT_EQ(RunCli({"net", kTasks + "case_study.yaml", "--format", "svg"}), 2);
 }
 
+TEST(NetCommandTest, TheOutputsNameCarriesItsFormat) {
+  const auto dir = std::filesystem::temp_directory_path() / "kitchensim_net_out";
+  std::filesystem::remove_all(dir);
+  std::string err;
+  // DOT under a PNG's name is refused, and nothing is written
+  EXPECT_EQ(RunCli({"net", kTasks + "case_study.yaml", "--format", "dot", "--out",
+                    (dir / "net.png").string()},
+                   nullptr, &err),
+            2);
+  EXPECT_NE(err.find("expected a .dot or .gv file name"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "net.png"));
+  EXPECT_EQ(RunCli({"net", kTasks + "case_study.yaml", "--format", "pnml", "--out",
+                    (dir / "net.pnml").string()}),
+            0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "net.pnml"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(NetCommandTest, BadNetsExitWithCode2AndNameFileAndLine) {
   const std::string head = "net: bad\ngoal: done\nplaces: [{name: start, tokens: 1}, done]\n";
   std::string err;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "perception/vision/calibration_file.h"
 #include "perception/vision/object_appearance.h"
 #include "perception/vision/stereo_localizer.h"
+#include "tests/perception/vision/opencv_stereo_calibration.h"
 #include "tests/perception/vision/synthetic_images.h"
 
 namespace kitchensim::perception {
@@ -110,7 +112,41 @@ TEST_F(LocateCommandTest, StereoPairGivesTheInProcessEstimate) {
   VisualEstimate e = localizer.Locate(cv::imread(Path("left.png")), cv::imread(Path("right.png")),
                                       ObjectCatalogue::Load(kObjects).Find("red_cup").colour, 1.5);
   e.object = "red_cup";
+  e.camera = "stereo";
   EXPECT_EQ(out, CsvRow(VisualEstimateCsvHeader()) + CsvRow(VisualEstimateCsvFields(e)));
+}
+
+TEST_F(LocateCommandTest, OpenCvsStereoCalibOutputIsUsedUnchanged) {
+  // the pair calibrated by cv::stereoCalibrate and written as OpenCV's stereo_calib sample
+  // writes it (intrinsics.yml, extrinsics.yml, 8 terms, no image size), kept in the build
+  // folder for the README's example
+  const testing::OpenCvStereoCalibration c =
+      testing::CalibrateWithOpenCv(stereo_, cv::CALIB_RATIONAL_MODEL);
+  const std::filesystem::path kept = std::filesystem::absolute("opencv_stereo_calib");
+  testing::WriteStereoCalibSampleFiles(c, kept);
+  std::filesystem::copy_file(Path("left.png"), kept / "left.png",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(Path("right.png"), kept / "right.png",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::string out, err, truth;
+  ASSERT_EQ(RunCli({"locate", "--left", (kept / "left.png").string(), "--right",
+                    (kept / "right.png").string(), "--calib", (kept / "intrinsics.yml").string(),
+                    "--calib", (kept / "extrinsics.yml").string(), "--object", "red_cup",
+                    "--objects", kObjects},
+                   &out, &err),
+            0)
+      << err;
+  EXPECT_EQ(err, "") << "nothing to warn about";
+  ASSERT_EQ(RunCli({"locate", "--left", Path("left.png"), "--right", Path("right.png"), "--calib",
+                    Path("stereo.yml"), "--object", "red_cup", "--objects", kObjects},
+                   &truth),
+            0);
+  const auto row = ParseRow(out), expected = ParseRow(truth);
+  EXPECT_EQ(row.at("detected"), "1");
+  // the calibration recovers the pair to well below a pixel: the same place within 2 mm
+  for (const char* axis : {"x_m", "y_m", "z_m"}) {
+    EXPECT_NEAR(std::stod(row.at(axis)), std::stod(expected.at(axis)), 0.002) << axis;
+  }
 }
 
 TEST_F(LocateCommandTest, ExplicitColourRangeAndOutputFile) {
@@ -145,6 +181,14 @@ TEST_F(LocateCommandTest, SingleImageWithKnownSize) {
             0)
       << err;
   EXPECT_NEAR(std::stod(ParseRow(out).at("z_m")), 2.0 * p_PO_[2], 0.1 * p_PO_[2]);
+  // without --camera the row names the image, not a camera of the simulated robot
+  std::filesystem::copy_file(Path("palm.png"), Path("shot.png"));
+  ASSERT_EQ(RunCli({"locate", "--image", Path("shot.png"), "--calib", Path("palm.yml"), "--object",
+                    "red_cup", "--objects", kObjects},
+                   &out, &err),
+            0)
+      << err;
+  EXPECT_EQ(ParseRow(out).at("camera"), "shot");
 }
 
 TEST_F(LocateCommandTest, NoObjectInViewIsARowWithDetectedZero) {
