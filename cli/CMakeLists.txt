@@ -13,13 +13,16 @@ add_library(kitchensim_experiment
   image_files.cpp
   load_warnings.cpp
   output_format.cpp
+  memory_file.cpp
+  perception_stage.cpp
   resolved_configuration.cpp
   run_manifest.cpp
   run_summary.cpp
   scenario.cpp
   scenario_audio.cpp
   task_config.cpp
-  task_runner.cpp
+  task_episode.cpp
+  task_recorder.cpp
   trace_columns.cpp
   trace_recorder.cpp
   trace_states.cpp
@@ -37,6 +40,7 @@ add_library(kitchensim_experiment
   commands/sweep_command.cpp
   commands/merge_command.cpp
   commands/replay_command.cpp
+  commands/vocabulary_command.cpp
   sweep/aggregate.cpp
   sweep/episode_draw.cpp
   sweep/episode_journal.cpp

@@ -6,6 +6,7 @@
 
 #include "cli/external_program.h"
 #include "cli/image_files.h"
+#include "cli/task_episode.h"
 #include "cli/trace_columns.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
@@ -81,17 +82,20 @@ FrameExporter::FrameExporter(FrameRequest request, const Scenario& scenario,
                          " has no task: its cameras deliver no frames (only a task's "
                          "perception reads them)");
   }
+  // the cameras the task's sense stage samples: the ones its resources name
+  const sim::SensorSuiteSpec sensors = TaskEpisode::SensorsFor(scenario);
   for (const std::string& name : request_.cameras) {
     const sim::CameraSpec* spec = nullptr;
     std::string known;
-    for (const sim::CameraSpec& c : scenario.cameras) {
+    for (const sim::CameraSpec& c : sensors.cameras) {
       known += (known.empty() ? "" : ", ") + c.name;
       if (c.name == name) spec = &c;
     }
     if (!spec) {
       throw InputError(kCommandLine, 0, "--frames",
                        "no camera '" + name +
-                           "' in the scenario (cameras: " + (known.empty() ? "none" : known) + ")");
+                           "' that the scenario's task perceives with (its cameras: " +
+                           (known.empty() ? "none" : known) + ")");
     }
     if (request_.rate_hz && *request_.rate_hz > spec->rate_hz + 1e-9) {
       std::ostringstream m;

@@ -1,5 +1,7 @@
 #include "cli/resolved_configuration.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <set>
 #include <variant>
 
@@ -165,6 +167,43 @@ void WriteDisturbances(JsonWriter& w, const Scenario& s, const EpisodeIdentity& 
   w.EndObject().EndObject();
 }
 
+// A YAML value as written (set-points, gains, parameters): maps, lists, numbers and strings.
+void WriteYaml(JsonWriter& w, const YamlNode& node) {
+  if (node.IsMap()) {
+    w.BeginObject();
+    for (const std::string& key : node.Keys()) {
+      w.Key(key);
+      WriteYaml(w, node.Get(key));
+    }
+    w.EndObject();
+  } else if (node.IsSequence()) {
+    w.BeginArray();
+    for (const YamlNode& element : node.Elements()) WriteYaml(w, element);
+    w.EndArray();
+  } else if (node.IsNull()) {
+    w.Null();
+  } else {
+    // a number stays a number (JSON's), anything else is the text as written
+    const std::string text = node.AsString();
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(value)) {
+      w.Number(value);
+    } else {
+      w.String(text);
+    }
+  }
+}
+
+void WriteOptionalYaml(JsonWriter& w, const char* key, const std::optional<YamlNode>& node) {
+  w.Key(key);
+  if (node) {
+    WriteYaml(w, *node);
+  } else {
+    w.Null();
+  }
+}
+
 void WriteSkill(JsonWriter& w, const control::Skill& skill, const fs::path& base) {
   w.BeginObject().Key("name").String(skill.name).Key("file").String(RelativeName(skill.file, base));
   w.Key("goals").BeginArray();
@@ -191,36 +230,78 @@ void WriteSkill(JsonWriter& w, const control::Skill& skill, const fs::path& base
   w.EndArray();
   const control::HybridMotion& hm = skill.hybrid_motion;
   w.Key("hybrid_motion").BeginObject().Key("controller").String(hm.controller);
-  w.Key("control_frame").String(hm.control_frame).Key("target").String(hm.target);
-  w.Key("set_points").BeginObject();
-  for (const auto& [name, values] : hm.set_points) {
-    w.Key(name).BeginArray();
-    for (const double v : values) w.Number(v);
-    w.EndArray();
-  }
-  w.EndObject().Key("gains").BeginObject();
-  for (const auto& [name, value] : hm.gains) w.Key(name).Number(value);
-  w.EndObject().EndObject();
+  w.Key("control_frame").String(hm.control_frame);
+  WriteOptionalYaml(w, "set_points", hm.set_points);
+  WriteOptionalYaml(w, "gains", hm.gains);
+  w.EndObject();
   w.Key("leave_condition").BeginObject().Key("condition").String(skill.leave_condition.condition);
-  w.Key("parameters").BeginObject();
-  for (const auto& [name, value] : skill.leave_condition.parameters) w.Key(name).Number(value);
-  w.EndObject().EndObject().Key("commands").BeginArray();
+  WriteOptionalYaml(w, "parameters", skill.leave_condition.parameters);
+  w.EndObject().Key("commands").BeginArray();
   for (const control::SkillCommand& c : skill.commands) w.String(c.verb + " " + c.resource);
   w.EndArray();
   const control::MemoryFactorConfig& m = skill.memory;
   w.Key("memory_factor").BeginObject().Key("initial").Number(m.initial);
   w.Key("minimum").Number(m.minimum).Key("maximum").Number(m.maximum);
   w.Key("abort_step").Number(m.abort_step).Key("success_step").Number(m.success_step);
-  w.EndObject().EndObject();
+  w.EndObject();
+  w.Key("timeout_s");
+  if (skill.timeout_s) {
+    w.Number(*skill.timeout_s);
+  } else {
+    w.Null();
+  }
+  w.EndObject();
+}
+
+// The task file's own sections: resources, the robot's names, hearing, association, policies.
+void WriteTaskDefinition(JsonWriter& w, const control::TaskDefinition& d) {
+  w.Key("resources").BeginArray();
+  for (const control::TaskResource& r : d.resources().all()) {
+    w.BeginObject().Key("id").String(r.id).Key("sensors").BeginArray();
+    for (const std::string& sensor : r.sensors) w.String(sensor);
+    w.EndArray().Key("fresh_frames").Integer(r.fresh_frames);
+    w.Key("occlusion_frames").Integer(r.occlusion_frames);
+    w.Key("noise_N").Number(r.noise_N).Key("range_N").Number(r.range_N).EndObject();
+  }
+  w.EndArray();
+  const control::TaskRobotNames& robot = d.robot();
+  w.Key("robot").BeginObject().Key("tcp").String(robot.tcp);
+  w.Key("head_camera").String(robot.head_camera).Key("posture_link").String(robot.posture_link);
+  w.Key("reach_m").Number(robot.reach_m).Key("max_tcp_speed_mps").Number(robot.max_tcp_speed_mps);
+  w.Key("head_gain").Number(robot.head_gain);
+  w.Key("gripper_open_width_m").Number(robot.gripper_open_width_m);
+  w.Key("start_ik_seeds").Integer(robot.start_ik_seeds).EndObject();
+  const control::HearingOptions& h = d.hearing();
+  w.Key("hearing").BeginObject().Key("match_deg").Number(h.match_deg);
+  w.Key("blunt_sharpness").Number(h.blunt_sharpness).Key("sharp_peak").Number(h.sharp_peak);
+  w.Key("contact_before_s").Number(h.contact_before_s);
+  w.Key("contact_after_s").Number(h.contact_after_s).Key("memory_s").Number(h.memory_s);
+  w.Key("hand_history_s").Number(h.hand_history_s).EndObject();
+  const control::AssociationOptions& a = d.association();
+  w.Key("association").BeginObject().Key("target_radius_m").Number(a.target_radius_m);
+  w.Key("hand_radius_m").Number(a.hand_radius_m);
+  w.Key("search_radius_m").Number(a.search_radius_m).EndObject();
+  w.Key("policies").BeginArray();
+  for (const control::TaskPolicy& p : d.policies()) {
+    w.BeginObject().Key("name").String(p.name);
+    w.Key("decision")
+        .String(p.decision == control::decision::DecisionPolicy::kGlobal ? "global" : "local");
+    w.Key("random").Bool(p.random).Key("random_period_s").Number(p.random_period_s);
+    w.Key("ignore").BeginArray();
+    for (const int r : p.ignored_resources) w.String(d.resources()[r].id);
+    w.EndArray().EndObject();
+  }
+  w.EndArray();
 }
 
 void WriteTask(JsonWriter& w, const Scenario& s, const fs::path& base) {
   if (!s.task) return;
   const TaskConfig& t = *s.task;
-  const control::TaskSpec& spec = t.spec;
+  const control::TaskModel& model = *t.model;
+  const control::TaskSpec& spec = model.spec();
   w.Key("task").BeginObject();
-  w.Key("net").String(RelativeName(t.net->file(), base)).Key("net_name").String(t.net->name());
-  w.Key("objects").String(RelativeName(t.catalogue->file(), base));
+  w.Key("file").String(RelativeName(t.file, base)).Key("net_name").String(model.net().name());
+  w.Key("objects").String(RelativeName(t.catalogue_file, base));
   w.Key("object").String(t.object_node).Key("look").String(spec.object);
   w.Key("policy").String(t.policy).Key("collision_force_N").Number(t.collision_force_N);
   if (t.X_WO_start) {
@@ -238,11 +319,11 @@ void WriteTask(JsonWriter& w, const Scenario& s, const fs::path& base) {
   w.Key("object_height_m").Number(spec.object_height_m);
   w.Key("object_width_m").Number(spec.object_width_m);
   w.Key("surface_z_m").Number(spec.surface_z_m).Key("grasp_height_m").Number(spec.grasp_height_m);
-  w.Key("hover_m").Number(spec.hover_m).Key("carry_height_m").Number(spec.carry_height_m);
-  w.Key("reach_m").Number(spec.reach_m).Key("switch_hysteresis").Number(spec.switch_hysteresis);
-  w.Key("sound_match_deg").Number(spec.sound_match_deg);
+  w.Key("carry_height_m").Number(spec.carry_height_m);
+  w.Key("switch_hysteresis").Number(spec.switch_hysteresis);
+  WriteTaskDefinition(w, model.definition());
   w.Key("skills").BeginArray();
-  for (const control::Skill& skill : t.skills->skills()) WriteSkill(w, skill, base);
+  for (const control::Skill& skill : model.library().skills()) WriteSkill(w, skill, base);
   w.EndArray().EndObject();
 }
 
@@ -315,9 +396,9 @@ std::vector<fs::path> ScenarioInputFiles(const Scenario& s) {
     }
   }
   if (s.task) {
-    add(s.task->net->file());
-    add(s.task->catalogue->file());
-    for (const control::Skill& skill : s.task->skills->skills()) {
+    add(s.task->file);
+    add(s.task->catalogue_file);
+    for (const control::Skill& skill : s.task->model->library().skills()) {
       add(skill.file);
       for (const control::ResourceColumn& column : skill.resources) {
         for (const control::SkillResource& r : column.cooperative) add(r.rule_base_path);

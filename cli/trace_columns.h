@@ -15,7 +15,7 @@ namespace kitchensim::cli {
 std::array<std::string, 7> PoseColumnNames(const std::string& name);
 
 /// A joint's position column: ROBOT_JOINT_position_rad for a revolute or continuous joint,
-/// ROBOT_JOINT_position_m for a prismatic one. (`_q` is a resource's quality: see TaskRunner.)
+/// ROBOT_JOINT_position_m for a prismatic one. (`_q` is a resource's quality: see TaskRecorder.)
 /// @pre the robot's description has the joint.
 std::string JointPositionColumn(const sim::RobotPlacement& robot, const std::string& joint);
 

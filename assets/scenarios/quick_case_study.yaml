@@ -5,8 +5,9 @@ name: quick_case_study
 description: the kitchen case study with a randomised fall, cameras at 160 x 120
 scene: ../scenes/kitchen.yaml
 seed: 1
-duration_s: 30
+duration_s: 40
 task:
+  file: ../tasks/case_study.yaml
   object: green_can
   start: {xyz: [0.72, 0.08, 0.961]}
   place: [0.72, -0.22]

@@ -12,6 +12,9 @@ hybrid_motion:
   controller: grasp
   control_frame: E
   gains: {grip_force_n: 40.0}
-leave_condition: {condition: holding}
+# the pads hold it (by stall or force) and 0.4 s have passed
+leave_condition: {condition: holding, parameters: {min_held_s: 0.4}}
 commands:
   - {command: close, resource: gripper}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

@@ -11,6 +11,8 @@ resources:
 hybrid_motion:
   controller: hold
   control_frame: B
-leave_condition: {condition: sound_detected}
+leave_condition: {condition: sound_heard}
 commands:
-  - {command: start, resource: microphone_array}
+  - {command: activate, resource: microphone_array}
+# memory factor m of eq. (6): the defaults MemoryFactor documents, stated here
+memory: {initial: 1.0, minimum: 0.5, maximum: 1.0, abort_step: 0.1, success_step: 0.05}

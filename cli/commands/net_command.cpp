@@ -8,6 +8,7 @@
 #include "common/input_error.h"
 #include "control/petri/net_export.h"
 #include "control/petri/net_loader.h"
+#include "control/task/task_definition.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -41,7 +42,13 @@ void Run(const NetOptions& options, CommandContext& context) {
       CheckOutputExtension(options.out, "--out", {".pnml", ".xml"}, "PNML");
     }
   }
-  const control::petri::PetriNet net = control::petri::LoadNetFile(options.task);
+  // a task file (a net with skills) is checked whole: skills, resources, every vocabulary name
+  const YamlNode root = YamlNode::LoadFile(options.task);
+  std::shared_ptr<const control::TaskDefinition> task;
+  if (root.IsMap() && root.Has("skills")) {
+    task = control::TaskDefinition::Load(options.task, control::StandardVocabulary());
+  }
+  const control::petri::PetriNet net = task ? task->net() : control::petri::LoadNet(root);
   std::string text;
   if (options.format == "text") {
     text = control::petri::FormatNetText(net);
@@ -69,8 +76,9 @@ void AddNetCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<NetOptions>();
   CLI::App* command = app.add_subcommand(
       "net",
-      "Validate a Petri-net task and print it with its conflicts and dead ends. Exit codes: 0\n"
-      "printed, 2 invalid input or an unwritable output, 1 internal error.");
+      "Validate a Petri-net task (a task file whole: its skills, resources and every vocabulary\n"
+      "name) and print it with its conflicts and dead ends. Exit codes: 0 printed, 2 invalid\n"
+      "input or an unwritable output, 1 internal error.");
   command->add_option("task", options->task, "the task net (YAML)")->required();
   command->add_option("--format", options->format, "text, dot (Graphviz) or pnml (ISO/IEC 15909-2)")
       ->check(CLI::IsMember({"text", "dot", "pnml"}))

@@ -7,10 +7,12 @@
 #include "cli/episode.h"
 #include "cli/frame_options.h"
 #include "cli/load_warnings.h"
+#include "cli/memory_file.h"
 #include "cli/run_summary.h"
 #include "cli/scenario.h"
 #include "cli/sweep/episode_table.h"
 #include "common/atomic_file.h"
+#include "common/input_error.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -22,6 +24,7 @@ struct RunOptions {
   std::string out = "out/run";
   std::string policy = "none";
   FrameOptions frames;
+  std::string memory_in, memory_out;
 };
 
 void PrintSummary(const Scenario& scenario, const EpisodeSummary& s, double wall_s,
@@ -37,7 +40,7 @@ void PrintSummary(const Scenario& scenario, const EpisodeSummary& s, double wall
       << ", impacts: " << s.impacts << ", disturbances: " << s.disturbances << "\n";
   if (scenario.task) {
     std::snprintf(line, sizeof(line),
-                  "  task: %d transitions, %d camera switches, %d corrections, %d collisions, "
+                  "  task: %d transitions, %d switches, %d corrections, %d collisions, "
                   "object %.3f m from B\n",
                   s.transitions, s.switches, s.corrections, s.collisions, s.place_error_m);
     out << line;
@@ -68,11 +71,15 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "Output folder for the files above")
       ->capture_default_str();
   cmd->add_option("--policy", options->policy,
-                  "Decision policy of the task: global, local, head-only, hand-only, random "
-                  "(none: the scenario's)")
-      ->check(CLI::IsMember(KnownPolicies()))
+                  "Decision policy of the task: global, local, random, or one of the task file's "
+                  "policies such as head-only, hand-only (none: the scenario's)")
       ->capture_default_str();
   AddFrameOptions(*cmd, options->frames);
+  cmd->add_option("--memory-in", options->memory_in,
+                  "Start each skill's memory factor m from this file (CSV skill,memory_factor, "
+                  "as --memory-out writes it): learning across a sequence of episodes");
+  cmd->add_option("--memory-out", options->memory_out,
+                  "Write every skill's memory factor at the end of the episode to this file");
   cmd->callback([options, &context] {
     const std::filesystem::path path = options->scenario.empty()
                                            ? DefaultScenarioPath()
@@ -80,6 +87,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
     sim::MeshCache meshes;
     const Scenario scenario = LoadScenario(path, meshes);
     PrintUrdfWarnings(*scenario.scene, context.err);
+    CheckPolicy(scenario, options->policy);
     EpisodeOutputs outputs;
     outputs.dir = options->out;
     CreateOutputFolder(outputs.dir);
@@ -92,8 +100,18 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
     overrides.seed = options->seed;
     overrides.duration_s = options->duration_s;
     overrides.policy = options->policy;
+    if (!options->memory_in.empty() || !options->memory_out.empty()) {
+      if (!scenario.task) {
+        throw InputError("<command line>", 0, "--memory-in",
+                         "the scenario has no task whose skills have memory factors");
+      }
+    }
+    if (!options->memory_in.empty()) {
+      overrides.memory = ReadMemoryFile(options->memory_in, scenario.task->model->library());
+    }
     const EpisodeSummary s = RunEpisode(scenario, overrides, outputs);
     if (frames) frames->Finish();
+    if (!options->memory_out.empty()) WriteMemoryFile(options->memory_out, s.memory);
     WriteRunSummary(outputs.dir / "summary.csv", s);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

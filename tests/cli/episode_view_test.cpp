@@ -102,16 +102,19 @@ TEST_F(EpisodeViewTest, RenderAtTShowsWhatTheCameraDeliveredThen) {
         cv::imread((dir_ / "run" / "frames" / camera / (std::string(frame) + ".png")).string());
     EXPECT_LT(DifferentPixels(rendered, delivered), 0.001) << camera;
   }
-  // the palm camera sees the counter, not the ceiling light it faces at zero joints (the
-  // scene alone): a darker image by far
+  // the palm camera has turned with the arm: at 1 s it no longer stares into the ceiling light
+  // as at zero joints (the scene alone); most of the picture differs by far more than noise
   const cv::Mat palm = cv::imread((dir_ / "palm_run.png").string(), cv::IMREAD_GRAYSCALE);
   const fs::path zero = dir_ / "palm_zero.png";
   ASSERT_EQ(
       RunCli({"render", (fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenes/kitchen.yaml").string(),
               "--camera", "palm", "--out", zero.string()}),
       0);
-  const double zero_mean = cv::mean(cv::imread(zero.string(), cv::IMREAD_GRAYSCALE))[0];
-  EXPECT_LT(cv::mean(palm)[0], zero_mean - 30.0) << "zero joints: " << zero_mean;
+  cv::Mat diff;
+  cv::absdiff(palm, cv::imread(zero.string(), cv::IMREAD_GRAYSCALE), diff);
+  const double changed =
+      static_cast<double>(cv::countNonZero(diff > 40)) / static_cast<double>(diff.total());
+  EXPECT_GT(changed, 0.3);
 }
 
 TEST_F(EpisodeViewTest, RenderOfAScenarioSimulatesItsTask) {

@@ -85,10 +85,12 @@ TEST_F(ListenCommandTest, LocalizeOnTheRecordingFindsTheEpisodesEvents) {
                    &csv),
             0);
   std::vector<std::vector<std::string>> in_episode;
+  // the episode writes each sound's early report too; `localize` gives the final ones
   const CsvTable events = ParseCsvTable(ReadFile(dir_ / "run" / "events.csv"), "events.csv");
   const std::size_t array_azimuth = *events.Column("array_azimuth_deg");
+  const std::size_t stage = *events.Column("stage");
   for (auto& row : events.rows) {
-    if (row[1] == "sound") in_episode.push_back(row);
+    if (row[1] == "sound" && row[stage] == "final") in_episode.push_back(row);
   }
   const auto offline = Rows(csv);
   ASSERT_GE(offline.size(), 2u) << csv;  // at least the mug and the alarm

@@ -199,8 +199,9 @@ TEST_F(CaseStudyRunTest, EventDetailsAreColumnsAndMissingValuesEmpty) {
   const CsvTable events = ParseCsvTable(ReadFile(run_ / "events.csv"), "events.csv");
   EXPECT_FALSE(events.Column("detail"));
   ASSERT_TRUE(events.Column("note"));
-  const std::size_t category = *events.Column("category"), value = *events.Column("value"),
-                    x = *events.Column("x_m"), note = *events.Column("note");
+  const std::size_t category = *events.Column("category"), kind = *events.Column("kind"),
+                    value = *events.Column("value"), x = *events.Column("x_m"),
+                    note = *events.Column("note");
   int transitions = 0, decisions = 0;
   for (const auto& row : events.rows) {
     if (row[category] == "transition") {
@@ -210,7 +211,12 @@ TEST_F(CaseStudyRunTest, EventDetailsAreColumnsAndMissingValuesEmpty) {
       ++transitions;
     }
     if (row[category] == "decision") {
-      EXPECT_NE(row[value], "") << "the chosen alternative's E*a";
+      // a wait (every alternative at E*a = 0) chose nothing: no value
+      if (row[kind] == "wait") {
+        EXPECT_EQ(row[value], "");
+      } else {
+        EXPECT_NE(row[value], "") << "the chosen alternative's E*a";
+      }
       EXPECT_NE(row[note], "") << "the decision's prose";
       ++decisions;
     }
