@@ -82,6 +82,26 @@ TEST_F(SweepRunnerTest, AReplayedEpisodeWhoseTaskFailedIsExitCode3) {
       << err;
   EXPECT_NE(out.find("summary row identical to the sweep's"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(dir_ / "replay" / "trace.csv"));
+
+  // replayed twice with the frames perception got: the same PNG bytes, and the summary row
+  // still the sweep's (exporting frames changes nothing the episode measures)
+  for (const char* name : {"frames_a", "frames_b"}) {
+    ASSERT_EQ(RunCli({"replay", (dir_ / "failing").string(), "--episode", "0", "--out",
+                      (dir_ / name).string(), "--frames", "head_left,palm"},
+                     &out, &err),
+              3)
+        << err;
+    EXPECT_NE(out.find("summary row identical to the sweep's"), std::string::npos) << out;
+  }
+  int frames = 0;
+  for (const char* camera : {"head_left", "palm"}) {
+    for (const auto& e : fs::directory_iterator(dir_ / "frames_a" / "frames" / camera)) {
+      const fs::path twin = dir_ / "frames_b" / "frames" / camera / e.path().filename();
+      EXPECT_EQ(ReadFile(e.path()), ReadFile(twin)) << e.path();
+      frames += e.path().extension() == ".png";
+    }
+  }
+  EXPECT_GE(frames, 6) << "0.3 s of a 10 Hz and a 15 Hz camera";
 }
 
 TEST_F(SweepRunnerTest, SameRowsForAnyThreadCountShardSplitAndResume) {
