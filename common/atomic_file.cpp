@@ -40,9 +40,16 @@ fs::path FollowSymlinks(const fs::path& path) {
 // `folder/.NAME.kitchensim-tmp[.k]EXT`: EXT repeats the target's, for libraries that choose a
 // format by the extension.
 fs::path TemporaryName(const fs::path& folder, const fs::path& target, int k) {
-  std::string name = "." + target.filename().string() + std::string(kTemporarySuffix);
-  if (k > 0) name += "." + std::to_string(k);
-  return folder / (name + target.extension().string());
+  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + std::string at -O3
+  std::string name = ".";
+  name += target.filename().string();
+  name += kTemporarySuffix;
+  if (k > 0) {
+    name += '.';
+    name += std::to_string(k);
+  }
+  name += target.extension().string();
+  return folder / name;
 }
 
 // The temporary files of targets that are written through live in the system's temporary

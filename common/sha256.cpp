@@ -67,7 +67,7 @@ std::string Sha256Hex(std::string_view bytes) {
   }
   // the tail, a 1 bit, zeros, and the length in bits as 64-bit big-endian
   unsigned char tail[128] = {};
-  const std::size_t rest = bytes.size() - full;
+  const std::size_t rest = bytes.size() % 64;  // (as % 64, GCC 12 sees tail[rest] in bounds)
   for (std::size_t i = 0; i < rest; ++i) tail[i] = static_cast<unsigned char>(bytes[full + i]);
   tail[rest] = 0x80;
   const std::size_t tail_size = rest < 56 ? 64 : 128;
