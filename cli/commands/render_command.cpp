@@ -144,10 +144,13 @@ void Run(const RenderOptions& o, CommandContext& context) {
               << view->description() << ", light " << FormatDouble(state.light_level) << ")"
               << (calib.empty() ? "" : " and " + calib.string()) << "\n";
   // a camera of a stereo pair also gets the pair's calibration, R and T from the mounts' poses
-  if (const auto partner_name = sim::StereoPartner(spec->name);
-      partner_name && !posed && (beside || !o.stereo_calib.empty())) {
-    if (const auto partner = find_camera(*partner_name)) {
-      const bool left = spec->name == "head_left";
+  const std::vector<sim::StereoPair> pairs = view->scenario()
+                                                 ? view->scenario()->stereo_pairs
+                                                 : sim::ReadStereoPairs(nullptr, scene, cameras);
+  if (const auto pair = sim::StereoPartner(pairs, spec->name);
+      pair && !posed && (beside || !o.stereo_calib.empty())) {
+    if (const auto partner = find_camera(pair->partner)) {
+      const bool left = pair->left;
       const sim::CameraSpec& l = left ? *spec : *partner;
       const sim::CameraSpec& r = left ? *partner : *spec;
       const std::filesystem::path stereo =
