@@ -2,6 +2,7 @@
 # kitchensim: the executable.
 add_library(kitchensim_experiment
   app.cpp
+  asset_argument.cpp
   collision_monitor.cpp
   episode.cpp
   episode_audio.cpp

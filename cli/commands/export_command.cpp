@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "cli/asset_argument.h"
 #include "cli/episode_view.h"
 #include "cli/load_warnings.h"
 #include "common/csv.h"
@@ -99,7 +100,8 @@ void AddExportCommand(CLI::App& app, CommandContext& context) {
       "output, 1 internal error.");
   cmd->add_option("file", options->file,
                   "A run folder (trace.csv, run.json), a scenario file or a scene file (YAML)")
-      ->required();
+      ->required()
+      ->transform(AssetArgument());
   cmd->add_option("--out", options->out, "Output .glb or .gltf file")->required();
   cmd->add_option("--time", options->time_s,
                   "Export the world at this time of the episode [s] (a still)")

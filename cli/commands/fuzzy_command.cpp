@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/asset_argument.h"
 #include "cli/output_format.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
@@ -138,7 +139,9 @@ void AddFuzzyCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<FuzzyOptions>();
   CLI::App* command = app.add_subcommand(
       "fuzzy", "Evaluate a fuzzy rule base (FLL, FIS or FCL) for given inputs, or sweep one input");
-  command->add_option("rules", options->rules, "the rule file (.fll, .fis or .fcl)")->required();
+  command->add_option("rules", options->rules, "the rule file (.fll, .fis or .fcl)")
+      ->required()
+      ->transform(AssetArgument());
   command->add_option("--set", options->sets, "an input value NAME=VALUE (repeatable)");
   command->add_option("--table", options->table,
                       "sweep input NAME over STEPS values from FROM to TO: NAME=FROM:TO:STEPS; "

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/asset_argument.h"
 #include "cli/episode.h"
 #include "cli/load_warnings.h"
 #include "cli/output_format.h"
@@ -68,8 +69,10 @@ void AddListenCommand(CLI::App& app, CommandContext& context) {
       "back.\n"
       "Exit codes: 0 written (whatever the task's outcome), 2 invalid input or an unwritable\n"
       "output, 1 internal error.");
-  command->add_option("scenario", options->scenario,
-                      "Scenario file (YAML); without it the default scenario shipped in assets");
+  command
+      ->add_option("scenario", options->scenario,
+                   "Scenario file (YAML); without it the default scenario shipped in assets")
+      ->transform(AssetArgument());
   command->add_option("--out", options->out, "the WAV file to write (.wav)")->required();
   command->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
   command->add_option("--duration", options->duration_s, "Simulated duration in seconds")

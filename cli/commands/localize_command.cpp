@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli/asset_argument.h"
 #include "cli/output_format.h"
 #include "cli/scenario.h"
 #include "common/atomic_file.h"
@@ -85,7 +86,9 @@ void AddLocalizeCommand(CLI::App& app, CommandContext& context) {
       "the classifier's early window after the onset), in the order they were made.");
   command->add_option("recording", options->recording, "the WAV file (one channel per microphone)")
       ->required();
-  command->add_option("--array", options->array, "the microphone array file (YAML)")->required();
+  command->add_option("--array", options->array, "the microphone array file (YAML)")
+      ->required()
+      ->transform(AssetArgument());
   command->add_option("--out", options->out, "write the events here (CSV) instead of stdout");
   command->add_option("--classifier", options->classifier, "the sound classifier (YAML)")
       ->capture_default_str();

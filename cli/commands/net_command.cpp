@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/asset_argument.h"
 #include "cli/output_format.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
@@ -79,7 +80,9 @@ void AddNetCommand(CLI::App& app, CommandContext& context) {
       "Validate a Petri-net task (a task file whole: its skills, resources and every vocabulary\n"
       "name) and print it with its conflicts and dead ends. Exit codes: 0 printed, 2 invalid\n"
       "input or an unwritable output, 1 internal error.");
-  command->add_option("task", options->task, "the task net (YAML)")->required();
+  command->add_option("task", options->task, "the task net (YAML)")
+      ->required()
+      ->transform(AssetArgument());
   command->add_option("--format", options->format, "text, dot (Graphviz) or pnml (ISO/IEC 15909-2)")
       ->check(CLI::IsMember({"text", "dot", "pnml"}))
       ->capture_default_str();

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/asset_argument.h"
 #include "cli/episode_view.h"
 #include "cli/image_files.h"
 #include "cli/load_warnings.h"
@@ -181,7 +182,8 @@ void AddRenderCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("file", o->file,
                   "A run folder (trace.csv, run.json), a scenario file (YAML), or a scene file "
                   "with --pose")
-      ->required();
+      ->required()
+      ->transform(AssetArgument());
   cmd->add_option("--camera", o->camera,
                   "Camera name: head_left, head_right, palm (where the scene has that mount) or "
                   "one from the scenario's cameras: map")

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/asset_argument.h"
 #include "cli/load_warnings.h"
 #include "control/arm/kinematic_model.h"
 
@@ -111,7 +112,9 @@ void AddRobotCommand(CLI::App& app, CommandContext& context) {
       "ROS layout and PyBullet's fallbacks (the path after package:// relative to the URDF's\n"
       "folder and its parents); urdfdom's warnings are printed once.\n"
       "Exit codes: 0 loaded, 2 invalid input, 1 internal error.");
-  command->add_option("urdf", options->urdf, "the URDF file")->required();
+  command->add_option("urdf", options->urdf, "the URDF file")
+      ->required()
+      ->transform(AssetArgument());
   command->add_option("--package-path", options->package_paths,
                       "folder where package:// and relative mesh URIs are also looked for "
                       "(repeatable; before $ROS_PACKAGE_PATH and PyBullet's fallbacks)");

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/asset_argument.h"
 #include "cli/episode.h"
 #include "cli/frame_options.h"
 #include "cli/load_warnings.h"
@@ -64,7 +65,8 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
       "end but the task failed (every file is written), 2 invalid input or an unwritable\n"
       "output, 1 internal error.");
   cmd->add_option("scenario", options->scenario,
-                  "Scenario file (YAML); without it the default scenario shipped in assets");
+                  "Scenario file (YAML); without it the default scenario shipped in assets")
+      ->transform(AssetArgument());
   cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
   cmd->add_option("--duration", options->duration_s, "Simulated duration in seconds")
       ->check(CLI::PositiveNumber);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/asset_argument.h"
 #include "cli/load_warnings.h"
 #include "sim/scene/scene_loader.h"
 
@@ -60,7 +61,7 @@ void AddSceneCommand(CLI::App& app, CommandContext& context) {
   auto file = std::make_shared<std::string>();
   CLI::App* cmd =
       app.add_subcommand("scene", "Print a scene's tree with world poses, shapes, masses and tags");
-  cmd->add_option("file", *file, "Scene file (YAML)")->required();
+  cmd->add_option("file", *file, "Scene file (YAML)")->required()->transform(AssetArgument());
   cmd->callback([file, &context] {
     sim::MeshCache meshes;
     const sim::Scene scene = sim::LoadScene(*file, meshes);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <thread>
 
+#include "cli/asset_argument.h"
 #include "cli/sweep/sweep_runner.h"
 #include "cli/sweep/sweep_spec.h"
 #include "common/atomic_file.h"
@@ -62,7 +63,9 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
       "configuration_hash is the one its replay's run.json has. Exit codes: 0 the sweep ran\n"
       "(whatever its episodes' outcomes), 2 invalid input or an unwritable output, 1 internal\n"
       "error.");
-  cmd->add_option("spec", options->spec, "Sweep file (YAML, see assets/sweeps)")->required();
+  cmd->add_option("spec", options->spec, "Sweep file (YAML, see assets/sweeps)")
+      ->required()
+      ->transform(AssetArgument());
   cmd->add_option("--jobs,-j", options->jobs, "Episodes run in parallel (one thread each)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();

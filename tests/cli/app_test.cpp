@@ -21,8 +21,9 @@ TEST(AppTest, UnknownOptionIsAUsageErrorWithExitCode2) {
 }
 
 TEST(AppTest, EveryCommandsHelpSaysTheExitCodes) {
-  for (const char* command : {"run", "replay", "sweep", "merge", "scene", "export", "render",
-                              "locate", "localize", "listen", "fuzzy", "net", "robot"}) {
+  for (const char* command :
+       {"run", "replay", "sweep", "merge", "scene", "export", "render", "locate", "localize",
+        "listen", "fuzzy", "net", "robot", "vocabulary"}) {
     std::string out;
     EXPECT_EQ(RunCli({command, "--help"}, &out), 0) << command;
     EXPECT_NE(out.find("Exit codes: 0 the command did its job"), std::string::npos) << command;

@@ -20,6 +20,11 @@ test "$rc" -eq 3
 grep -q "\"scenario\": \"$prefix/share/kitchensim/assets/scenarios/default.yaml\"" \
   "$prefix/out/run.json"
 
+# the README's commands as written, `assets/...` from a folder that has none: the installed ones
+PATH="$prefix/bin:$PATH"
+env -u KITCHENSIM_ASSETS kitchensim scene assets/scenes/kitchen.yaml | grep -q green_can
+env -u KITCHENSIM_ASSETS kitchensim net assets/tasks/case_study.yaml --format dot | grep -q digraph
+
 # the override: a folder without assets is an input error naming the file it looked for
 rc=0
 KITCHENSIM_ASSETS="$prefix/elsewhere" "$prefix/bin/kitchensim" run --duration 0.05 \
