@@ -5,6 +5,9 @@
 #include <sstream>
 #include <string>
 
+#include "cli/asset_argument.h"
+#include "cli/output_format.h"
+#include "cli/scenario.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
@@ -20,7 +23,7 @@ struct LocalizeOptions {
   std::string recording;
   std::string array;
   std::string out;
-  std::string classifier = KITCHENSIM_ASSETS_DIR "/audio/sound_classifier.yaml";
+  std::string classifier = (AssetsDirectory() / "audio" / "sound_classifier.yaml").string();
   bool early = false;
 };
 
@@ -43,6 +46,7 @@ std::string EventsCsv(const std::vector<perception::SoundEvent>& events) {
 }
 
 void RunLocalize(const LocalizeOptions& options, CommandContext& context) {
+  if (!options.out.empty()) CheckOutputExtension(options.out, "--out", {".csv"}, "CSV");
   const perception::MicrophoneArray array = perception::LoadMicrophoneArray(options.array);
   const perception::SoundClassifier classifier =
       perception::LoadSoundClassifier(options.classifier);
@@ -82,7 +86,9 @@ void AddLocalizeCommand(CLI::App& app, CommandContext& context) {
       "the classifier's early window after the onset), in the order they were made.");
   command->add_option("recording", options->recording, "the WAV file (one channel per microphone)")
       ->required();
-  command->add_option("--array", options->array, "the microphone array file (YAML)")->required();
+  command->add_option("--array", options->array, "the microphone array file (YAML)")
+      ->required()
+      ->transform(AssetArgument());
   command->add_option("--out", options->out, "write the events here (CSV) instead of stdout");
   command->add_option("--classifier", options->classifier, "the sound classifier (YAML)")
       ->capture_default_str();
