@@ -7,8 +7,10 @@
 #include "cli/collision_monitor.h"
 #include "cli/episode_audio.h"
 #include "cli/event_log.h"
+#include "cli/resolved_configuration.h"
 #include "cli/run_manifest.h"
 #include "cli/task_episode.h"
+#include "cli/trace_columns.h"
 #include "cli/trace_recorder.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
@@ -30,10 +32,9 @@ std::vector<PoseColumns> DeclarePoseColumns(const sim::Scene& scene, TraceRecord
   for (int i = 0; i < static_cast<int>(scene.nodes().size()); ++i) {
     const sim::SceneNode& n = scene.node(i);
     if (!n.body || n.body->type == sim::BodySpec::Type::kStatic) continue;
-    const int first = trace.AddColumn(n.name + "_x_m");
-    for (const char* suffix : {"_y_m", "_z_m", "_qw", "_qx", "_qy", "_qz"}) {
-      trace.AddColumn(n.name + suffix);
-    }
+    const auto names = PoseColumnNames(n.name);
+    const int first = trace.AddColumn(names[0]);
+    for (std::size_t k = 1; k < names.size(); ++k) trace.AddColumn(names[k]);
     out.push_back({i, first});
   }
   return out;
@@ -63,7 +64,7 @@ RobotColumns DeclareRobotColumns(const sim::Scene& scene, int robot_index,
   const std::string p = placement.name + "_";
   RobotColumns c;
   for (const std::string& joint : robot.joint_names()) {
-    const int col = trace.AddColumn(p + joint + "_q");
+    const int col = trace.AddColumn(JointPositionColumn(placement, joint));
     if (c.first_joint < 0) c.first_joint = col;
   }
   if (auto tcp = tcp_link.empty() ? std::nullopt : scene.Find(placement.prefix + tcp_link)) {
@@ -115,11 +116,15 @@ class Episode {
       : scenario_(scenario),
         overrides_(overrides),
         profile_(overrides.profile),
+        frames_(outputs.frames),
         random_(overrides.seed.value_or(scenario.seed)),
         world_(*scenario.scene, scenario.physics),
         disturbances_(scenario.disturbances, random_.Derive("disturbances")) {
     summary_.seed = overrides.seed.value_or(scenario.seed);
     summary_.sampled = disturbances_.sampled();
+    summary_.policy = ResolvedPolicy(scenario, overrides.policy);
+    summary_.configuration_hash = ConfigurationHash(
+        scenario, IdentityOf(summary_, overrides.duration_s.value_or(scenario.duration_s)));
     disturbances_.Begin(world_);
     // every robot of the scene stands in its zero configuration, held by its joint motors, until
     // a controller drives it
@@ -184,6 +189,7 @@ class Episode {
   const Scenario& scenario_;
   const EpisodeOverrides& overrides_;
   EpisodeProfile* profile_;
+  FrameSink* frames_;  // the frames perception gets, as it gets them (null: none)
   EpisodeSummary summary_;
   RandomStream random_;
   sim::PhysicsWorld world_;
@@ -203,11 +209,8 @@ class Episode {
 
 void Episode::SetUpTask() {
   if (!scenario_.task || robots_.empty()) return;
-  const std::string policy = overrides_.policy == "none" || overrides_.policy.empty()
-                                 ? scenario_.task->policy
-                                 : overrides_.policy;
-  task_ = std::make_unique<TaskEpisode>(scenario_, world_, *robots_.front(), summary_.seed, policy,
-                                        overrides_.memory);
+  task_ = std::make_unique<TaskEpisode>(scenario_, world_, *robots_.front(), summary_.seed,
+                                        summary_.policy, overrides_.memory);
   task_->Begin();
   // collisions of the task's robot with props, furniture and walls
   collisions_.emplace(scenario_.task->collision_force_N, scenario_.task->object_node);
@@ -242,8 +245,7 @@ void Episode::StepPhysics(double t_s) {
       if (collisions_) {
         for (const Collision& c : collisions_->Update(world_.time(), robots_.front()->Contacts(),
                                                       robots_.front()->Pads())) {
-          events_.Add(
-              {c.time_s, "collision", c.link, c.node, "", c.force_N, Eigen::Vector3d::Zero(), ""});
+          events_.Add({c.time_s, "collision", c.link, c.node, "", c.force_N, kNoPoint, ""});
           if (first_collision_.empty()) first_collision_ = c.link + " with " + c.node;
         }
       }
@@ -278,6 +280,11 @@ void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord
   {
     const StageTimer timer(profile_ ? &profile_->render_s : nullptr);
     sample = task.sensors().Sample(t_s, disturbances_);
+  }
+  if (frames_) {
+    for (const sim::SensorSample::Camera& camera : sample.cameras) {
+      for (const sim::CameraFrame& frame : camera.delivered) frames_->Deliver(frame);
+    }
   }
   // 2. perceive: frames and sounds to measurements, for the object the executive is after
   control::TaskObservation observation;
@@ -328,6 +335,7 @@ bool Episode::RecordRow(double t_s) {
 }
 
 void Episode::JudgeTask() {
+  summary_.has_task = true;
   const TaskCounts& c = task_->recorder().counts();
   summary_.switches = c.switches;
   summary_.corrections = c.corrections;
@@ -368,6 +376,7 @@ void Episode::Finish(double duration_s, const EpisodeOutputs& outputs) {
   }
   summary_.sim_time_s = world_.time();
   summary_.physics_steps = world_.step_count();
+  if (outputs.trace_text) *outputs.trace_text = trace_.ToCsv();
   if (outputs.dir.empty()) return;
   if (outputs.trace) WriteFileAtomically(outputs.dir / "trace.csv", trace_.ToCsv());
   if (outputs.events) WriteFileAtomically(outputs.dir / "events.csv", events_.ToCsv());
@@ -410,7 +419,8 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   const long n_ticks = std::lround(duration * scenario.control_rate_hz);
   episode.summary().outcome = "completed";
   for (long tick = 1; tick <= n_ticks; ++tick) {
-    const double t = tick * control_dt;
+    // tick / rate is the double nearest the tick's time (tick * dt drifts: 0.35000000000000003)
+    const double t = static_cast<double>(tick) / scenario.control_rate_hz;
     if (episode.Interrupted()) break;
     episode.StepPhysics(t);
     ++episode.summary().control_ticks;

@@ -100,6 +100,7 @@ class DecisionUnit {
   std::vector<char> ReadPlaces(const petri::Marking& marking) const;
 
   const DecisionOptions& options() const { return options_; }
+  const petri::PetriNet& net() const { return *net_; }
 
  private:
   std::vector<int> Alternatives(const std::vector<int>& group,
