@@ -94,12 +94,16 @@ TEST(AssemblyTest, TheCellCamerasAndTheWristSuperviseTheInsert) {
   const auto& left = trace.at("cell_camera_left_E");
   const auto& right = trace.at("cell_camera_right_E");
   const auto& ft = trace.at("wrist_force_torque_E");
+  // a camera that nothing reads does not render (issue 19): its columns are empty and the
+  // skills that would read it see a dark reading, quality 0
+  const auto dark = [](double q) { return std::isnan(q) ? 0.0 : q; };
   int seen = 0;  // ticks where a cell camera sees the can
   for (std::size_t i = 0; i < E.size(); ++i) {
     if (std::isnan(E[i])) continue;
+    const double cells = std::max(dark(left[i]), dark(right[i]));
     // the trace prints 6 significant digits
-    EXPECT_NEAR(E[i], m[i] * std::max(left[i], right[i]) * ft[i], 2e-6) << "row " << i;
-    if (std::max(left[i], right[i]) > 0.5) ++seen;
+    EXPECT_NEAR(E[i], m[i] * cells * ft[i], 2e-6) << "row " << i;
+    if (cells > 0.5) ++seen;
   }
   EXPECT_GT(seen, 50);
 }
@@ -113,7 +117,8 @@ TEST(AssemblyTest, OneCellCameraCarriesTheColumnAlone) {
   ExpectOnTheFixture(e.dir);
   auto trace = ReadTrace(e.dir / "trace.csv");
   const auto& left = trace.at("cell_camera_left_E");
-  EXPECT_EQ(*std::max_element(left.begin(), left.end()), 0.0);
+  // down: 0 where it renders, empty where nothing reads it
+  EXPECT_TRUE(std::all_of(left.begin(), left.end(), [](double q) { return !(q > 0.0); }));
   const auto& E = trace.at("insert_with_cell_cameras_E");
   EXPECT_GT(*std::max_element(E.begin(), E.end()), 0.5);
 }
