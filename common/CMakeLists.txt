@@ -6,6 +6,8 @@ add_library(kitchensim_common
   atomic_file.cpp
   csv.cpp
   input_error.cpp
+  input_limits.cpp
+  message_text.cpp
   json_writer.cpp
   random.cpp
   robot_description.cpp

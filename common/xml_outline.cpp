@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "common/input_error.h"
+#include "common/input_limits.h"
 
 namespace kitchensim::internal {
 namespace {
@@ -102,6 +103,13 @@ class Scanner {
           if (open.empty()) root_closed = true;
         } else {
           open.push_back(index);
+          // TinyXML and pugixml recurse per level: stop here, with the line, before they do
+          if (static_cast<int>(open.size()) > limits::kMaxNesting) {
+            throw InputError(file_, LineAt(start), "nesting",
+                             "elements nested more than " + std::to_string(limits::kMaxNesting) +
+                                 " levels deep: no robot or mesh description needs so many, and "
+                                 "the XML parser would run out of stack");
+          }
         }
       }
     }

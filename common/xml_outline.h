@@ -30,7 +30,8 @@ class XmlOutline {
  public:
   /// Scans `text` (the content of `file`).
   /// @throws InputError with `file` and the line of the first malformed construct (unterminated
-  ///         comment or tag, mismatched or unclosed element, a second root element).
+  ///         comment or tag, mismatched or unclosed element, a second root element) or of the
+  ///         first element nested deeper than limits::kMaxNesting.
   static XmlOutline Scan(std::string_view text, const std::string& file);
 
   const std::vector<XmlElement>& elements() const { return elements_; }

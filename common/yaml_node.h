@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kitchensim {
@@ -19,9 +20,12 @@ class YamlNode {
  public:
   YamlNode(YAML::Node node, std::string file, std::string key_path);
 
-  /// Parses a file. @throws InputError when it cannot be read or is not valid YAML.
+  /// Parses a file. @throws InputError when it cannot be read, is larger than
+  /// limits::kMaxTextBytes, nests deeper than limits::kMaxNesting, is not valid YAML, or a map
+  /// has a key twice (yaml-cpp would silently answer with the first).
   static YamlNode LoadFile(const std::filesystem::path& path);
-  /// Parses text; `name` stands in for the file name in messages.
+  /// Parses text; `name` stands in for the file name in messages. @throws InputError as
+  /// LoadFile().
   static YamlNode LoadString(const std::string& text, const std::string& name);
 
   bool IsMap() const { return node_.IsMap(); }
@@ -47,6 +51,10 @@ class YamlNode {
   std::string AsString() const;
   double AsDouble() const;  ///< finite numbers only; NaN and infinities are rejected
   std::int64_t AsInt() const;
+  /// A whole number in [0, 2^64 - 1], e.g. a seed: no sign, no wrap-around.
+  std::uint64_t AsUint64() const;
+  /// An integer in [lo, hi]; `unit` (may be empty) goes into the message.
+  std::int64_t AsIntIn(std::int64_t lo, std::int64_t hi, std::string_view unit = {}) const;
   bool AsBool() const;
   /// A sequence of exactly `n` finite numbers (n = 0 accepts any length).
   std::vector<double> AsDoubles(std::size_t n = 0) const;
@@ -58,8 +66,11 @@ class YamlNode {
   bool GetBool(const std::string& key, bool fallback) const;
   std::string GetString(const std::string& key, const std::string& fallback) const;
 
-  /// A number that must lie in [lo, hi]. @throws InputError otherwise.
+  /// A number that must lie in [lo, hi]. @throws InputError otherwise, naming the range and the
+  /// unit that the key's suffix says (`rate_hz`: Hz; see UnitOfKey()).
   double AsDoubleIn(double lo, double hi) const;
+  /// The same with the unit given (for keys without a unit suffix, such as `mass`).
+  double AsDoubleIn(double lo, double hi, std::string_view unit) const;
 
   /// @throws InputError at this node with `message`.
   [[noreturn]] void Fail(const std::string& message) const;
@@ -81,5 +92,9 @@ class YamlNode {
   std::string file_;
   std::string key_path_;
 };
+
+/// The unit a key's suffix names, by the project's naming rule (`rate_hz` Hz, `time_s` s,
+/// `size_m` m, `speed_mps` m/s, `fov_deg` deg, ...); empty when the key names none.
+std::string_view UnitOfKey(std::string_view key_path);
 
 }  // namespace kitchensim
