@@ -10,6 +10,7 @@ add_library(kitchensim_common
   message_text.cpp
   json_writer.cpp
   random.cpp
+  urdf_attributes.cpp
   robot_description.cpp
   xml_outline.cpp
   yaml_node.cpp

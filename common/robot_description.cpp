@@ -1,14 +1,17 @@
 #include "common/robot_description.h"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <fstream>
+#include <Eigen/Eigenvalues>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "common/csv.h"
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
+#include "common/urdf_attributes.h"
 #include "common/xml_outline.h"
 
 namespace kitchensim {
@@ -101,19 +104,68 @@ class UrdfOutline {
   std::string file_;
 };
 
-std::string ReadFile(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) {
-    throw InputError(file.string(), 0, "", "URDF file not found");
+// urdfdom reports through console_bridge, which prints to the terminal with urdfdom's own
+// source file and line. While urdfdom parses, its messages are kept here instead, so that the
+// first error can be told in the file's terms. console_bridge's handler is a process-wide
+// setting; robots are loaded before episodes start, never from two threads at once.
+class UrdfdomMessages : public console_bridge::OutputHandler {
+ public:
+  UrdfdomMessages() { console_bridge::useOutputHandler(this); }
+  ~UrdfdomMessages() override { console_bridge::restorePreviousOutputHandler(); }
+  UrdfdomMessages(const UrdfdomMessages&) = delete;
+  UrdfdomMessages& operator=(const UrdfdomMessages&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
+      first_error_ = text.substr(0, text.find('\n'));
+    }
   }
-  if (fs::is_directory(file, ec)) {
-    throw InputError(file.string(), 0, "", "expected a URDF file, found a folder");
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  std::string first_error_;
+};
+
+// urdfdom names the link or joint at fault in brackets ("... for Link [arm]"): the line of the
+// element with that name, else the robot's.
+int LineOfNamedElement(const XmlOutline& xml, const std::string& message) {
+  const std::size_t open = message.find('[');
+  const std::size_t close = open == std::string::npos ? open : message.find(']', open);
+  if (close != std::string::npos) {
+    const std::string name = message.substr(open + 1, close - open - 1);
+    for (int child : xml.elements()[xml.root()].children) {
+      if (xml.elements()[child].Attribute("name") == name) return xml.elements()[child].line;
+    }
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "cannot read the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return xml.elements()[xml.root()].line;
+}
+
+// The rotational inertia of a rigid body is symmetric positive definite and its principal
+// moments obey the triangle inequality (I1 + I2 >= I3: no mass distribution gives less).
+// 0.1 % of slack lets files rounded to a few digits through.
+void CheckInertia(const Eigen::Matrix3d& I, double mass, const UrdfOutline& u, int line,
+                  const std::string& key) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(I);
+  const Eigen::Vector3d moments = solver.eigenvalues();  // ascending
+  const auto text = [&] {
+    return FormatNumber(moments[0]) + ", " + FormatNumber(moments[1]) + ", " +
+           FormatNumber(moments[2]);
+  };
+  if (mass > 0.0 && !(moments[0] > 0.0)) {
+    u.Fail(line, key,
+           "expected a positive definite inertia (all principal moments above 0 kg m^2), found "
+           "principal moments " +
+               text());
+  }
+  if (!(moments[0] >= 0.0)) {
+    u.Fail(line, key, "expected principal moments of inertia >= 0 kg m^2, found " + text());
+  }
+  if (moments[0] + moments[1] < moments[2] * (1.0 - 1e-3)) {
+    u.Fail(line, key,
+           "the principal moments of inertia " + text() +
+               " kg m^2 violate the triangle inequality (the two smaller must add up to at least "
+               "the largest)");
+  }
 }
 
 // Checks on the element skeleton that urdfdom either does not make or reports without a line.
@@ -164,7 +216,7 @@ void CheckStructure(const UrdfOutline& u) {
     const std::string type = u.Require(index, "type", key + ".type");
     if (!kSupported.count(type)) {
       u.Fail(line, key + ".type",
-             "expected fixed, revolute, continuous or prismatic, found '" + type + "'");
+             "expected fixed, revolute, continuous or prismatic, found " + QuoteInput(type));
     }
     for (const char* role : {"parent", "child"}) {
       const int element = xml.FirstChildNamed(index, role);
@@ -332,21 +384,26 @@ void CheckMovingLinksHaveMass(const RobotDescription& robot, const UrdfOutline& 
 RobotDescription LoadRobotDescription(const fs::path& urdf_file,
                                       const std::vector<fs::path>& search_path) {
   const std::string file = urdf_file.string();
-  const std::string text = ReadFile(urdf_file);
+  const std::string text = ReadInputFile(urdf_file, limits::kMaxTextBytes, "URDF");
   const UrdfOutline u(XmlOutline::Scan(text, file), file);
   CheckStructure(u);
+  internal::CheckUrdfAttributes(u.outline(), file);
 
   urdf::ModelInterfaceSharedPtr model;
   std::string reason;
-  try {
-    model = urdf::parseURDF(text);
-  } catch (const std::exception& e) {
-    reason = std::string(": ") + e.what();
+  {
+    UrdfdomMessages messages;
+    try {
+      model = urdf::parseURDF(text);
+    } catch (const std::exception& e) {
+      reason = e.what();
+    }
+    if (reason.empty()) reason = messages.first_error();
   }
   if (!model) {
-    u.Fail(0, "",
-           "urdfdom rejected the robot description" +
-               (reason.empty() ? std::string(" (its message is printed above)") : reason));
+    reason = reason.empty() ? "no reason given" : EscapeInput(reason, 200);
+    u.Fail(LineOfNamedElement(u.outline(), reason), "",
+           "urdfdom rejected the robot description: " + reason);
   }
 
   RobotDescription robot;
@@ -374,6 +431,10 @@ RobotDescription LoadRobotDescription(const fs::path& urdf_file,
       if (!(i.mass >= 0.0)) {
         u.Fail(out.line, "link[" + name + "].inertial.mass", "expected a mass >= 0 kg");
       }
+      const int inertial_index = u.outline().FirstChildNamed(index, "inertial");
+      const int inertia_index = u.outline().FirstChildNamed(inertial_index, "inertia");
+      CheckInertia(I_I, i.mass, u, u.Element(inertia_index).line,
+                   "link[" + name + "].inertial.inertia");
       out.inertial = inertial;
     }
     const std::string key = "link[" + name + "]";

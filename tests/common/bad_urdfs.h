@@ -124,6 +124,64 @@ inline std::vector<BadUrdf> BadUrdfs() {
        4, "joint[follower].mimic", "mimics 'leader', which is not a moving joint"},
       {"NotARobot", "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"/>\n", 2, "",
        "expected the root element <robot>, found <sdf>"},
+      // numbers urdfdom would report only on its log, or accept (issue 18)
+      {"NegativeInertia",
+       "<robot name=\"r\">\n"
+       "  <link name=\"a\"><inertial><mass value=\"1\"/>\n"
+       "    <inertia ixx=\"-0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/>\n"
+       "  </inertial></link>\n"
+       "</robot>\n",
+       3, "link[a].inertial.inertia", "expected a positive definite inertia"},
+      {"InertiaViolatingTheTriangleInequality",
+       "<robot name=\"r\">\n"
+       "  <link name=\"a\"><inertial><mass value=\"1\"/>\n"
+       "    <inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.05\"/>\n"
+       "  </inertial></link>\n"
+       "</robot>\n",
+       3, "link[a].inertial.inertia", "violate the triangle inequality"},
+      {"OriginWithTwoNumbers",
+       "<robot name=\"r\">\n"
+       "  <link name=\"a\">\n"
+       "    <visual><origin xyz=\"0 0\"/><geometry><box size=\"1 1 1\"/></geometry></visual>\n"
+       "  </link>\n"
+       "</robot>\n",
+       3, "link[a].visual.origin.xyz", "expected 3 numbers in [-1000, 1000] m, found 2 values"},
+      {"NotANumber",
+       "<robot name=\"r\">\n"
+       "  <link name=\"a\"><inertial><mass value=\"heavy\"/>\n"
+       "    <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>\n"
+       "  </inertial></link>\n"
+       "</robot>\n",
+       2, "link[a].inertial.mass.value", "found 'heavy'"},
+      {"NanLimit",
+       "<robot name=\"r\">\n" + MassiveLink("a") + MassiveLink("b") +
+           "  <joint name=\"elbow\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n"
+           "    <limit lower=\"nan\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n"
+           "  </joint>\n"
+           "</robot>\n",
+       5, "joint[elbow].limit.lower", "found 'nan'"},
+      {"NegativeBoxSize",
+       "<robot name=\"r\">\n"
+       "  <link name=\"a\">\n"
+       "    <collision><geometry><box size=\"1 -1 1\"/></geometry></collision>\n"
+       "  </link>\n"
+       "</robot>\n",
+       3, "link[a].collision.geometry.box.size", "above 0, found -1"},
+      {"ColourAboveOne",
+       "<robot name=\"r\">\n"
+       "  <material name=\"red\"><color rgba=\"2 0 0 1\"/></material>\n" +
+           MassiveLink("a") + "</robot>\n",
+       2, "material[red].color.rgba", "expected 4 numbers in [0, 1], found 2"},
+      {"NestedFiftyThousandDeep",
+       "<robot name=\"r\">\n" + MassiveLink("a") +
+           [] {
+             std::string deep;
+             for (int i = 0; i < 50000; ++i) deep += "<x>";
+             for (int i = 0; i < 50000; ++i) deep += "</x>";
+             return deep;
+           }() +
+           "\n</robot>\n",
+       3, "nesting", "nested more than 100 levels deep"},
   };
 }
 
