@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "control/fuzzy/rule_base.h"
 
 namespace kitchensim::cli {
@@ -31,10 +32,25 @@ double ParseNumber(const std::string& text, const std::string& option, const std
   if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
-    throw InputError(kCommandLine, 0, option,
-                     "expected a finite number, found '" + text + "' in '" + whole + "'");
+    throw InputError(
+        kCommandLine, 0, option,
+        "expected a finite number, found " + QuoteInput(text) + " in " + QuoteInput(whole));
   }
   return value;
+}
+
+// The most rows a table may have: far more than a plot resolves, and the evaluation of ten
+// million rows already takes about ten seconds.
+constexpr std::int64_t kMaxTableSteps = 10'000'000;
+
+// A value for `variable` from an option: inside its range, unless the rule base clamps it.
+void CheckInRange(const control::fuzzy::FuzzyVariable& variable, double value,
+                  const std::string& option, const std::string& whole) {
+  if (variable.lock_range || (value >= variable.minimum && value <= variable.maximum)) return;
+  throw InputError(kCommandLine, 0, option,
+                   "expected a value of input '" + variable.name + "' in its range " +
+                       FormatRange(variable.minimum, variable.maximum, "") + ", found " +
+                       FormatNumber(value) + " in " + QuoteInput(whole));
 }
 
 // NAME=VALUE
@@ -43,7 +59,8 @@ std::pair<std::string, std::string> SplitAssignment(const std::string& text,
                                                     const std::string& expected) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError(kCommandLine, 0, option, "expected " + expected + ", found '" + text + "'");
+    throw InputError(kCommandLine, 0, option,
+                     "expected " + expected + ", found " + QuoteInput(text));
   }
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
@@ -55,13 +72,13 @@ void CheckInputName(const control::fuzzy::RuleBase& rules, const std::string& na
   for (const auto& v : rules.inputs()) names += (names.empty() ? "" : ", ") + v.name;
   throw InputError(
       kCommandLine, 0, option,
-      "'" + name + "' is not an input of " + rules.name() + " (its inputs: " + names + ")");
+      QuoteInput(name) + " is not an input of " + rules.name() + " (its inputs: " + names + ")");
 }
 
 struct Sweep {
   std::string name;
   double from = 0.0, to = 0.0;
-  int steps = 0;
+  std::int64_t steps = 0;
 };
 
 Sweep ParseSweep(const std::string& text) {
@@ -70,17 +87,38 @@ Sweep ParseSweep(const std::string& text) {
   const std::size_t c1 = range.find(':');
   const std::size_t c2 = c1 == std::string::npos ? c1 : range.find(':', c1 + 1);
   if (c2 == std::string::npos || range.find(':', c2 + 1) != std::string::npos) {
-    throw InputError(kCommandLine, 0, "--table", "expected " + expected + ", found '" + text + "'");
+    throw InputError(kCommandLine, 0, "--table",
+                     "expected " + expected + ", found " + QuoteInput(text));
   }
   Sweep sweep{name, ParseNumber(range.substr(0, c1), "--table", text),
               ParseNumber(range.substr(c1 + 1, c2 - c1 - 1), "--table", text), 0};
   const std::string steps = range.substr(c2 + 1);
   const auto [ptr, ec] = std::from_chars(steps.data(), steps.data() + steps.size(), sweep.steps);
-  if (steps.empty() || ec != std::errc() || ptr != steps.data() + steps.size() || sweep.steps < 2) {
+  if (steps.empty() || ec != std::errc() || ptr != steps.data() + steps.size() || sweep.steps < 2 ||
+      sweep.steps > kMaxTableSteps) {
     throw InputError(kCommandLine, 0, "--table",
-                     "expected STEPS to be a whole number of at least 2, found '" + steps + "'");
+                     "expected STEPS to be a whole number in [2, " +
+                         std::to_string(kMaxTableSteps) + "], found " + QuoteInput(steps));
   }
   return sweep;
+}
+
+// One row per step, written as it is computed: a table is never held in memory whole.
+void WriteTable(const control::fuzzy::RuleBase& rules, const Sweep& sweep,
+                control::fuzzy::FuzzyValues inputs, std::ostream& out) {
+  control::fuzzy::RuleBaseEvaluator evaluator = rules.NewEvaluator();
+  std::vector<std::string> header{sweep.name};
+  for (const auto& v : rules.outputs()) header.push_back(v.name);
+  out << CsvRow(header);
+  for (std::int64_t i = 0; i < sweep.steps; ++i) {
+    const double x = sweep.from + (sweep.to - sweep.from) * static_cast<double>(i) /
+                                      static_cast<double>(sweep.steps - 1);
+    inputs[sweep.name] = x;
+    const control::fuzzy::FuzzyValues outputs = evaluator.Evaluate(inputs);
+    std::vector<std::string> row{FormatDouble(x)};
+    for (const auto& v : rules.outputs()) row.push_back(FormatDouble(outputs.at(v.name)));
+    out << CsvRow(row);
+  }
 }
 
 void Run(const FuzzyOptions& options, CommandContext& context) {
@@ -90,11 +128,15 @@ void Run(const FuzzyOptions& options, CommandContext& context) {
     const auto [name, value] = SplitAssignment(set, "--set", "NAME=VALUE");
     CheckInputName(rules, name, "--set");
     inputs[name] = ParseNumber(value, "--set", set);
+    CheckInRange(rules.inputs()[rules.InputIndex(name)], inputs[name], "--set", set);
   }
   std::optional<Sweep> sweep;
   if (!options.table.empty()) {
     sweep = ParseSweep(options.table);
     CheckInputName(rules, sweep->name, "--table");
+    const auto& variable = rules.inputs()[rules.InputIndex(sweep->name)];
+    CheckInRange(variable, sweep->from, "--table", options.table);
+    CheckInRange(variable, sweep->to, "--table", options.table);
     inputs[sweep->name] = sweep->from;
   }
   for (const auto& v : rules.inputs()) {
@@ -105,28 +147,19 @@ void Run(const FuzzyOptions& options, CommandContext& context) {
     }
   }
 
-  control::fuzzy::RuleBaseEvaluator evaluator = rules.NewEvaluator();
   if (!sweep) {
+    control::fuzzy::RuleBaseEvaluator evaluator = rules.NewEvaluator();
     for (const auto& [name, value] : evaluator.Evaluate(inputs)) {
       context.out << name << " = " << FormatDouble(value) << "\n";
     }
     return;
   }
-  std::vector<std::string> header{sweep->name};
-  for (const auto& v : rules.outputs()) header.push_back(v.name);
-  std::string csv = CsvRow(header);
-  for (int i = 0; i < sweep->steps; ++i) {
-    const double x = sweep->from + (sweep->to - sweep->from) * i / (sweep->steps - 1);
-    inputs[sweep->name] = x;
-    const control::fuzzy::FuzzyValues outputs = evaluator.Evaluate(inputs);
-    std::vector<std::string> row{FormatDouble(x)};
-    for (const auto& v : rules.outputs()) row.push_back(FormatDouble(outputs.at(v.name)));
-    csv += CsvRow(row);
-  }
   if (options.out.empty()) {
-    context.out << csv;
+    WriteTable(rules, *sweep, inputs, context.out);
   } else {
-    WriteFileAtomically(options.out, csv);
+    AtomicFile file(options.out);
+    WriteTable(rules, *sweep, inputs, file.stream());
+    file.Commit();
   }
 }
 

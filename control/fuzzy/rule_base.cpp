@@ -8,8 +8,10 @@
 #include <sstream>
 #include <utility>
 
-#include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
+#include "control/fuzzy/rule_file_checks.h"
 
 namespace kitchensim::control::fuzzy {
 namespace {
@@ -82,15 +84,45 @@ void CheckRules(fl::Engine& engine, const std::string& text, const std::string& 
       const std::string rule_text = TrimCopy(rule->getText());
       int line = LineContaining(text, rule_text);
       if (line == 0) line = LineOfOffendingToken(text, message);
-      throw InputError(name, line, "rule", message + " in '" + rule_text + "'");
+      throw InputError(name, line, "rule",
+                       EscapeInput(message, 200) + " in " + QuoteInput(rule_text, 200));
     }
   }
+}
+
+// FLL is read line by line, each section as it ends: the shortest prefix of the file that
+// fuzzylite rejects ends on the line at fault. Found by bisection, a dozen imports at most.
+int FirstRejectedLine(const std::string& text, RuleFormat format) {
+  std::vector<std::size_t> line_ends;
+  for (std::size_t i = text.find('\n'); i != std::string::npos; i = text.find('\n', i + 1)) {
+    line_ends.push_back(i + 1);
+  }
+  if (line_ends.empty() || line_ends.back() != text.size()) line_ends.push_back(text.size());
+  const auto rejects = [&](std::size_t lines) {
+    try {
+      Import(text.substr(0, line_ends[lines - 1]), format);
+      return false;
+    } catch (const std::exception&) {
+      return true;
+    }
+  };
+  std::size_t lo = 1, hi = line_ends.size();
+  if (!rejects(hi)) return 0;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (rejects(mid)) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  return static_cast<int>(lo);
 }
 
 std::vector<FuzzyVariable> Describe(const std::vector<fl::Variable*>& variables) {
   std::vector<FuzzyVariable> out;
   for (const fl::Variable* v : variables) {
-    FuzzyVariable info{v->getName(), v->getMinimum(), v->getMaximum(), {}};
+    FuzzyVariable info{v->getName(), v->getMinimum(), v->getMaximum(), {}, v->isLockValueInRange()};
     for (const fl::Term* term : v->terms()) info.terms.push_back(term->getName());
     out.push_back(std::move(info));
   }
@@ -145,27 +177,29 @@ RuleFormat RuleFormatForPath(const std::filesystem::path& path) {
 
 RuleBase RuleBase::LoadFile(const std::filesystem::path& path) {
   const RuleFormat format = RuleFormatForPath(path);
-  return LoadString(ReadFile(path), format, path.string());
+  return LoadString(ReadInputFile(path, limits::kMaxTextBytes, "rule"), format, path.string());
 }
 
 RuleBase RuleBase::LoadString(const std::string& text, RuleFormat format, const std::string& name) {
   // fuzzylite logs parse problems to std::cout, which would corrupt the CLI's output; every
   // problem is reported through InputError instead. The flag is fuzzylite's own global and
   // loading happens before episodes start, so no thread races on it.
+  internal::CheckRuleTextLimits(text, name);
   fl::fuzzylite::setLogging(false);
   std::unique_ptr<fl::Engine> engine;
   try {
     engine = Import(text, format);
-  } catch (const fl::Exception& e) {
-    const std::string message = FirstLine(e.getWhat());
-    throw InputError(name, LineOfOffendingToken(text, message), "", message);
+  } catch (const std::exception& e) {
+    // fl::Exception, or a standard exception from fuzzylite's number parsing
+    const auto* fl_exception = dynamic_cast<const fl::Exception*>(&e);
+    const std::string message = FirstLine(fl_exception ? fl_exception->getWhat() : e.what());
+    int line = format == RuleFormat::kFll ? FirstRejectedLine(text, format) : 0;
+    if (line == 0) line = LineOfOffendingToken(text, message);
+    throw InputError(name, line, "", EscapeInput(message, 200));
   }
   if (!engine) throw InputError(name, 0, "", "the rule file could not be read");
   CheckRules(*engine, text, name);
-  std::string status;
-  if (!engine->isReady(&status)) {
-    throw InputError(name, 0, "", "the rule base is incomplete: " + TrimCopy(status));
-  }
+  internal::CheckEngine(*engine, text, format, name);
   return RuleBase(std::move(engine), name);
 }
 

@@ -21,6 +21,7 @@ struct FuzzyVariable {
   double minimum = 0.0;
   double maximum = 0.0;
   std::vector<std::string> terms;
+  bool lock_range = false;  ///< values outside [minimum, maximum] are clamped into it
 };
 
 /// Crisp values by variable name.

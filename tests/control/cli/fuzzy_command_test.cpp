@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,6 +90,54 @@ TEST(FuzzyCommandTest, BadRuleFilesAndBadValuesExitWithCode2) {
                     "--table", "range=0:1:1"},
                    nullptr, &err),
             2);
+}
+
+TEST(FuzzyCommandTest, ValuesOutsideAnUnlockedRangeAndHugeTablesAreRefused) {
+  const auto dir = TempDir("ranges");
+  const auto rules = dir / "heater.fll";
+  WriteFileAtomically(rules, R"(Engine: heater
+InputVariable: temperature
+  range: 0.000 40.000
+  lock-range: false
+  term: cold Ramp 20.000 0.000
+  term: hot Ramp 20.000 40.000
+OutputVariable: power
+  range: 0.000 1.000
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: nan
+  term: low Triangle 0.000 0.000 1.000
+  term: high Triangle 0.000 1.000 1.000
+RuleBlock: rules
+  implication: Minimum
+  activation: General
+  rule: if temperature is cold then power is high
+  rule: if temperature is hot then power is low
+)");
+  std::string err;
+  EXPECT_EQ(RunCli({"fuzzy", rules.string(), "--set", "temperature=1e300"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("<command line>: --set: expected a value of input 'temperature' in its range "
+                     "[0, 40], found 1e+300"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(RunCli({"fuzzy", rules.string(), "--table", "temperature=-5:10:3"}, nullptr, &err), 2);
+  // a billion rows once built a gigabyte-sized CSV in memory before writing anything
+  EXPECT_EQ(RunCli({"fuzzy", kCamera, "--set", "noise=0.001", "--set", "range=0.5", "--table",
+                    "illumination=0:1:1000000000"},
+                   nullptr, &err),
+            2);
+  EXPECT_NE(err.find("expected STEPS to be a whole number in [2, 10000000]"), std::string::npos)
+      << err;
+}
+
+TEST(FuzzyCommandTest, ALongTableIsStreamedRowByRow) {
+  std::string out;
+  ASSERT_EQ(RunCli({"fuzzy", kCamera, "--set", "noise=0.001", "--set", "range=0.5", "--table",
+                    "illumination=0:1:100001"},
+                   &out),
+            0);
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 100002);
+  EXPECT_EQ(out.substr(out.rfind('\n', out.size() - 2) + 1), "1,1\n");
 }
 
 }  // namespace

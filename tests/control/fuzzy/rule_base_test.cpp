@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "tests/control/fuzzy/heater_rules.h"
 
 namespace kitchensim::control::fuzzy {
 namespace {
@@ -60,36 +61,9 @@ TEST(ShippedRuleBasesTest, MicrophoneAndForceTorqueRuleBasesGiveTheirConstants) 
   EXPECT_NEAR(ft.Evaluate({{"snr", 40.0}, {"saturation", 0.99}}).at("quality"), 0.0, 1e-12);
 }
 
-// A Mamdani engine of the kind found in fuzzylite's examples, written here.
-const char* kMamdaniFll = R"(Engine: heater
-InputVariable: temperature
-  enabled: true
-  range: 0.000 40.000
-  lock-range: false
-  term: cold Ramp 20.000 0.000
-  term: hot Ramp 20.000 40.000
-OutputVariable: power
-  enabled: true
-  range: 0.000 1.000
-  lock-range: false
-  aggregation: Maximum
-  defuzzifier: Centroid 1000
-  default: nan
-  lock-previous: false
-  term: low Triangle 0.000 0.000 1.000
-  term: high Triangle 0.000 1.000 1.000
-RuleBlock: rules
-  enabled: true
-  conjunction: Minimum
-  disjunction: Maximum
-  implication: Minimum
-  activation: General
-  rule: if temperature is cold then power is high
-  rule: if temperature is hot then power is low
-)";
-
 TEST(ThirdPartyRuleFilesTest, MamdaniInFllMatchesTheCentroidComputedByHand) {
-  const RuleBase rules = RuleBase::LoadString(kMamdaniFll, RuleFormat::kFll, "heater.fll");
+  const RuleBase rules =
+      RuleBase::LoadString(testing_support::kHeaterFll, RuleFormat::kFll, "heater.fll");
   // at 0 degrees only "high" fires, fully: the centroid of the triangle (0, 1, 1) is 2/3; at
   // 40 only "low": 1/3. Centroid 1000 integrates with 1000 samples, error well below 1e-3.
   EXPECT_NEAR(rules.Evaluate({{"temperature", 0.0}}).at("power"), 2.0 / 3.0, 1e-3);
@@ -243,7 +217,7 @@ TEST(RuleBaseTest, ConcurrentEvaluationsOfOneRuleBaseAgreeWithSequentialOnes) {
 }
 
 TEST(RuleBaseErrorsTest, UnknownTermTypeNamesFileAndLine) {
-  std::string text = kMamdaniFll;
+  std::string text = testing_support::kHeaterFll;
   text.replace(text.find("Ramp 20.000 40.000"), 4, "Rump");
   try {
     RuleBase::LoadString(text, RuleFormat::kFll, "bad.fll");
@@ -256,7 +230,7 @@ TEST(RuleBaseErrorsTest, UnknownTermTypeNamesFileAndLine) {
 }
 
 TEST(RuleBaseErrorsTest, RuleNamingAnUnknownTermNamesTheRuleLine) {
-  std::string text = kMamdaniFll;
+  std::string text = testing_support::kHeaterFll;
   text.replace(text.find("power is low"), 12, "power is lo");
   try {
     RuleBase::LoadString(text, RuleFormat::kFll, "bad.fll");
@@ -268,10 +242,10 @@ TEST(RuleBaseErrorsTest, RuleNamingAnUnknownTermNamesTheRuleLine) {
 }
 
 TEST(RuleBaseErrorsTest, MisspelledKeyNumbersAndIncompleteEnginesAreInputErrors) {
-  std::string misspelled = kMamdaniFll;
+  std::string misspelled = testing_support::kHeaterFll;
   misspelled.replace(misspelled.find("lock-range"), 10, "lock-rnge");
   EXPECT_THROW(RuleBase::LoadString(misspelled, RuleFormat::kFll, "a.fll"), InputError);
-  std::string number = kMamdaniFll;
+  std::string number = testing_support::kHeaterFll;
   number.replace(number.find("0.000 40.000"), 5, "zero!");
   EXPECT_THROW(RuleBase::LoadString(number, RuleFormat::kFll, "b.fll"), InputError);
   EXPECT_THROW(RuleBase::LoadString("Engine: empty\n", RuleFormat::kFll, "c.fll"), InputError);
