@@ -8,6 +8,7 @@
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "perception/audio/microphone_array.h"
 #include "perception/audio/sound_classifier.h"
 #include "perception/audio/sound_event_detector.h"
@@ -48,6 +49,16 @@ void RunLocalize(const LocalizeOptions& options, CommandContext& context) {
                      "expected " + std::to_string(array.p_MMic.size()) +
                          " channels, one per microphone of " + options.array + ", found " +
                          std::to_string(recording.channels));
+  }
+  // the detector's delays and filters are in samples at the array's rate: a recording at
+  // another rate would give wrong directions without a word
+  if (recording.sample_rate_hz != array.sample_rate_hz) {
+    throw InputError(options.recording, 0, "sample_rate",
+                     "expected " + FormatNumber(array.sample_rate_hz) + " Hz, the rate of " +
+                         options.array + " (its sample_rate_hz), found " +
+                         FormatNumber(recording.sample_rate_hz) +
+                         " Hz: resample the recording "
+                         "or set the array's rate");
   }
   const auto events = perception::DetectSoundEvents(recording, array, classifier);
   const std::string csv = EventsCsv(events);

@@ -4,11 +4,14 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
 
 namespace kitchensim::perception {
 namespace {
@@ -32,21 +35,81 @@ bool LogSaysTruncated(SNDFILE* file) {
   return text.find("truncated") != std::string::npos || text.find("should be") != std::string::npos;
 }
 
+// A WAV file starts with a RIFF (little-endian), RIFX (big-endian) or RF64 (64-bit) chunk of
+// form type WAVE. Checked here so that libsndfile, which sniffs dozens of formats, is only
+// handed what the user could have meant.
+void CheckRiffHeader(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) Fail(path, "cannot read the file");
+  char header[12] = {};
+  in.read(header, sizeof(header));
+  if (in.gcount() == 0) Fail(path, "expected a WAV file, found an empty file");
+  const std::string riff(header, 4), wave(header + 8, 4);
+  if (in.gcount() < 12 || (riff != "RIFF" && riff != "RIFX" && riff != "RF64") || wave != "WAVE") {
+    throw InputError(path.string(), 0, "header",
+                     "expected a WAV file (RIFF, RIFX or RF64 with form type WAVE), found a file "
+                     "starting with " +
+                         QuoteInput(std::string_view(header, in.gcount()), 12));
+  }
+}
+
+// libsndfile's own texts ("SF_INFO struct incomplete") speak of its API, not of the file.
+std::string OpenFailure(int code) {
+  switch (code) {
+    case SF_ERR_SYSTEM:
+      return "cannot read the file";
+    case SF_ERR_UNSUPPORTED_ENCODING:
+      return "unsupported sample encoding (kitchensim reads 8, 16, 24 and 32-bit PCM and 32 and "
+             "64-bit float)";
+    default:
+      return "the WAV header is malformed or describes a layout libsndfile cannot read";
+  }
+}
+
+// Far above any microphone array and any rate a recording uses; beyond them a malformed header
+// would make us allocate gigabytes.
+constexpr int kMaxChannels = 256;
+constexpr int kMaxSampleRateHz = 768000;
+constexpr sf_count_t kMaxSamples = sf_count_t{1} << 28;  // 1 GiB of float samples
+
 }  // namespace
 
 MultichannelAudio ReadWav(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) Fail(path, "cannot open the file: it does not exist");
-  if (std::filesystem::file_size(path) == 0) Fail(path, "expected a WAV file, found an empty file");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) Fail(path, "cannot open the file: it does not exist");
+  if (std::filesystem::is_directory(path, ec)) Fail(path, "expected a WAV file, found a folder");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > limits::kMaxAudioBytes) {
+    throw InputError(path.string(), 0, "size",
+                     "the file holds " + FormatNumber(static_cast<double>(bytes) / (1 << 20)) +
+                         " MiB; a WAV file may hold at most " +
+                         std::to_string(limits::kMaxAudioBytes >> 20) + " MiB");
+  }
+  CheckRiffHeader(path);
   SF_INFO info{};
   SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
-  if (!file) {
-    Fail(path, std::string("expected a WAV file, libsndfile says: ") + sf_strerror(nullptr));
-  }
+  if (!file) Fail(path, OpenFailure(sf_error(nullptr)));
   const int major = info.format & SF_FORMAT_TYPEMASK;
-  if (major != SF_FORMAT_WAV && major != SF_FORMAT_WAVEX) {
+  if (major != SF_FORMAT_WAV && major != SF_FORMAT_WAVEX && major != SF_FORMAT_RF64) {
     Fail(path, "expected a WAV file, found another audio format");
   }
   if (info.frames <= 0 || info.channels <= 0) Fail(path, "expected samples, found none");
+  if (info.channels > kMaxChannels) {
+    throw InputError(path.string(), 0, "channels",
+                     "expected at most " + std::to_string(kMaxChannels) + " channels, found " +
+                         std::to_string(info.channels));
+  }
+  if (info.samplerate < 1 || info.samplerate > kMaxSampleRateHz) {
+    throw InputError(path.string(), 0, "sample_rate",
+                     "expected a sample rate in [1, " + std::to_string(kMaxSampleRateHz) +
+                         "] Hz, found " + std::to_string(info.samplerate) + " Hz");
+  }
+  if (info.frames > kMaxSamples / info.channels) {
+    throw InputError(path.string(), 0, "frames",
+                     "expected at most " + std::to_string(kMaxSamples) + " samples, found " +
+                         std::to_string(info.frames) + " frames of " +
+                         std::to_string(info.channels) + " channels");
+  }
   if (LogSaysTruncated(file.get())) {
     Fail(path, "the file is truncated: its header promises more samples than it holds");
   }
@@ -76,7 +139,7 @@ void WriteWav(const std::filesystem::path& path, const MultichannelAudio& audio,
   if (rate <= 0 || std::abs(rate - audio.sample_rate_hz) > 1e-9) {
     throw InputError(path.string(), 0, "sample_rate_hz",
                      "a WAV file needs a positive whole sample rate, found " +
-                         std::to_string(audio.sample_rate_hz));
+                         FormatNumber(audio.sample_rate_hz) + " Hz");
   }
   SF_INFO info{};
   info.samplerate = rate;

@@ -8,26 +8,69 @@
 
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
+#include "common/xml_outline.h"
 
 namespace kitchensim::perception {
 namespace {
+
+// Bounds far outside any real camera, inside what OpenCV's remapping and rectification can
+// allocate and compute with.
+constexpr int kMaxImageSidePx = 65536;
+constexpr double kMaxFocalPx = 1e7;
+constexpr double kMaxPrincipalPointPx = 1e6;
+constexpr double kMaxDistortion = 1e3;
+constexpr double kMaxBaselineM = 100.0;
+
+// OpenCV's FileStorage parsers recurse per level too, and say where they stopped only as
+// "(LINE)" inside their message: the nesting is checked first, and the line taken from there.
+void CheckNesting(const std::string& text, bool xml, bool json, const std::string& file) {
+  if (xml) {
+    internal::XmlOutline::Scan(text, file);
+  } else if (json) {
+    CheckBracketNesting(text, file, "[{", "]}");
+  } else {
+    CheckYamlNesting(text, file);
+  }
+}
+
+int LineInOpenCvMessage(const std::string& message, int lines_prepended) {
+  const std::size_t open = message.find('(');
+  const std::size_t close = open == std::string::npos ? open : message.find(')', open);
+  if (close == std::string::npos || close == open + 1) return 0;
+  int line = 0;
+  for (std::size_t i = open + 1; i < close; ++i) {
+    if (message[i] < '0' || message[i] > '9' || line > 100'000'000) return 0;
+    line = line * 10 + (message[i] - '0');
+  }
+  return std::max(0, line - lines_prepended);
+}
 
 // A FileStorage opened from a file's text, which remembers the text so that errors can name
 // the line of a key (FileStorage itself reports no line numbers for YAML).
 class CalibrationReader {
  public:
   explicit CalibrationReader(const std::filesystem::path& path) : file_(path.string()) {
-    text_ = ReadFile(path);
+    text_ = ReadInputFile(path, limits::kMaxTextBytes, "calibration");
     std::string to_parse = text_;
     const std::size_t first = to_parse.find_first_not_of(" \t\r\n");
-    const bool xml_or_json =
-        first != std::string::npos && (to_parse[first] == '<' || to_parse[first] == '{');
+    const bool xml = first != std::string::npos && to_parse[first] == '<';
+    const bool json = first != std::string::npos && to_parse[first] == '{';
+    CheckNesting(text_, xml, json, file_);
     // OpenCV's in-memory reader insists on the directive that its writer always emits
-    if (!xml_or_json && to_parse.rfind("%YAML", 0) != 0) to_parse = "%YAML:1.0\n" + to_parse;
+    int prepended = 0;
+    if (!xml && !json && to_parse.rfind("%YAML", 0) != 0) {
+      to_parse = "%YAML:1.0\n" + to_parse;
+      prepended = 1;
+    }
     try {
       storage_.open(to_parse, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     } catch (const cv::Exception& e) {
-      throw InputError(file_, 0, "", "not a readable OpenCV FileStorage file: " + e.err);
+      // OpenCV's parsers pass "(LINE): what" where its error() expects the function name
+      const std::string& where = e.func.find("): ") != std::string::npos ? e.func : e.err;
+      throw InputError(file_, LineInOpenCvMessage(where, prepended), "",
+                       "not a readable OpenCV FileStorage file: " + OpenCvReason(where));
     }
     if (!storage_.isOpened() || !storage_.root().isMap()) {
       throw InputError(file_, 0, "", "not an OpenCV FileStorage map of calibration keys");
@@ -53,6 +96,12 @@ class CalibrationReader {
     return 0;
   }
 
+  // OpenCV's message after its "(LINE): " prefix, made printable.
+  static std::string OpenCvReason(const std::string& err) {
+    const std::size_t colon = err.find("): ");
+    return EscapeInput(colon == std::string::npos ? err : err.substr(colon + 3), 200);
+  }
+
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
     throw InputError(file_, key.empty() ? 0 : LineOf(key), key, message);
   }
@@ -75,7 +124,10 @@ class CalibrationReader {
     if (node.empty()) Fail(key, "missing key (expected a positive integer)");
     if (!node.isInt()) Fail(key, "expected a positive integer");
     const int value = static_cast<int>(node);
-    if (value <= 0) Fail(key, "expected a positive integer, found " + std::to_string(value));
+    if (value <= 0 || value > kMaxImageSidePx) {
+      Fail(key, "expected an image size in [1, " + std::to_string(kMaxImageSidePx) +
+                    "] px, found " + std::to_string(value));
+    }
     return value;
   }
 
@@ -86,7 +138,7 @@ class CalibrationReader {
     try {
       node >> matrix;
     } catch (const cv::Exception& e) {
-      Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data: " + e.err);
+      Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data: " + OpenCvReason(e.err));
     }
     if (matrix.empty()) Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data");
     if (matrix.channels() != 1) Fail(key, "expected a single-channel matrix");
@@ -128,6 +180,11 @@ class CalibrationReader {
     cv::Vec<double, 5> dist{0, 0, 0, 0, 0};
     for (std::size_t i = 0; i < std::min<std::size_t>(n, 5); ++i) {
       dist[static_cast<int>(i)] = m.at<double>(static_cast<int>(i));
+      if (std::abs(dist[static_cast<int>(i)]) > kMaxDistortion) {
+        Fail(key, "expected distortion coefficients in " +
+                      FormatRange(-kMaxDistortion, kMaxDistortion, "") + ", found " +
+                      FormatNumber(dist[static_cast<int>(i)]));
+      }
     }
     for (std::size_t i = 5; i < n; ++i) {
       if (m.at<double>(static_cast<int>(i)) != 0.0) {
@@ -147,7 +204,12 @@ class CalibrationReader {
       Fail("image_size", "expected [width, height] in pixels");
     }
     const cv::Size size(static_cast<int>(node[0]), static_cast<int>(node[1]));
-    if (size.width <= 0 || size.height <= 0) Fail("image_size", "expected positive sizes");
+    if (size.width <= 0 || size.height <= 0 || size.width > kMaxImageSidePx ||
+        size.height > kMaxImageSidePx) {
+      Fail("image_size", "expected [width, height] in [1, " + std::to_string(kMaxImageSidePx) +
+                             "] px, found [" + std::to_string(size.width) + ", " +
+                             std::to_string(size.height) + "]");
+    }
     return size;
   }
 
@@ -164,10 +226,16 @@ class CalibrationReader {
 
   void CheckIntrinsics(const CameraModel& model, const std::string& key) const {
     const cv::Matx33d& K = model.K;
-    if (!(K(0, 0) > 0.0) || !(K(1, 1) > 0.0)) {
-      std::ostringstream found;
-      found << "expected positive focal lengths fx, fy, found " << K(0, 0) << ", " << K(1, 1);
-      Fail(key, found.str());
+    if (!(K(0, 0) > 0.0) || !(K(1, 1) > 0.0) || K(0, 0) > kMaxFocalPx || K(1, 1) > kMaxFocalPx) {
+      Fail(key, "expected focal lengths fx, fy in (0, " + FormatNumber(kMaxFocalPx) +
+                    "] px, found " + FormatNumber(K(0, 0)) + ", " + FormatNumber(K(1, 1)));
+    }
+    if (std::abs(K(0, 1)) > kMaxFocalPx || std::abs(K(0, 2)) > kMaxPrincipalPointPx ||
+        std::abs(K(1, 2)) > kMaxPrincipalPointPx) {
+      Fail(key, "expected a skew within " + FormatNumber(kMaxFocalPx) +
+                    " px and a principal point within " + FormatNumber(kMaxPrincipalPointPx) +
+                    " px of the origin, found s " + FormatNumber(K(0, 1)) + ", cx " +
+                    FormatNumber(K(0, 2)) + ", cy " + FormatNumber(K(1, 2)));
     }
     if (K(1, 0) != 0.0 || K(2, 0) != 0.0 || K(2, 1) != 0.0 || K(2, 2) != 1.0) {
       Fail(key, "expected the intrinsics form [fx s cx; 0 fy cy; 0 0 1]");
@@ -182,7 +250,7 @@ class CalibrationReader {
     const std::string model = node.isString() ? static_cast<std::string>(node) : std::string();
     if (model != "plumb_bob" && model != "radtan" && model != "rational_polynomial") {
       Fail("distortion_model",
-           "expected plumb_bob (OpenCV's k1, k2, p1, p2, k3), found '" + model + "'");
+           "expected plumb_bob (OpenCV's k1, k2, p1, p2, k3), found " + QuoteInput(model));
     }
   }
 
@@ -237,7 +305,10 @@ StereoCameraModel LoadStereoCameraModel(const std::filesystem::path& path) {
     reader.Fail("R", "expected a rotation matrix (orthonormal, determinant +1)");
   }
   model.T = reader.ReadVec3("T");
-  if (cv::norm(model.T) <= 1e-6) reader.Fail("T", "expected a non-zero baseline");
+  if (cv::norm(model.T) <= 1e-6 || cv::norm(model.T) > kMaxBaselineM) {
+    reader.Fail("T", "expected a baseline in (0, " + FormatNumber(kMaxBaselineM) + "] m, found " +
+                         FormatNumber(cv::norm(model.T)) + " m");
+  }
   return model;
 }
 

@@ -134,6 +134,21 @@ TEST_F(ListenCommandTest, BadInputIsExitCodeTwoAndNoFile) {
   }
 }
 
+TEST_F(ListenCommandTest, ARecordingAtAnotherRateThanTheArraysIsRefused) {
+  // eight channels as the array has, but at 44.1 kHz where the array says 16 kHz
+  perception::MultichannelAudio audio(8, 4410, 44100.0);
+  const fs::path wav = dir_ / "cd_rate.wav";
+  perception::WriteWav(wav, audio);
+  std::string err;
+  EXPECT_EQ(RunCli({"localize", wav.string(), "--array", kSource + "/assets/robots/head_mics.yaml"},
+                   nullptr, &err),
+            2);
+  EXPECT_NE(err.find(wav.string() + ": sample_rate: expected 16000 Hz, the rate of"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("found 44100 Hz"), std::string::npos) << err;
+}
+
 TEST_F(ListenCommandTest, Pcm16RecordingLocalisesTheSameImpact) {
   const fs::path wav = dir_ / "mic16.wav";
   ASSERT_EQ(RunCli({"listen", Scenario().string(), "--out", wav.string(), "--duration", "1",

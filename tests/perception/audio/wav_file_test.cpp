@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "common/input_error.h"
+#include "tests/input_error_of.h"
 
 namespace kitchensim::perception {
 namespace {
@@ -83,6 +84,28 @@ TEST(WavFileTest, EmptyTruncatedAndForeignFilesAreInputErrors) {
   std::filesystem::copy_file(whole, header_only, std::filesystem::copy_options::overwrite_existing);
   std::filesystem::resize_file(header_only, 60);
   EXPECT_THROW(ReadWav(header_only), InputError);
+}
+
+// The error for `bytes` written as a .wav file.
+InputError ReadError(const std::string& name, const std::string& bytes) {
+  const auto path = Temp(name);
+  std::ofstream(path, std::ios::binary) << bytes;
+  return testing_support::InputErrorOf([&] { ReadWav(path); });
+}
+
+TEST(WavFileTest, ErrorsSayWhatIsWrongWithTheFileInItsTerms) {
+  // not a WAV file: the first bytes, escaped, never libsndfile's "SF_INFO struct incomplete"
+  const InputError raw = ReadError("raw.wav", std::string("\x7f\x45LF\x02\x01\x01\0\0\0\0\0", 12));
+  EXPECT_EQ(raw.line(), 0);
+  EXPECT_EQ(raw.key(), "header");
+  EXPECT_NE(raw.message().find("found a file starting with '\\x7fELF\\x02\\x01\\x01"),
+            std::string::npos)
+      << raw.what();
+  // a RIFF/WAVE header followed by garbage
+  const InputError garbage =
+      ReadError("garbage.wav", std::string("RIFF\x24\0\0\0WAVEjunk\xff\xff\xff\xff", 20));
+  EXPECT_EQ(garbage.message().find("SF_"), std::string::npos) << garbage.what();
+  EXPECT_NE(std::string(garbage.what()).find("garbage.wav: "), std::string::npos);
 }
 
 TEST(WavFileTest, WritingNothingIsAnInputError) {

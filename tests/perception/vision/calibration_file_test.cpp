@@ -169,6 +169,12 @@ TEST_F(CalibrationFileTest, MalformedFilesNameFileLineAndKey) {
        Replace(kMono, "distortion_coefficients: !!opencv-matrix",
                "distortion_coefficients: 3\nx: !!opencv-matrix"),
        "distortion_coefficients", 10},
+      // beyond what OpenCV can rectify or allocate (issue 18)
+      {"huge_width", Replace(kMono, "image_width: 320", "image_width: 2147483647"), "image_width",
+       3},
+      {"huge_focal", Replace(kMono, "[ 170., 0., 159.5", "[ 1e300, 0., 159.5"), "camera_matrix", 5},
+      {"huge_distortion", Replace(kMono, "[ -0.28, 0.09", "[ -1e9, 0.09"),
+       "distortion_coefficients", 10},
       {"nonzero_k4",
        Replace(kMono, "   cols: 5\n   dt: d\n   data: [ -0.28, 0.09, 0., 0., -0.012 ]",
                "   cols: 8\n   dt: d\n   data: [ -0.28, 0.09, 0., 0., -0.012, 0.1, 0., 0. ]"),
@@ -228,6 +234,28 @@ TEST_F(CalibrationFileTest, FisheyeModelIsRejected) {
 TEST_F(CalibrationFileTest, UnreadableFilesAreInputErrors) {
   EXPECT_THROW(LoadCameraModel(dir_ / "absent.yml"), InputError);
   EXPECT_THROW(LoadCameraModel(Write("garbage.yml", "camera_matrix: [1, 2\n  ]]]: {")), InputError);
+}
+
+TEST_F(CalibrationFileTest, OpenCvParseErrorsNameTheLineOpenCvStoppedAt) {
+  // a key without its colon on line 3 of the file (line 4 of what OpenCV read: we prepend the
+  // %YAML directive)
+  try {
+    LoadCameraModel(Write("no_colon.yml", "image_width: 320\nimage_height: 240\ncamera_matrix\n"));
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    EXPECT_GE(e.line(), 3) << e.what();
+    EXPECT_LE(e.line(), 4) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("OpenCV("), std::string::npos) << e.what();
+  }
+  std::string deep = "image_width: 320\nx: ";
+  for (int i = 0; i < 100000; ++i) deep += "[";
+  try {
+    LoadCameraModel(Write("deep.yml", deep));
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "nesting");
+    EXPECT_EQ(e.line(), 2);
+  }
 }
 
 }  // namespace
