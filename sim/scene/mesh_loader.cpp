@@ -10,6 +10,9 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
+#include "common/xml_outline.h"
 
 namespace kitchensim::sim {
 namespace {
@@ -42,6 +45,47 @@ Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   return out;
 }
 
+// The formats the scene format documents. assimp reads some forty more, many through parsers
+// that are little used and little tested; a file must say by its extension which it is.
+constexpr const char* kMeshExtensions[] = {".obj", ".stl", ".ply", ".dae", ".gltf", ".glb"};
+
+// The largest coordinate a vertex may have after scaling [m]: a kitchen is metres across, and
+// Embree's and Bullet's single-precision bounds lose all resolution far beyond this.
+constexpr double kMaxCoordinateM = 1e4;
+
+// assimp's glTF reader parses JSON recursively and its COLLADA reader walks XML recursively:
+// their nesting is checked before assimp sees the file.
+void CheckMeshFile(const std::filesystem::path& path, const std::string& ext) {
+  const std::string file = path.string();
+  if (std::find(std::begin(kMeshExtensions), std::end(kMeshExtensions), ext) ==
+      std::end(kMeshExtensions)) {
+    throw InputError(file, 0, "",
+                     "unsupported mesh type " + QuoteInput(ext) +
+                         " (expected .obj, .stl, .ply, .dae, .gltf or .glb)");
+  }
+  const std::string bytes = ReadInputFile(path, limits::kMaxMeshBytes, "mesh");
+  if (ext == ".gltf") {
+    CheckBracketNesting(bytes, file, "[{", "]}");
+  } else if (ext == ".dae") {
+    internal::XmlOutline::Scan(bytes, file);
+  } else if (ext == ".glb" && bytes.size() >= 20 && bytes.compare(16, 4, "JSON") == 0) {
+    // GLB: a 12-byte header, then the JSON chunk: its length, its type, its text
+    std::uint32_t length = 0;
+    for (int k = 3; k >= 0; --k) length = (length << 8) | static_cast<unsigned char>(bytes[12 + k]);
+    CheckBracketNesting(std::string_view(bytes).substr(20, length), file, "[{", "]}");
+  }
+}
+
+void CheckVertex(const Eigen::Vector3d& p, unsigned index, const std::string& file) {
+  if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinateM) {
+    throw InputError(file, 0, "vertices",
+                     "vertex " + std::to_string(index) + " lies at (" + FormatNumber(p.x()) + ", " +
+                         FormatNumber(p.y()) + ", " + FormatNumber(p.z()) +
+                         ") m after scaling: expected finite coordinates within " +
+                         FormatNumber(kMaxCoordinateM) + " m");
+  }
+}
+
 // Reads the file and returns one mesh per aiMesh instance, in world (file root) coordinates,
 // already converted to z-up metres.
 std::vector<TriangleMesh> Import(const std::filesystem::path& path,
@@ -50,15 +94,16 @@ std::vector<TriangleMesh> Import(const std::filesystem::path& path,
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(path.string(), 0, "", "mesh file not found");
   }
-  Assimp::Importer importer;
   const std::string ext = Extension(path);
+  CheckMeshFile(path, ext);
+  Assimp::Importer importer;
   // COLLADA: assimp applies <unit> and turns <up_axis> into +y up; we then take +y to +z below.
   const aiScene* scene =
       importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                            aiProcess_SortByPType | aiProcess_FindDegenerates);
   if (!scene || !scene->mRootNode) {
     throw InputError(path.string(), 0, "",
-                     std::string("cannot read mesh: ") + importer.GetErrorString());
+                     "cannot read mesh: " + EscapeInput(importer.GetErrorString(), 200));
   }
   UpAxis up = UpAxis::kZ;
   if (ext == ".dae" || ext == ".gltf" || ext == ".glb") up = UpAxis::kY;
@@ -80,10 +125,16 @@ std::vector<TriangleMesh> Import(const std::filesystem::path& path,
         const Eigen::Vector4d p =
             T * Eigen::Vector4d(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z, 1.0);
         part.vertices.push_back((R * p.head<3>()).cwiseProduct(options.scale));
+        CheckVertex(part.vertices.back(), v, path.string());
       }
       for (unsigned f = 0; f < m->mNumFaces; ++f) {
         const aiFace& face = m->mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+        if (face.mIndices[0] >= m->mNumVertices || face.mIndices[1] >= m->mNumVertices ||
+            face.mIndices[2] >= m->mNumVertices) {
+          throw InputError(path.string(), 0, "faces",
+                           "face " + std::to_string(f) + " names a vertex the mesh does not have");
+        }
         part.triangles.emplace_back(face.mIndices[0], face.mIndices[1], face.mIndices[2]);
       }
       // a negative scale mirrors the mesh; keep the winding counter-clockwise from outside

@@ -5,12 +5,72 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "common/yaml_node.h"
 #include "sim/robot/robot_nodes.h"
 #include "sim/scene/pose_yaml.h"
 
 namespace kitchensim::sim {
 namespace {
+
+// Physical bounds of what a scene may say. A kitchen holds bodies from grams to a few hundred
+// kilograms and millimetres to metres in size; past these bounds Bullet's single-precision
+// solver and Embree's geometry lose their precision and, with gravity of 1e12 m/s^2, Embree
+// aborts on a scene bound that is no longer finite.
+constexpr double kMaxSizeM = 1e3;
+constexpr double kMaxMassKg = 1e4;
+constexpr double kMaxGravityMps2 = 100.0;  // about 10 g
+constexpr double kMaxMeshScale = 1e4;
+
+Eigen::Vector3d ReadGravity(const YamlNode& g) {
+  const Eigen::Vector3d gravity = g.AsVector3();
+  if (gravity.norm() > kMaxGravityMps2) {
+    g.Fail("expected a gravity vector of at most " + FormatNumber(kMaxGravityMps2) +
+           " m/s^2 (Earth's is 9.81), found one of " + FormatNumber(gravity.norm()) + " m/s^2");
+  }
+  return gravity;
+}
+
+// The bounding box of the shapes that ride on body `owner`, in the owner's frame.
+Eigen::AlignedBox3d BodyBox(const Scene& scene, int owner) {
+  Eigen::AlignedBox3d box;
+  const Eigen::Isometry3d X_OW = scene.initial_world_poses()[owner].inverse();
+  for (int j = owner; j < static_cast<int>(scene.nodes().size()); ++j) {
+    const SceneNode& n = scene.node(j);
+    if (!n.shape || scene.BodyOwner(j) != owner) continue;
+    const Eigen::Isometry3d X_OS = X_OW * scene.initial_world_poses()[j];
+    for (const Eigen::Vector3d& p : n.shape->Tessellate().vertices) box.extend(X_OS * p);
+  }
+  return box;
+}
+
+// Given principal moments must fit the body's mass and size. No mass distribution inside the
+// body's bounding box has a moment above m d^2 (d its diagonal); a moment far below m r^2 (r the
+// smallest half-extent) means mass concentrated at a point, which Bullet integrates into
+// spinning blow-ups: a 1000 kg box with 1e-12 kg m^2 fell through the floor. A solid sphere has
+// 0.4 m r^2, a thin rod about its axis far less than its other moments but still (r/2)^2 m.
+void CheckGivenInertias(const Scene& scene) {
+  for (int i = 0; i < static_cast<int>(scene.nodes().size()); ++i) {
+    const SceneNode& n = scene.node(i);
+    if (!n.body || !n.body->inertia_kgm2) continue;
+    const Eigen::AlignedBox3d box = BodyBox(scene, i);
+    if (box.isEmpty()) continue;
+    const double m = n.body->mass_kg;
+    const double r = 0.5 * box.sizes().minCoeff();
+    const double lo = 1e-3 * m * r * r;
+    const double hi = m * box.sizes().squaredNorm();
+    const Eigen::Vector3d& I = *n.body->inertia_kgm2;
+    if (I.minCoeff() < lo || I.maxCoeff() > hi) {
+      throw InputError(n.file, n.line, n.name + ".body.inertia",
+                       "expected principal moments in " + FormatRange(lo, hi, "kg m^2") +
+                           " for a body of " + FormatNumber(m) + " kg whose shapes span " +
+                           FormatNumber(box.sizes().x()) + " x " + FormatNumber(box.sizes().y()) +
+                           " x " + FormatNumber(box.sizes().z()) + " m, found [" +
+                           FormatNumber(I.x()) + ", " + FormatNumber(I.y()) + ", " +
+                           FormatNumber(I.z()) + "]");
+    }
+  }
+}
 
 class SceneBuilder {
  public:
@@ -20,11 +80,12 @@ class SceneBuilder {
     if (!root.IsMap()) root.Fail("expected a scene map with 'nodes'");
     root.ExpectKeys({"name", "gravity", "nodes", "robots", "description"});
     scene_.set_name(root.GetString("name", "scene"));
-    if (auto g = root.Find("gravity")) scene_.set_gravity(g->AsVector3());
+    if (auto g = root.Find("gravity")) scene_.set_gravity(ReadGravity(*g));
     ReadNodeList(root.Get("nodes"), -1);
     if (auto robots = root.Find("robots")) {
       for (const YamlNode& r : robots->Elements()) ReadRobot(r);
     }
+    CheckGivenInertias(scene_);
   }
 
   void PushFile(const std::string& file) { include_stack_.push_back(file); }
@@ -72,8 +133,8 @@ class SceneBuilder {
     if (node.name.empty()) name.Fail("expected a non-empty node name");
     if (scene_.Find(node.name)) {
       const SceneNode& first = scene_.node(*scene_.Find(node.name));
-      name.Fail("duplicate node name '" + node.name + "' (first defined at " + first.file + ":" +
-                std::to_string(first.line) + ")");
+      name.Fail("duplicate node name " + QuoteInput(node.name) + " (first defined at " +
+                first.file + ":" + std::to_string(first.line) + ")");
     }
     node.parent = parent;
     node.file = n.file();
@@ -88,7 +149,8 @@ class SceneBuilder {
       if (!material) {
         std::string names;
         for (const auto& m : AcousticMaterialNames()) names += (names.empty() ? "" : ", ") + m;
-        acoustic->Fail("unknown acoustic material '" + text + "' (expected one of: " + names + ")");
+        acoustic->Fail("unknown acoustic material " + QuoteInput(text) +
+                       " (expected one of: " + names + ")");
       }
       node.acoustic = *material;
     }
@@ -118,7 +180,10 @@ class SceneBuilder {
     Shape shape;
     auto positive = [](const YamlNode& v) {
       const double x = v.AsDouble();
-      if (x <= 0) v.Fail("expected a positive size in metres, found " + v.AsString());
+      if (x <= 0 || x > kMaxSizeM) {
+        v.Fail("expected a size in (0, " + FormatNumber(kMaxSizeM) + "] m, found " +
+               QuoteInput(v.AsString()));
+      }
       return x;
     };
     if (auto box = s.Find("box")) {
@@ -155,7 +220,11 @@ class SceneBuilder {
       } else {
         options.scale.setConstant(scale->AsDouble());
       }
-      if ((options.scale.array() == 0).any()) scale->Fail("expected a non-zero scale");
+      if ((options.scale.array() == 0).any() ||
+          options.scale.cwiseAbs().maxCoeff() > kMaxMeshScale) {
+        scale->Fail("expected a non-zero scale within " +
+                    FormatRange(-kMaxMeshScale, kMaxMeshScale, ""));
+      }
     }
     if (auto up = m.Find("up_axis")) {
       const std::string a = up->AsString();
@@ -166,7 +235,7 @@ class SceneBuilder {
       } else if (a == "z") {
         options.up_axis = UpAxis::kZ;
       } else {
-        up->Fail("expected x, y or z, found '" + a + "'");
+        up->Fail("expected x, y or z, found " + QuoteInput(a));
       }
     }
     const YamlNode file = m.Get("file");
@@ -202,12 +271,14 @@ class SceneBuilder {
     } else if (type == "kinematic") {
       body.type = BodySpec::Type::kKinematic;
     } else {
-      b.Get("type").Fail("expected static, dynamic or kinematic, found '" + type + "'");
+      b.Get("type").Fail("expected static, dynamic or kinematic, found " + QuoteInput(type));
     }
     if (auto mass = b.Find("mass")) {
       body.mass_kg = mass->AsDouble();
-      if (body.mass_kg <= 0)
-        mass->Fail("expected a positive mass in kg, found " + mass->AsString());
+      if (body.mass_kg <= 0 || body.mass_kg > kMaxMassKg) {
+        mass->Fail("expected a mass in (0, " + FormatNumber(kMaxMassKg) + "] kg, found " +
+                   QuoteInput(mass->AsString()));
+      }
       if (body.type != BodySpec::Type::kDynamic) {
         mass->Fail("only dynamic bodies have a mass (this body is " + type + ")");
       }
@@ -216,7 +287,11 @@ class SceneBuilder {
     }
     if (auto inertia = b.Find("inertia")) {
       const Eigen::Vector3d I = inertia->AsVector3();
-      if ((I.array() <= 0).any()) inertia->Fail("expected positive principal moments [kg m^2]");
+      if ((I.array() <= 0).any()) {
+        inertia->Fail("expected positive principal moments [kg m^2], found [" +
+                      FormatNumber(I.x()) + ", " + FormatNumber(I.y()) + ", " +
+                      FormatNumber(I.z()) + "]");
+      }
       // the principal moments of a rigid body obey the triangle inequality
       if (I.x() + I.y() < I.z() || I.y() + I.z() < I.x() || I.x() + I.z() < I.y()) {
         inertia->Fail("principal moments violate the triangle inequality");
@@ -265,10 +340,18 @@ class SceneBuilder {
     } else if (type == "directional") {
       light.type = LightSpec::Type::kDirectional;
     } else {
-      l.Get("type").Fail("expected point or directional, found '" + type + "'");
+      l.Get("type").Fail("expected point or directional, found " + QuoteInput(type));
     }
     if (auto i = l.Find("intensity")) light.intensity = i->AsDoubleIn(0.0, 1e6);
-    if (auto rgb = l.Find("rgb")) light.rgb = rgb->AsVector3();
+    if (auto rgb = l.Find("rgb")) {
+      light.rgb = rgb->AsVector3();
+      if ((light.rgb.array() < 0).any() || (light.rgb.array() > 1).any()) {
+        rgb->Fail(
+            "expected colour components in [0, 1] (the brightness is the intensity), found [" +
+            FormatNumber(light.rgb.x()) + ", " + FormatNumber(light.rgb.y()) + ", " +
+            FormatNumber(light.rgb.z()) + "]");
+      }
+    }
     return light;
   }
 
@@ -289,7 +372,7 @@ class SceneBuilder {
     robot.file = r.file();
     robot.line = r.line();
     for (const auto& other : scene_.robots()) {
-      if (other.name == robot.name) r.Fail("duplicate robot name '" + robot.name + "'");
+      if (other.name == robot.name) r.Fail("duplicate robot name " + QuoteInput(robot.name));
     }
     const std::string prefix = robot.prefix;
     const auto description = robot.description;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "common/input_error.h"
+#include "tests/input_error_of.h"
 
 namespace kitchensim::sim {
 namespace {
@@ -166,6 +167,28 @@ TEST_F(MeshFormatTest, MissingEmptyAndBrokenFilesAreInputErrors) {
   EXPECT_THROW(LoadMesh(dir_ / "does_not_exist.obj"), InputError);
   EXPECT_THROW(LoadMesh(Write("empty.obj", "")), InputError);
   EXPECT_THROW(LoadMesh(Write("points.obj", "v 0 0 0\nv 1 0 0\n")), InputError);
+}
+
+// What assimp would parse recursively, or read through one of the forty other importers, or
+// hand on as coordinates Embree and Bullet cannot hold, stops with the file named (issue 18).
+TEST_F(MeshFormatTest, HostileFilesStopBeforeAssimpOrAfterItWithTheFileNamed) {
+  const auto error = [&](const std::filesystem::path& path) {
+    return testing_support::InputErrorOf([&] { LoadMesh(path); });
+  };
+  const auto deep =
+      Write("deep.gltf",
+            "{\"asset\": {\"version\": \"2.0\"},\n\"x\": " + std::string(100000, '[') + "\n}");
+  EXPECT_EQ(error(deep).key(), "nesting");
+  EXPECT_EQ(error(deep).line(), 2);
+  std::string dae = "<COLLADA>";
+  for (int i = 0; i < 20000; ++i) dae += "<node>";
+  EXPECT_EQ(error(Write("deep.dae", dae)).key(), "nesting");
+  EXPECT_NE(error(Write("model.3ds", "3ds")).message().find("unsupported mesh type '.3ds'"),
+            std::string::npos);
+  const InputError nan = error(Write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(nan.key(), "vertices");
+  EXPECT_NE(nan.message().find("vertex 1 lies at (nan"), std::string::npos) << nan.what();
+  EXPECT_EQ(error(Write("far.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nf 1 2 3\n")).key(), "vertices");
 }
 
 TEST_F(MeshFormatTest, DecompositionKeepsPiecesApart) {

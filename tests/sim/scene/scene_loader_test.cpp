@@ -22,6 +22,9 @@ class SceneLoaderTest : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     std::ofstream(dir_ / "cycle_b.yaml") << "nodes:\n  - include: cyclic_include.yaml\n";
     std::ofstream(dir_ / "empty.obj") << "";
+    std::ofstream(dir_ / "nan.obj") << "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n";
+    std::ofstream(dir_ / "far.obj") << "v 0 0 0\nv 1e9 0 0\nv 0 1 0\nf 1 2 3\n";
+    std::ofstream(dir_ / "model.3ds") << "not a mesh kitchensim reads";
   }
   std::filesystem::path Write(const std::string& name, const std::string& text) {
     const auto path = dir_ / name;
@@ -180,7 +183,37 @@ INSTANTIATE_TEST_SUITE_P(
                  "nodes:\n  - name: a\n    shape: {sphere: 1}\n    body: {type: dynamic, mass: 1, "
                  "inertia: [1, 1, 5]}\n",
                  4},
-        BadScene{"missing_urdf", "nodes: []\nrobots:\n  - {name: r, urdf: nowhere.urdf}\n", 3}),
+        BadScene{"missing_urdf", "nodes: []\nrobots:\n  - {name: r, urdf: nowhere.urdf}\n", 3},
+        // physically meaningless or beyond the solver and renderer (issue 18)
+        BadScene{"gravity_1e12", "gravity: [0, 0, -1e12]\nnodes: []\n", 1},
+        BadScene{"light_negative_colour",
+                 "nodes:\n  - name: lamp\n    light: {type: point, rgb: [1, -0.5, 1]}\n", 3},
+        BadScene{"mass_of_a_ship",
+                 "nodes:\n  - name: a\n    shape: {sphere: 0.1}\n    body: {type: dynamic, mass: "
+                 "1e9}\n",
+                 4},
+        BadScene{
+            "inertia_far_below_mass_and_size",
+            "nodes:\n  - name: a\n    shape: {box: [0.1, 0.1, 0.1]}\n    body: {type: dynamic, "
+            "mass: 1000, inertia: [1e-12, 1e-12, 1e-12]}\n",
+            2},
+        BadScene{
+            "inertia_above_any_mass_distribution",
+            "nodes:\n  - name: a\n    shape: {box: [0.1, 0.1, 0.1]}\n    body: {type: dynamic, "
+            "mass: 1, inertia: [10, 10, 10]}\n",
+            2},
+        BadScene{"size_of_a_city", "nodes:\n  - name: a\n    shape: {box: [1e5, 1, 1]}\n", 3},
+        BadScene{"position_far_away", "nodes:\n  - name: a\n    pose: {xyz: [1e7, 0, 0]}\n", 3},
+        BadScene{"duplicate_key", "nodes:\n  - name: a\n    name: b\n", 3},
+        BadScene{"nested_too_deep",
+                 "nodes: [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[["
+                 "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]\n",
+                 1},
+        BadScene{"mesh_with_nan_vertex",
+                 "nodes:\n  - name: a\n    shape: {mesh: {file: nan.obj}}\n", 3},
+        BadScene{"mesh_far_away", "nodes:\n  - name: a\n    shape: {mesh: {file: far.obj}}\n", 3},
+        BadScene{"mesh_of_another_format",
+                 "nodes:\n  - name: a\n    shape: {mesh: {file: model.3ds}}\n", 3}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.label); });
 
 }  // namespace
