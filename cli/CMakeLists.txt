@@ -6,6 +6,7 @@ add_library(kitchensim_experiment
   episode.cpp
   episode_audio.cpp
   event_log.cpp
+  option_checks.cpp
   run_manifest.cpp
   scenario.cpp
   scenario_audio.cpp

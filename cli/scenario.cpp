@@ -43,11 +43,7 @@ Scenario LoadScenario(const YamlNode& root, sim::MeshCache& meshes, const Scenar
   if (!std::filesystem::is_regular_file(s.scene_file, ec)) {
     scene.Fail("scene file '" + s.scene_file.string() + "' not found");
   }
-  if (auto seed = root.Find("seed")) {
-    const std::int64_t v = seed->AsInt();
-    if (v < 0) seed->Fail("expected a non-negative seed");
-    s.seed = static_cast<std::uint64_t>(v);
-  }
+  if (auto seed = root.Find("seed")) s.seed = seed->AsUint64();
   if (auto d = root.Find("duration_s")) s.duration_s = d->AsDoubleIn(1e-3, 1e6);
   if (auto p = root.Find("physics")) {
     p->ExpectKeys({"rate_hz", "solver_iterations", "impact_threshold_Ns", "impact_rise_factor",

@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "cli/option_checks.h"
 #include "cli/scenario.h"
 #include "common/random.h"
 #include "common/yaml_node.h"
@@ -27,7 +28,7 @@ void AddExportCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("file", options->file, "Scene or scenario file (YAML)")->required();
   cmd->add_option("--out", options->out, "Output .glb or .gltf file")->required();
   cmd->add_option("--time", options->time_s, "Simulate this many seconds first")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NumberIn("--time", 0, kMaxDurationS, "s"));
   cmd->callback([options, &context] {
     sim::MeshCache meshes;
     // a scenario names its scene; a scene has nodes

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/episode.h"
+#include "cli/option_checks.h"
 #include "cli/scenario.h"
 #include "common/input_error.h"
 
@@ -65,9 +66,10 @@ void AddListenCommand(CLI::App& app, CommandContext& context) {
   command->add_option("scenario", options->scenario,
                       "Scenario file (YAML); without it the default scenario shipped in assets");
   command->add_option("--out", options->out, "the WAV file to write")->required();
-  command->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
+  command->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)")
+      ->check(SeedValue("--seed"));
   command->add_option("--duration", options->duration_s, "Simulated duration in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn("--duration", 1e-3, kMaxDurationS, "s"));
   command->add_option("--format", options->format, "Sample format: float (exact) or pcm16")
       ->check(CLI::IsMember({"float", "pcm16"}))
       ->capture_default_str();

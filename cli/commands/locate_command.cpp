@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli/option_checks.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
@@ -158,14 +159,17 @@ void AddLocateCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--hsv", options->hsv,
                       "colour range h_lo,h_hi,s_min,s_max,v_min,v_max (hue in degrees, wraps "
                       "when h_lo > h_hi; others in [0, 1]) instead of the object's colour");
-  command->add_option("--size-m", options->size_m,
-                      "object diameter [m] for a single camera (default: the look table's)");
+  command
+      ->add_option("--size-m", options->size_m,
+                   "object diameter [m] for a single camera (default: the look table's)")
+      ->check(NumberIn("--size-m", 1e-3, 10, "m"));
   command
       ->add_option("--shape", options->shape,
                    "silhouette model for a single camera: disc or sphere")
       ->capture_default_str();
   command->add_option("--camera", options->camera, "camera name for the CSV column");
   command->add_option("--time", options->time_s, "time stamp of the images [s]")
+      ->check(NumberIn("--time", 0, 1e9, "s"))
       ->capture_default_str();
   command->add_option("--out", options->out, "write the CSV here instead of to standard output");
   command->callback([options, &context]() { Run(*options, context); });

@@ -7,9 +7,11 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/option_checks.h"
 #include "cli/scenario.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "common/random.h"
 #include "perception/vision/calibration_file.h"
 #include "sim/physics/physics_world.h"
@@ -57,13 +59,22 @@ Eigen::Isometry3d ParsePose(const std::string& text) {
       v.push_back(std::stod(item, &used));
       if (used != item.size() || !std::isfinite(v.back())) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw InputError(kCommandLine, 0, "--pose", "expected a number, found '" + item + "'");
+      throw InputError(kCommandLine, 0, "--pose", "expected a number, found " + QuoteInput(item));
     }
   }
   if (v.size() != 6) {
     throw InputError(
         kCommandLine, 0, "--pose",
         "expected x,y,z,roll,pitch,yaw (6 numbers), found " + std::to_string(v.size()));
+  }
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double limit = k < 3 ? sim::kMaxPositionM : 1e5;  // m, deg
+    if (std::abs(v[k]) > limit) {
+      throw InputError(kCommandLine, 0, "--pose",
+                       std::string(k < 3 ? "expected x, y, z within +-10000 m"
+                                         : "expected roll, pitch, yaw within +-100000 deg") +
+                           ", found " + FormatNumber(v[k]));
+    }
   }
   const double deg = std::numbers::pi / 180.0;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -219,7 +230,7 @@ void AddRenderCommand(CLI::App& app, CommandContext& context) {
                   "one from the scenario's cameras: map")
       ->required();
   cmd->add_option("--time", o->time_s, "Simulate this many seconds first [s]")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NumberIn("--time", 0, kMaxDurationS, "s"));
   cmd->add_option("--out", o->out, "Colour image (.png, 8-bit)")->required();
   cmd->add_option("--depth", o->depth,
                   "Depth image (.png, 16-bit, millimetres along the optical "

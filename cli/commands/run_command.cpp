@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/episode.h"
+#include "cli/option_checks.h"
 #include "cli/scenario.h"
 
 namespace kitchensim::cli {
@@ -25,9 +26,10 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = app.add_subcommand("run", "Run one episode of a scenario and write its outputs");
   cmd->add_option("scenario", options->scenario,
                   "Scenario file (YAML); without it the default scenario shipped in assets");
-  cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
+  cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)")
+      ->check(SeedValue("--seed"));
   cmd->add_option("--duration", options->duration_s, "Simulated duration in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn("--duration", 1e-3, kMaxDurationS, "s"));
   cmd->add_option("--out", options->out, "Output folder for trace.csv, events.csv, run.json")
       ->capture_default_str();
   cmd->add_option("--policy", options->policy,

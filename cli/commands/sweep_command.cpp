@@ -9,6 +9,7 @@
 #include <memory>
 #include <thread>
 
+#include "cli/option_checks.h"
 #include "cli/sweep/sweep_runner.h"
 #include "cli/sweep/sweep_spec.h"
 #include "common/input_error.h"
@@ -59,7 +60,7 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
       "sweep", "Run (or resume) a Monte-Carlo sweep: episodes.csv, aggregate.csv, sweep.json");
   cmd->add_option("spec", options->spec, "Sweep file (YAML, see assets/sweeps)")->required();
   cmd->add_option("--jobs,-j", options->jobs, "Episodes run in parallel (one thread each)")
-      ->check(CLI::Range(1, 1024))
+      ->check(WholeNumberIn("--jobs", 1, 1024))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Output folder; run the same command again to resume")
       ->capture_default_str();
@@ -69,7 +70,7 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--traces", options->traces, "Keep every row's trace.csv/events.csv/run.json");
   cmd->add_option("--wall-limit", options->wall_limit_s,
                   "Wall-time limit per episode in seconds: past it the row fails")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn("--wall-limit", 1e-6, 1e7, "s"));
   cmd->callback([options, &context] {
     const SweepSpec spec = LoadSweepSpec(options->spec);
     SweepOptions run;

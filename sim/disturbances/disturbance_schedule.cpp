@@ -2,18 +2,27 @@
 
 #include <algorithm>
 
+#include "common/message_text.h"
 #include "sim/physics/physics_world.h"
 
 namespace kitchensim::sim {
 namespace {
 
+// Valid ranges of the disturbances' numbers. An episode longer than 1e6 s (11 days) is beyond
+// any scenario; 20 m/s per axis is faster than anything thrown in a kitchen and keeps a drop's
+// speed below the physics monitor's limit (sim/physics/physics_monitor.h).
+constexpr double kMaxTimeS = 1e6;
+constexpr double kMaxDropSpeedMps = 20.0;
+constexpr double kMaxDropSpinRadps = 200.0;
+constexpr double kMaxLightLevel = 100.0;
+
 int ReadNode(const YamlNode& key, const Scene& scene, BodySpec::Type required, const char* what) {
   const std::string name = key.AsString();
   auto index = scene.Find(name);
-  if (!index) key.Fail("unknown node '" + name + "'");
+  if (!index) key.Fail("unknown node " + QuoteInput(name));
   const SceneNode& node = scene.node(*index);
   if (!node.body || node.body->type != required) {
-    key.Fail("node '" + name + "' must have a " + what + " body");
+    key.Fail("node " + QuoteInput(name) + " must have a " + what + " body");
   }
   return *index;
 }
@@ -32,7 +41,7 @@ DisturbanceSpecs ReadDisturbances(const YamlNode& list, const Scene& scene,
     if (std::find(sensor_names.begin(), sensor_names.end(), name) == sensor_names.end()) {
       std::string known;
       for (const auto& s : sensor_names) known += (known.empty() ? "" : ", ") + s;
-      key.Fail("unknown sensor '" + name + "' (expected one of: " + known + ")");
+      key.Fail("unknown sensor " + QuoteInput(name) + " (expected one of: " + known + ")");
     }
     return name;
   };
@@ -48,14 +57,15 @@ DisturbanceSpecs ReadDisturbances(const YamlNode& list, const Scene& scene,
       DisturbanceSpecs::Drop drop;
       drop.spawn = kind == "spawn";
       drop.node = ReadNode(d.Get("node"), scene, BodySpec::Type::kDynamic, "dynamic");
-      drop.time = ReadRandomScalar(d.Get("time"));
-      if (drop.time.kind == RandomScalar::Kind::kFixed && drop.time.a < 0) {
-        d.Get("time").Fail("expected a time >= 0");
-      }
+      drop.time = ReadRandomScalar(d.Get("time"), 0, kMaxTimeS, "s");
       drop.pose = ReadRandomPose(d.Get("pose"));
-      drop.velocity = d.Has("velocity") ? ReadRandomVector3(d.Get("velocity")) : ZeroVector();
-      drop.angular_velocity =
-          d.Has("angular_velocity") ? ReadRandomVector3(d.Get("angular_velocity")) : ZeroVector();
+      drop.velocity = d.Has("velocity") ? ReadRandomVector3(d.Get("velocity"), -kMaxDropSpeedMps,
+                                                            kMaxDropSpeedMps, "m/s")
+                                        : ZeroVector();
+      drop.angular_velocity = d.Has("angular_velocity")
+                                  ? ReadRandomVector3(d.Get("angular_velocity"), -kMaxDropSpinRadps,
+                                                      kMaxDropSpinRadps, "rad/s")
+                                  : ZeroVector();
       specs.drops.push_back(drop);
     } else if (kind == "move") {
       d.ExpectKeys({"node", "waypoints"});
@@ -64,7 +74,7 @@ DisturbanceSpecs ReadDisturbances(const YamlNode& list, const Scene& scene,
       double last = -1e300;
       for (const YamlNode& w : d.Get("waypoints").Elements()) {
         w.ExpectKeys({"time", "pose"});
-        DisturbanceSpecs::Waypoint wp{ReadRandomScalar(w.Get("time")),
+        DisturbanceSpecs::Waypoint wp{ReadRandomScalar(w.Get("time"), 0, kMaxTimeS, "s"),
                                       ReadRandomPose(w.Get("pose"))};
         if (wp.time.kind == RandomScalar::Kind::kFixed) {
           if (wp.time.a < last) w.Get("time").Fail("waypoint times must not decrease");
@@ -78,17 +88,16 @@ DisturbanceSpecs ReadDisturbances(const YamlNode& list, const Scene& scene,
       d.ExpectKeys({"keyframes"});
       for (const YamlNode& k : d.Get("keyframes").Elements()) {
         k.ExpectKeys({"time", "level"});
-        DisturbanceSpecs::LightKey key{ReadRandomScalar(k.Get("time")),
-                                       ReadRandomScalar(k.Get("level"))};
-        if (key.level.kind == RandomScalar::Kind::kFixed && key.level.a < 0) {
-          k.Get("level").Fail("expected a light level >= 0 (1 = nominal)");
-        }
+        // level: 1 = nominal
+        DisturbanceSpecs::LightKey key{ReadRandomScalar(k.Get("time"), 0, kMaxTimeS, "s"),
+                                       ReadRandomScalar(k.Get("level"), 0, kMaxLightLevel, "")};
         specs.light.push_back(key);
       }
     } else if (kind == "sensor_off") {
       d.ExpectKeys({"sensor", "from", "to"});
-      DisturbanceSpecs::SensorOff off{read_sensor(d.Get("sensor")), ReadRandomScalar(d.Get("from")),
-                                      ReadRandomScalar(d.Get("to"))};
+      DisturbanceSpecs::SensorOff off{read_sensor(d.Get("sensor")),
+                                      ReadRandomScalar(d.Get("from"), 0, kMaxTimeS, "s"),
+                                      ReadRandomScalar(d.Get("to"), 0, kMaxTimeS, "s")};
       if (!off.from.is_random() && !off.to.is_random() && off.to.a < off.from.a) {
         d.Get("to").Fail("expected 'to' >= 'from'");
       }
@@ -97,12 +106,11 @@ DisturbanceSpecs ReadDisturbances(const YamlNode& list, const Scene& scene,
       d.ExpectKeys({"sensor", "probability", "from", "to"});
       DisturbanceSpecs::SensorDrop drop;
       drop.sensor = read_sensor(d.Get("sensor"));
-      drop.probability = ReadRandomScalar(d.Get("probability"));
-      if (!drop.probability.is_random() && (drop.probability.a < 0 || drop.probability.a > 1)) {
-        d.Get("probability").Fail("expected a probability in [0, 1]");
-      }
-      drop.from = d.Has("from") ? ReadRandomScalar(d.Get("from")) : RandomScalar::Fixed(0);
-      drop.to = d.Has("to") ? ReadRandomScalar(d.Get("to")) : RandomScalar::Fixed(1e300);
+      drop.probability = ReadRandomScalar(d.Get("probability"), 0, 1, "");
+      drop.from = d.Has("from") ? ReadRandomScalar(d.Get("from"), 0, kMaxTimeS, "s")
+                                : RandomScalar::Fixed(0);
+      drop.to = d.Has("to") ? ReadRandomScalar(d.Get("to"), 0, kMaxTimeS, "s")
+                            : RandomScalar::Fixed(kMaxTimeS);
       specs.sensor_drop.push_back(drop);
     }
   }
@@ -133,7 +141,7 @@ DisturbanceSchedule::DisturbanceSchedule(const DisturbanceSpecs& specs, RandomSt
     const auto& d = specs.drops[i];
     const std::string name =
         std::string(d.spawn ? "spawn" : "drop") + "[" + std::to_string(i) + "]";
-    Drop drop{d.node, d.spawn, std::max(0.0, draw(d.time, name + ".time")), {}, {}, {}};
+    Drop drop{d.node, d.spawn, draw(d.time, name + ".time"), {}, {}, {}};
     drop.X_WN = draw_pose(d.pose, name + ".pose");
     for (int k = 0; k < 3; ++k) {
       drop.v_W[k] = draw(d.velocity[k], name + ".velocity[" + std::to_string(k) + "]");
@@ -158,7 +166,7 @@ DisturbanceSchedule::DisturbanceSchedule(const DisturbanceSpecs& specs, RandomSt
   for (std::size_t i = 0; i < specs.light.size(); ++i) {
     const std::string name = "light[" + std::to_string(i) + "]";
     const double t = draw(specs.light[i].time, name + ".time");
-    light_.emplace_back(t, std::max(0.0, draw(specs.light[i].level, name + ".level")));
+    light_.emplace_back(t, draw(specs.light[i].level, name + ".level"));
   }
   std::stable_sort(light_.begin(), light_.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -175,7 +183,7 @@ DisturbanceSchedule::DisturbanceSchedule(const DisturbanceSpecs& specs, RandomSt
     const auto& d = specs.sensor_drop[i];
     const std::string name = "sensor_drop[" + std::to_string(i) + "]";
     SensorFaults::DropRule rule;
-    rule.probability = std::clamp(draw(d.probability, name + ".probability"), 0.0, 1.0);
+    rule.probability = draw(d.probability, name + ".probability");
     rule.when = {draw(d.from, name + ".from"), draw(d.to, name + ".to")};
     faults_.AddDrop(d.sensor, rule);
   }
