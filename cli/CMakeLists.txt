@@ -34,6 +34,7 @@ add_library(kitchensim_experiment
   sweep/parameter_path.cpp
   sweep/statistics.cpp
   sweep/sweep_manifest.cpp
+  sweep/sweep_lock.cpp
   sweep/sweep_progress.cpp
   sweep/sweep_runner.cpp
   sweep/sweep_spec.cpp

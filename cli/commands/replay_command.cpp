@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/episode.h"
+#include "cli/option_checks.h"
 #include "cli/sweep/episode_draw.h"
 #include "cli/sweep/episode_table.h"
 #include "cli/sweep/sweep_manifest.h"
@@ -30,7 +31,9 @@ void AddReplayCommand(CLI::App& app, CommandContext& context) {
       "replay",
       "Run one episode of a sweep again with full traces (trace.csv, events.csv, run.json)");
   cmd->add_option("dir", options->dir, "The sweep's output folder (with sweep.json)")->required();
-  cmd->add_option("--episode", options->episode, "Episode index (from 0)")->required();
+  cmd->add_option("--episode", options->episode, "Episode index (from 0)")
+      ->required()
+      ->check(WholeNumberIn("--episode", 0, kMaxEpisodes - 1));
   cmd->add_option("--policy", options->policy, "Policy (default: the sweep's first)");
   cmd->add_option("--out", options->out, "Folder for the run's outputs")->capture_default_str();
   cmd->callback([options, &context] {

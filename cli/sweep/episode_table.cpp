@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "common/csv.h"
+#include "common/input_error.h"
+#include "common/message_text.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -81,6 +84,44 @@ std::optional<EpisodeRecord> ParseEpisodeRow(const std::string& line, const Swee
     return std::nullopt;
   }
   return r;
+}
+
+namespace {
+
+// Why a row does not fit the sweep's columns (ParseEpisodeRow said it does not).
+std::string RowProblem(const std::string& line, const SweepSpec& spec) {
+  if (line.empty() || line.back() != '\n') return "the row has no end of line";
+  const std::vector<std::string> fields =
+      SplitCsvRow(std::string_view(line).substr(0, line.size() - 1));
+  const std::size_t expected = EpisodeHeader(spec).size();
+  if (fields.size() != expected) {
+    return "expected " + std::to_string(expected) + " fields (this sweep's columns), found " +
+           std::to_string(fields.size());
+  }
+  if (std::find(spec.policies.begin(), spec.policies.end(), fields[1]) == spec.policies.end()) {
+    return "expected one of this sweep's policies in the second field, found " +
+           QuoteInput(fields[1]);
+  }
+  return "expected an episode index in [0, " + std::to_string(spec.episodes - 1) +
+         "] in the first field, found " + QuoteInput(fields[0]);
+}
+
+}  // namespace
+
+std::vector<EpisodeRecord> ParseEpisodeRows(const SweepSpec& spec,
+                                            const std::vector<std::string>& lines,
+                                            const std::string& file, int first_line) {
+  std::vector<EpisodeRecord> rows;
+  std::set<std::pair<std::int64_t, std::string>> seen;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    auto r = ParseEpisodeRow(lines[i], spec);
+    if (!r) {
+      throw InputError(file, first_line + static_cast<int>(i), "",
+                       "a row that does not fit this sweep: " + RowProblem(lines[i], spec));
+    }
+    if (seen.insert({r->index, r->policy}).second) rows.push_back(std::move(*r));
+  }
+  return rows;
 }
 
 std::string EpisodesCsv(const SweepSpec& spec, std::vector<EpisodeRecord> rows) {

@@ -45,6 +45,14 @@ struct EpisodeRecord {
 /// Parses a row; nothing when it does not fit the header (field count, index, policy).
 std::optional<EpisodeRecord> ParseEpisodeRow(const std::string& line, const SweepSpec& spec);
 
+/// Parses the rows of a journal.csv or episodes.csv (after its header); a second row for the
+/// same (index, policy) is dropped (a resumed sweep may have written one twice).
+/// @param first_line the 1-based line of lines[0] in `file`, for messages.
+/// @throws InputError `file:line: ...` naming the first row that does not fit and why.
+std::vector<EpisodeRecord> ParseEpisodeRows(const SweepSpec& spec,
+                                            const std::vector<std::string>& lines,
+                                            const std::string& file, int first_line);
+
 /// episodes.csv: the header, then the rows sorted by index and then by the policy's position
 /// in spec.policies.
 std::string EpisodesCsv(const SweepSpec& spec, std::vector<EpisodeRecord> rows);

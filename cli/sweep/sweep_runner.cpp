@@ -12,6 +12,7 @@
 #include "cli/sweep/episode_draw.h"
 #include "cli/sweep/episode_journal.h"
 #include "cli/sweep/episode_table.h"
+#include "cli/sweep/sweep_lock.h"
 #include "cli/sweep/sweep_manifest.h"
 #include "cli/sweep/sweep_progress.h"
 #include "common/atomic_file.h"
@@ -68,21 +69,6 @@ bool InShard(std::int64_t index, const SweepOptions& o) {
   return index % o.shard_count == o.shard_index;
 }
 
-std::vector<EpisodeRecord> ParseLines(const SweepSpec& spec, const std::vector<std::string>& lines,
-                                      const std::filesystem::path& file) {
-  std::vector<EpisodeRecord> rows;
-  std::set<RowKey> seen;
-  for (const std::string& line : lines) {
-    auto r = ParseEpisodeRow(line, spec);
-    if (!r) {
-      throw InputError(file.string(), 0, "",
-                       "a row does not fit this sweep's columns: " + line.substr(0, 80));
-    }
-    if (seen.insert({r->index, r->policy}).second) rows.push_back(std::move(*r));
-  }
-  return rows;
-}
-
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
   std::size_t start = 0;
@@ -116,6 +102,12 @@ SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
   scenario_template.CheckRanges(spec, meshes);
 
   std::filesystem::create_directories(options.out);
+  // one sweep at a time per folder, held until the sweep returns
+  const SweepLock lock(options.out);
+  if (lock.taken_over_from() && options.progress) {
+    *options.progress << "kitchensim sweep: took over the lock of " << *lock.taken_over_from()
+                      << ", which ended without releasing it\n";
+  }
 
   // sweep.json: written once; a resumed run must be the same sweep
   const std::string manifest = SweepManifest(spec);
@@ -132,7 +124,9 @@ SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
 
   EpisodeJournal journal(options.out / "journal.csv", CsvRow(EpisodeHeader(spec)));
   std::vector<EpisodeRecord> rows;
-  for (EpisodeRecord& r : ParseLines(spec, journal.recovered_lines(), journal.path())) {
+  // the journal's line 1 is its header
+  for (EpisodeRecord& r :
+       ParseEpisodeRows(spec, journal.recovered_lines(), journal.path().string(), 2)) {
     if (InShard(r.index, options)) rows.push_back(std::move(r));
   }
   std::set<RowKey> done;
@@ -236,7 +230,7 @@ std::size_t MergeSweeps(const std::vector<std::filesystem::path>& dirs,
       throw InputError(file.string(), 1, "", "expected the header of this sweep's rows");
     }
     lines.erase(lines.begin());
-    for (EpisodeRecord& r : ParseLines(spec, lines, file)) {
+    for (EpisodeRecord& r : ParseEpisodeRows(spec, lines, file.string(), 2)) {
       const RowKey key{r.index, r.policy};
       auto [it, inserted] = rows.emplace(key, r);
       if (!inserted && it->second.line != r.line) {

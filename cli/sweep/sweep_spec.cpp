@@ -4,9 +4,10 @@
 #include <cmath>
 
 #include "cli/episode.h"
-#include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
 #include "common/yaml_node.h"
 
 namespace kitchensim::cli {
@@ -82,8 +83,8 @@ Distribution ReadDistribution(const YamlNode& node) {
     d.kind = kind == "choice" ? Distribution::Kind::kChoice : Distribution::Kind::kGrid;
     d.values = ReadValues(body);
   } else {
-    node.Fail("unknown distribution '" + kind +
-              "': expected uniform, normal, log_uniform, integers, choice or grid");
+    node.Fail("unknown distribution " + QuoteInput(kind) +
+              ": expected uniform, normal, log_uniform, integers, choice or grid");
   }
   return d;
 }
@@ -105,16 +106,10 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::filesystem::path& f
   if (!std::filesystem::is_regular_file(spec.scenario, ec)) {
     scenario.Fail("scenario file '" + spec.scenario.string() + "' not found");
   }
-  const YamlNode episodes = root.Get("episodes");
-  spec.episodes = episodes.AsInt();
-  if (spec.episodes < 1) {
-    episodes.Fail("expected at least 1 episode, found " + std::to_string(spec.episodes));
-  }
-  if (auto seed = root.Find("seed")) {
-    const std::int64_t v = seed->AsInt();
-    if (v < 0) seed->Fail("expected a non-negative seed");
-    spec.seed = static_cast<std::uint64_t>(v);
-  }
+  // ten million episodes of the shortest scenario are a year of one core; the sweep keeps a
+  // list of the episodes still to run, so the bound is also what keeps that list small
+  spec.episodes = root.Get("episodes").AsIntIn(1, kMaxEpisodes, "episodes");
+  if (auto seed = root.Find("seed")) spec.seed = seed->AsUint64();
   spec.policies = {"none"};
   if (auto policies = root.Find("policies")) {
     spec.policies.clear();
@@ -124,7 +119,7 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::filesystem::path& f
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        p.Fail("unknown policy '" + name + "': expected one of " + list);
+        p.Fail("unknown policy " + QuoteInput(name) + ": expected one of " + list);
       }
       if (std::find(spec.policies.begin(), spec.policies.end(), name) != spec.policies.end()) {
         p.Fail("policy '" + name + "' is listed twice");
@@ -147,7 +142,7 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::filesystem::path& f
       if (!steps) node.Fail("expected a dotted scenario path such as disturbances[0].drop.time");
       p.steps = *steps;
       if (!HasPath(base.raw(), p.steps)) {
-        node.Fail("parameter path '" + key + "' does not exist in the base scenario " +
+        node.Fail("parameter path " + QuoteInput(key) + " does not exist in the base scenario " +
                   spec.scenario.string());
       }
       p.distribution = ReadDistribution(node);
@@ -160,7 +155,7 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::filesystem::path& f
 }
 
 SweepSpec LoadSweepSpec(const std::filesystem::path& file) {
-  return ParseSweepSpec(ReadFile(file), file);
+  return ParseSweepSpec(ReadInputFile(file, limits::kMaxTextBytes, "sweep"), file);
 }
 
 }  // namespace kitchensim::cli

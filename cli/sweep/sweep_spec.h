@@ -29,11 +29,14 @@ struct SweepParameter {
   bool numeric = false;  ///< every value a number (binned by rank in aggregate.csv)
 };
 
+/// The most episodes a sweep may have.
+inline constexpr std::int64_t kMaxEpisodes = 10'000'000;
+
 /// A Monte-Carlo sweep (model). Format (YAML):
 ///   name: text                              optional
 ///   scenario: ../scenarios/default.yaml     the base scenario, relative to this file
-///   episodes: 200                           at least 1
-///   seed: 1                                 the sweep seed; episode k's seed is
+///   episodes: 200                           1 to kMaxEpisodes
+///   seed: 1                                 the sweep seed, 0 to 2^64 - 1; episode k's seed is
 ///                                           DeriveSeed(seed, k)
 ///   policies: [none]                        compared paired, on the same draws; see
 ///                                           KnownPolicies()
