@@ -29,6 +29,13 @@ std::vector<std::string> Findings(const control::petri::PetriNet& net) {
     lines.push_back("dead end: " + net.places()[p].name + " (goal unreachable)");
   }
   if (lines.empty()) lines.push_back("no conflicts, no dead ends");
+  // loading checked that the marking is not empty and reaches every goal
+  std::string marking = "initial marking:";
+  const control::petri::Marking m = net.InitialMarking();
+  for (std::size_t p = 0; p < m.size(); ++p) {
+    if (m[p] > 0) marking += " " + net.places()[p].name + "(" + std::to_string(m[p]) + ")";
+  }
+  lines.push_back(marking + "; every goal reachable from it");
   return lines;
 }
 

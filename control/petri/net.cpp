@@ -96,11 +96,29 @@ void PetriNet::Validate() const {
                        "input could fire forever)");
     }
   }
+  // a net whose task places hold no token can never fire: every goal is out of reach
+  std::vector<bool> reachable(places_.size(), false);
+  for (std::size_t i = 0; i < places_.size(); ++i) {
+    if (places_[i].initial_tokens == 0 || IsPermit(processes_, static_cast<int>(i))) continue;
+    const std::vector<bool> from_here = Reachable(static_cast<int>(i));
+    for (std::size_t q = 0; q < places_.size(); ++q) reachable[q] = reachable[q] || from_here[q];
+  }
+  if (std::none_of(reachable.begin(), reachable.end(), [](bool r) { return r; })) {
+    throw InputError(file_, places_.empty() ? 0 : places_.front().line, "places",
+                     "no place holds a token: without an initial marking nothing can fire and no "
+                     "goal can be reached (mark the starting place with tokens: 1)");
+  }
   for (std::size_t p = 0; p < processes_.size(); ++p) {
     const Process& process = processes_[p];
     if (process.goal < 0 || process.goal >= static_cast<int>(places_.size())) {
       throw InputError(file_, process.line, "processes." + process.name + ".goal",
                        "unknown goal place");
+    }
+    if (!reachable[process.goal]) {
+      throw InputError(file_, process.line, "processes." + process.name + ".goal",
+                       "the goal '" + places_[process.goal].name +
+                           "' cannot be reached from the initial marking: no marked place leads "
+                           "to it");
     }
     for (std::size_t i = 0; i < places_.size(); ++i) {
       if (places_[i].process != static_cast<int>(p) || places_[i].initial_tokens == 0) continue;

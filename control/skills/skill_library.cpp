@@ -143,6 +143,10 @@ class SkillLibraryBuilder {
         if (rule_base && quality) r.Fail("give either 'rule_base' or 'quality', not both");
         if (rule_base) {
           resource.rule_base_path = rule_base->ResolvePath(rule_base->AsString()).string();
+          std::error_code ec;  // named here, where the skill file's line is known (issue 18)
+          if (!std::filesystem::is_regular_file(resource.rule_base_path, ec)) {
+            rule_base->Fail("rule base file '" + resource.rule_base_path + "' not found");
+          }
           resource.rule_base = RuleBaseAt(resource.rule_base_path);
         }
         if (quality) resource.quality = quality->AsDoubleIn(0.0, 1.0);

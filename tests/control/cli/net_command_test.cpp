@@ -65,6 +65,27 @@ TEST(NetCommandTest, BadNetsExitWithCode2AndNameFileAndLine) {
       "unreachable.yaml", head + "transitions:\n  - {name: t, from: [done], to: [start]}\n");
   EXPECT_EQ(RunCli({"net", unreachable.string()}, nullptr, &err), 2);
   EXPECT_NE(err.find("cannot be reached"), std::string::npos) << err;
+
+  // once reported as a net with "no conflicts, no dead ends"
+  const auto unmarked = WriteNet("unmarked.yaml",
+                                 "net: bad\ngoal: done\nplaces: [start, done]\n"
+                                 "transitions:\n  - {name: t, from: [start], to: "
+                                 "[done]}\n");
+  EXPECT_EQ(RunCli({"net", unmarked.string(), "--format", "dot"}, nullptr, &err), 2);
+  EXPECT_NE(err.find(unmarked.string() + ":3: places: no place holds a token"), std::string::npos)
+      << err;
+}
+
+TEST(NetCommandTest, TheReportNamesTheInitialMarking) {
+  std::string out;
+  ASSERT_EQ(
+      RunCli({"net", std::string(KITCHENSIM_SOURCE_DIR) + "/assets/tasks/global_vs_local.yaml",
+              "--format", "dot"},
+             &out),
+      0);
+  EXPECT_NE(out.find("// initial marking: start(1); every goal reachable from it"),
+            std::string::npos)
+      << out;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "common/input_error.h"
 #include "control/petri/net_loader.h"
 
 namespace kitchensim::control::petri {
@@ -105,6 +106,47 @@ transitions:
 )",
                                      "trap.yaml");
   EXPECT_EQ(net.DeadEnds(), std::vector<int>{net.PlaceIndex("trap")});
+}
+
+TEST(NetValidationTest, ANetWithoutMarkingIsAnErrorNotANetWithoutDeadEnds) {
+  try {
+    LoadNetString(
+        "net: unmarked\ngoal: done\nplaces: [start, done]\n"
+        "transitions:\n  - {name: go, from: [start], to: [done]}\n",
+        "unmarked.yaml");
+    FAIL() << "an unmarked net loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "unmarked.yaml");
+    EXPECT_GT(e.line(), 0);
+    EXPECT_EQ(e.key(), "places");
+    EXPECT_NE(e.message().find("no place holds a token"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NetValidationTest, AGoalNoMarkedPlaceLeadsToIsAnError) {
+  // the listener's goal is reachable from nothing: its place has no token and no arc leads there
+  try {
+    LoadNetString(R"(net: lost
+processes:
+  - {name: main, goal: done}
+  - {name: listener, goal: heard}
+places:
+  - {name: start, tokens: 1}
+  - done
+  - {name: listening, process: listener}
+  - {name: heard, process: listener}
+transitions:
+  - {name: go, from: [start], to: [done]}
+  - {name: hear, from: [listening], to: [heard]}
+)",
+                  "lost.yaml");
+    FAIL() << "a net with an unreachable goal loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.key(), "processes.listener.goal");
+    EXPECT_NE(e.message().find("cannot be reached from the initial marking"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -106,7 +106,8 @@ TEST(SkillLibraryTest, EveryBadFieldIsAnInputErrorWithLineAndKey) {
       {"parameter: time", "parameter: speed", "comparison.parameter", 3},
       {"value: 2.0", "value: -2.0", "comparison.value", 3},
       {"column: sensing", "column: 2sensing", "resources[0].column", 5},
-      {"rule_base: ../fuzzy/camera_quality.fll", "rule_base: ../fuzzy/none.fll", "", 0},
+      {"rule_base: ../fuzzy/camera_quality.fll", "rule_base: ../fuzzy/none.fll",
+       "resources[0].cooperative[0].rule_base", 7},
       {"control_frame: E", "control_frame: Q", "hybrid_motion.control_frame", 10},
       {"standoff_m: 0.01", "standoff_m: near", "hybrid_motion.set_points.standoff_m", 11},
       {"kp: 1.0", "kp: .nan", "hybrid_motion.gains.kp", 12},
@@ -121,10 +122,10 @@ TEST(SkillLibraryTest, EveryBadFieldIsAnInputErrorWithLineAndKey) {
       EXPECT_EQ(e.line(), c.line) << c.to << ": " << e.what();
     }
   }
-  // the missing rule file is named
+  // the missing rule file is named, at the line of the skill file that names it (issue 18)
   const InputError missing =
       LoadError(Replace(kSkill, "../fuzzy/camera_quality.fll", "../fuzzy/none.fll"));
-  EXPECT_NE(missing.file().find("none.fll"), std::string::npos);
+  EXPECT_NE(missing.message().find("none.fll' not found"), std::string::npos) << missing.what();
 }
 
 TEST(SkillLibraryTest, StructuralProblemsAreInputErrors) {
