@@ -7,6 +7,7 @@ add_library(kitchensim_experiment
   episode_audio.cpp
   event_log.cpp
   option_checks.cpp
+  physics_fault_record.cpp
   run_manifest.cpp
   scenario.cpp
   scenario_audio.cpp

@@ -6,6 +6,7 @@
 #include "cli/collision_monitor.h"
 #include "cli/episode_audio.h"
 #include "cli/event_log.h"
+#include "cli/physics_fault_record.h"
 #include "cli/run_manifest.h"
 #include "cli/task_runner.h"
 #include "cli/trace_recorder.h"
@@ -105,6 +106,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
 
   // the world and this episode's draws of the disturbances
   sim::PhysicsWorld world(scene, scenario.physics);
+  sim::PhysicsMonitor monitor(world);  // physics faults end the episode (issue 18)
   sim::DisturbanceSchedule disturbances(scenario.disturbances, random.Derive("disturbances"));
   summary.sampled = disturbances.sampled();
   disturbances.Begin(world);
@@ -173,6 +175,10 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
           ++summary.disturbances;
         }
         world.Step();
+        if (const auto fault = monitor.Check()) {
+          RecordPhysicsFault(*fault, events, summary.outcome, summary.failure_reason);
+          break;
+        }
         if (profile) ++profile->physics_steps;
         impacts = world.TakeImpacts();
         if (collisions) {
@@ -194,6 +200,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
         if (audio) audio->AddImpact(impact);
       }
     }
+    if (summary.outcome == "failed") break;  // a physics fault: nothing after it is meaningful
     ++summary.control_ticks;
 
     // the microphones hear up to this tick; the sound events that ended in it

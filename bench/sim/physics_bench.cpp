@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "sim/physics/bullet_conversions.h"
 #include "sim/physics/bullet_world.h"
 #include "sim/physics/collision_shapes.h"
+#include "sim/physics/physics_monitor.h"
 #include "sim/physics/physics_world.h"
 #include "sim/robot/robot_articulation.h"
 #include "sim/scene/scene_loader.h"
@@ -166,7 +168,45 @@ void BM_KitchenWorldWithRobot(benchmark::State& state) {
   state.counters["sim_s"] = 1.0;
 }
 
+// The physics monitor's cost (issue 18) as a fraction of the steps it watches, both timed in
+// the same loop: the kitchen with its robot and every prop, a mug dropped onto the counter at
+// the start of each simulated second so that contacts come and go.
+void BM_PhysicsMonitorCost(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
+  Clock::duration stepping{}, checking{};
+  std::size_t faults = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    KitchenWithRobot k;
+    sim::PhysicsMonitor monitor(k.world);
+    const int mug = *Kitchen().Find("white_mug");
+    Eigen::Isometry3d X = Kitchen().initial_world_poses()[mug];
+    X.translation().z() += 0.3;
+    k.world.SetBodyState(mug, X, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 3, 0));
+    state.ResumeTiming();
+    for (int i = 0; i < kStepsPerIteration; ++i) {
+      const Clock::time_point t0 = Clock::now();
+      k.world.Step();
+      const Clock::time_point t1 = Clock::now();
+      faults += monitor.Check().has_value();
+      checking += Clock::now() - t1;
+      stepping += t1 - t0;
+    }
+  }
+  benchmark::DoNotOptimize(faults);
+  state.counters["monitor_fraction"] =
+      std::chrono::duration<double>(checking) / std::chrono::duration<double>(stepping);
+  state.counters["monitor_us_per_step"] = benchmark::Counter(
+      std::chrono::duration<double, std::micro>(checking).count() / kStepsPerIteration,
+      benchmark::Counter::kAvgIterations);
+  state.counters["faults"] = static_cast<double>(faults);
+}
+
 BENCHMARK(BM_BareBullet)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PhysicsMonitorCost)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_KitchenWorld)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
@@ -203,6 +243,13 @@ int main(int argc, char** argv) {
           std::printf("  kitchensim world    %8.2f ms (impacts, arm contacts, pads)\n", ours_robot);
           std::printf("  ratio ours / bare   %8.3f  (target <= 1.15)\n", ours_robot / bare_robot);
           std::printf("  physics-only real-time factor on one core: %.1fx\n", 1000.0 / ours_robot);
+        }
+        const double fraction = reporter.Counter("BM_PhysicsMonitorCost", "monitor_fraction");
+        if (fraction > 0) {
+          std::printf("\nthe physics monitor on the kitchen with its robot and a dropped mug:\n");
+          std::printf("  %.2f us per step, %.2f %% of stepping (target <= 2 %%), %g faults\n",
+                      reporter.Counter("BM_PhysicsMonitorCost", "monitor_us_per_step"),
+                      100.0 * fraction, reporter.Counter("BM_PhysicsMonitorCost", "faults"));
         }
       });
 }

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/option_checks.h"
+#include "cli/physics_fault_record.h"
 #include "cli/scenario.h"
 #include "common/random.h"
 #include "common/yaml_node.h"
@@ -50,9 +51,11 @@ void AddExportCommand(CLI::App& app, CommandContext& context) {
                              RandomStream(scenario->seed).Derive("disturbances"));
         disturbances->Begin(world);
       }
+      sim::PhysicsMonitor monitor(world);
       while (world.time() < options->time_s - 1e-9) {
         if (disturbances) disturbances->BeforeStep(world, world.time() + world.dt());
         world.Step();
+        StopOnPhysicsFault(monitor, options->file);
       }
       X_WN = world.world_poses();
     }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/option_checks.h"
+#include "cli/physics_fault_record.h"
 #include "cli/scenario.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
@@ -152,9 +153,11 @@ void Run(const RenderOptions& o, CommandContext& context) {
     disturbances.emplace(scenario->disturbances, RandomStream(seed).Derive("disturbances"));
     disturbances->Begin(world);
   }
+  sim::PhysicsMonitor monitor(world);
   while (world.time() < o.time_s - 1e-9) {
     if (disturbances) disturbances->BeforeStep(world, world.time() + world.dt());
     world.Step();
+    StopOnPhysicsFault(monitor, o.file);
   }
   if (disturbances && disturbances->faults().IsDown(spec->name, o.time_s)) {
     context.err << "camera " << spec->name << " is switched off at t = " << o.time_s

@@ -27,6 +27,13 @@ struct BulletBody {
   double mass_kg = 0.0;
   int collision_group = 0;
   int collision_mask = 0;
+  /// The step count when the body was last placed or enabled from outside (a drop, a spawn):
+  /// the physics monitor does not count the energy it was given then.
+  long placed_at_step = -1;
+  /// Continuous collision detection (PhysicsWorld): above this motion in one step [m] a sphere
+  /// of ccd_radius_m is swept along it; 0: none.
+  double ccd_threshold_m = 0.0;
+  double ccd_radius_m = 0.0;
 };
 
 /// A collision object made outside the physics world (a robot link) whose pose a scene node
@@ -80,6 +87,8 @@ class BulletWorld {
   std::map<std::pair<int, int>, ContactPairState> contacts;  ///< keyed by (node a, node b)
   /// Velocities of bodies at the start of the step, for relative normal speeds of impacts.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pre_step_velocity;
+  /// Centres of mass of bodies at the start of the step, for continuous collision detection.
+  std::vector<btVector3> pre_step_position;
 
  private:
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;

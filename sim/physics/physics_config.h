@@ -22,6 +22,9 @@ struct PhysicsConfig {
   double impact_refractory_s = 0.02;
   /// Collision margin of convex shapes [m]; Bullet's default (0.04 m) rounds a mug away.
   double collision_margin_m = 0.002;
+  /// Continuous collision detection for dynamic bodies (see PhysicsWorld): off only to show in
+  /// a test what it prevents.
+  bool ccd = true;
 };
 
 }  // namespace kitchensim::sim

@@ -29,6 +29,61 @@ bool IsIdentity(const Eigen::Isometry3d& X) {
   return X.matrix().isApprox(Eigen::Matrix4d::Identity(), 1e-12);
 }
 
+// Continuous collision detection for a moving body: when it moves more than its inscribed
+// radius (the distance from its centre of mass to the nearest face of its bounding box) in one
+// step, a sphere is swept from where it was to where it would be and the body is stopped at the
+// first surface it meets, so that a small fast body (a mug falling at 10 m/s at 30 Hz moves 33
+// cm a step) cannot pass through a thin shelf between two discrete collision checks. The sphere
+// is 90 % of the inscribed radius, as Bullet's examples size it: inside the body, so that it
+// never hits before the body does, and large, so that the stopped body overlaps the surface by
+// little more than a margin. Bullet does this itself for convex shapes (its motion threshold and
+// swept-sphere radius); for compound shapes (a mug with its handle, any body whose centre of
+// mass is off its shape's origin) Bullet skips it, and PhysicsWorld::Step sweeps the same sphere.
+void SetContinuousCollision(BulletBody& b,
+                            const std::vector<std::pair<const Shape*, Eigen::Isometry3d>>& parts) {
+  Eigen::AlignedBox3d box;
+  for (const auto& [shape, X_NS] : parts) {
+    for (const Eigen::Vector3d& p : shape->Tessellate().vertices) box.extend(X_NS * p);
+  }
+  const Eigen::Vector3d p_NC = b.X_NC.translation();
+  if (box.isEmpty() || !box.contains(p_NC)) return;
+  const double inscribed = std::min((p_NC - box.min()).minCoeff(), (box.max() - p_NC).minCoeff());
+  if (!(inscribed > 0)) return;
+  b.ccd_threshold_m = inscribed;
+  b.ccd_radius_m = 0.9 * inscribed;
+  b.body->setCcdMotionThreshold(static_cast<btScalar>(b.ccd_threshold_m));
+  b.body->setCcdSweptSphereRadius(static_cast<btScalar>(b.ccd_radius_m));
+}
+
+// The first surface a swept sphere meets while moving into it: not the body itself, nothing
+// without contact response, nothing it moves away from (a resting contact).
+class ApproachedSurface : public btCollisionWorld::ClosestConvexResultCallback {
+ public:
+  ApproachedSurface(const btCollisionObject& me, const btVector3& from, const btVector3& to)
+      : ClosestConvexResultCallback(from, to), me_(&me) {
+    m_collisionFilterGroup = me.getBroadphaseHandle()->m_collisionFilterGroup;
+    m_collisionFilterMask = me.getBroadphaseHandle()->m_collisionFilterMask;
+  }
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    const auto* other = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    return other != me_ && other->hasContactResponse() &&
+           ClosestConvexResultCallback::needsCollision(proxy);
+  }
+  btScalar addSingleResult(btCollisionWorld::LocalConvexResult& result,
+                           bool normal_in_world) override {
+    if (result.m_hitCollisionObject == me_) return 1;
+    const btVector3 n_W =
+        normal_in_world
+            ? result.m_hitNormalLocal
+            : result.m_hitCollisionObject->getWorldTransform().getBasis() * result.m_hitNormalLocal;
+    if (n_W.dot(m_convexToWorld - m_convexFromWorld) >= 0) return 1;
+    return ClosestConvexResultCallback::addSingleResult(result, normal_in_world);
+  }
+
+ private:
+  const btCollisionObject* me_;
+};
+
 }  // namespace
 
 PhysicsWorld::PhysicsWorld(const Scene& scene, const PhysicsConfig& config)
@@ -114,6 +169,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const PhysicsConfig& config)
                                 btCollisionObject::CF_KINEMATIC_OBJECT);
       b.body->setActivationState(DISABLE_DEACTIVATION);
     }
+    if (dynamic && config_.ccd) SetContinuousCollision(b, parts);
     world.addRigidBody(b.body.get());
     bullet_->node_driver[i] = {b.body.get(), nullptr, -1, b.X_NC.inverse()};
     bullet_->body_of_node[i] = static_cast<int>(bullet_->bodies.size());
@@ -137,11 +193,41 @@ void PhysicsWorld::Step() {
   }
   X_WN_last_step_start_.swap(X_WN_step_start_);
   X_WN_step_start_ = X_WN_;
+  auto& p_before = bullet_->pre_step_position;
+  p_before.resize(bullet_->bodies.size());
+  for (std::size_t k = 0; k < bullet_->bodies.size(); ++k) {
+    p_before[k] = bullet_->bodies[k].body->getCenterOfMassPosition();
+  }
   // one fixed step of exactly dt: maxSubSteps = 0 makes Bullet step by the given time
   bullet_->world().stepSimulation(dt(), 0);
+  StopCompoundBodiesAtSurfacesPassed();
   time_s_ = static_cast<double>(++steps_) / config_.rate_hz;
   UpdateWorldPoses();
   DetectImpacts();
+}
+
+void PhysicsWorld::StopCompoundBodiesAtSurfacesPassed() {
+  for (std::size_t k = 0; k < bullet_->bodies.size(); ++k) {
+    BulletBody& b = bullet_->bodies[k];
+    btRigidBody& body = *b.body;
+    if (b.ccd_radius_m <= 0 || !b.enabled || body.getCollisionShape()->isConvex()) continue;
+    const btVector3 from = bullet_->pre_step_position[k];
+    const btVector3 to = body.getCenterOfMassPosition();
+    if ((to - from).length2() <= b.ccd_threshold_m * b.ccd_threshold_m) continue;
+    const btSphereShape sphere(static_cast<btScalar>(b.ccd_radius_m));
+    btTransform start = body.getWorldTransform(), end = start;
+    start.setOrigin(from);
+    ApproachedSurface hit(body, from, to);
+    bullet_->world().convexSweepTest(&sphere, start, end, hit);
+    if (!hit.hasHit()) continue;
+    // where the sphere met the surface; the contact is resolved in the next step, as Bullet
+    // does for the bodies it sweeps itself
+    btTransform stopped = body.getWorldTransform();
+    stopped.setOrigin(from.lerp(to, hit.m_closestHitFraction));
+    body.setWorldTransform(stopped);
+    body.setInterpolationWorldTransform(stopped);
+    if (body.getMotionState()) body.getMotionState()->setWorldTransform(stopped);
+  }
 }
 
 void PhysicsWorld::SyncWorldPoses() {
@@ -323,6 +409,7 @@ void PhysicsWorld::SetBodyState(int node, const Eigen::Isometry3d& X_WN, const E
   b.body->setAngularVelocity(ToBullet(w_W));
   b.body->clearForces();
   b.body->activate(true);
+  b.placed_at_step = steps_;
   SyncWorldPoses();
 }
 
@@ -343,6 +430,7 @@ void PhysicsWorld::SetBodyEnabled(int node, bool enabled) {
   if (enabled) {
     bullet_->world().addRigidBody(b.body.get());
     b.body->activate(true);
+    b.placed_at_step = steps_;
   } else {
     bullet_->world().removeRigidBody(b.body.get());
   }

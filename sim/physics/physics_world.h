@@ -67,6 +67,7 @@ class PhysicsWorld {
  private:
   void UpdateWorldPoses();
   void DetectImpacts();
+  void StopCompoundBodiesAtSurfacesPassed();
 
   const Scene& scene_;
   PhysicsConfig config_;

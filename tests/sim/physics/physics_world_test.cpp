@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "sim/scene/scene_loader.h"
 
@@ -155,6 +157,48 @@ nodes:
   }
   EXPECT_NEAR(world.world_pose(pusher).translation().x(), 0.2, 1e-9);
   EXPECT_GT(world.world_pose(can).translation().x(), 0.1) << "the can must have been pushed";
+}
+
+// A mug (the shipped mesh, 8 cm x 9.5 cm) falling at 10 m/s (a drop from 5 m) onto a 2 cm shelf
+// with physics at 30 Hz, the slowest rate a scenario may ask for: it moves 33 cm a step, so
+// between two discrete collision checks it passes the shelf entirely. Continuous collision
+// detection stops it at the shelf.
+// The lowest height of the mug's base over the second after it hit [m].
+double LowestMugHeightFallingOntoAShelf(bool ccd) {
+  static MeshCache meshes;
+  const Scene scene = LoadSceneFromString(R"(
+nodes:
+  - name: shelf
+    pose: {xyz: [0, 0, -0.01]}
+    shape: {box: [4, 4, 0.02]}
+    body: {type: static}
+  - name: mug
+    pose: {xyz: [0, 0, 0.2]}
+    shape: {mesh: {file: )" + std::string(KITCHENSIM_SOURCE_DIR) +
+                                              R"(/assets/meshes/mug_body.obj}}
+    body: {type: dynamic, mass: 0.3, restitution: 0.15}
+)",
+                                          "shelf.yaml", meshes);
+  PhysicsConfig config;
+  config.rate_hz = 30;
+  config.ccd = ccd;
+  PhysicsWorld world(scene, config);
+  const int mug = *scene.Find("mug");
+  world.SetBodyState(mug, scene.initial_world_poses()[mug], Eigen::Vector3d(0, 0, -10),
+                     Eigen::Vector3d::Zero());
+  double lowest = 1.0;
+  while (world.time() < 1.0) {
+    world.Step();
+    lowest = std::min(lowest, world.world_pose(mug).translation().z());
+  }
+  return lowest;
+}
+
+TEST(PhysicsWorldTest, AFastMugDoesNotTunnelThroughAThinShelf) {
+  // without CCD the mug is gone (the test's premise); with it, it is stopped at the shelf's top
+  // with its base at most 1 cm into the 2 cm slab (then it bounces, tumbling, on the shelf)
+  EXPECT_LT(LowestMugHeightFallingOntoAShelf(false), -1.0);
+  EXPECT_GT(LowestMugHeightFallingOntoAShelf(true), -0.01);
 }
 
 }  // namespace
