@@ -1,0 +1,10 @@
+// FCL rule files through fuzzylite's FclImporter.
+
+#include "fuzz/targets/rule_base_fuzz.h"
+
+using namespace kitchensim;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::FuzzRuleBase(data, size, control::fuzzy::RuleFormat::kFcl, "rules.fcl");
+  return 0;
+}
