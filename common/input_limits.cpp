@@ -56,16 +56,23 @@ std::string ReadInputFile(const std::filesystem::path& path, std::size_t max_byt
   if (std::filesystem::is_directory(status)) {
     throw InputError(file, 0, "", "expected a " + std::string(what) + " file, found a folder");
   }
+  std::size_t expected = 0;
   if (std::filesystem::is_regular_file(status)) {
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
     if (!ec && bytes > max_bytes) TooLarge(file, static_cast<std::size_t>(bytes), max_bytes, what);
+    if (!ec) expected = static_cast<std::size_t>(bytes);
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, 0, "", "cannot read the " + std::string(what) + " file");
-  // a pipe or device has no size up front: read at most one byte past the limit
-  std::string text(max_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // a pipe or device has no size up front (and a file may grow): read in pieces, at most one
+  // byte past the limit
+  std::string text;
+  text.reserve(expected);
+  char buffer[1 << 16];
+  while (in && text.size() <= max_bytes) {
+    in.read(buffer, sizeof(buffer));
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
   if (text.size() > max_bytes) TooLarge(file, text.size(), max_bytes, what);
   return text;
 }

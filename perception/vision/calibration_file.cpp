@@ -22,6 +22,7 @@ constexpr double kMaxFocalPx = 1e7;
 constexpr double kMaxPrincipalPointPx = 1e6;
 constexpr double kMaxDistortion = 1e3;
 constexpr double kMaxBaselineM = 100.0;
+constexpr int kMaxMatrixSide = 16;
 
 // OpenCV's FileStorage parsers recurse per level too, and say where they stopped only as
 // "(LINE)" inside their message: the nesting is checked first, and the line taken from there.
@@ -134,6 +135,7 @@ class CalibrationReader {
   cv::Mat ReadMatrix(const std::string& key) const {
     const cv::FileNode node = storage_[key];
     if (node.empty()) Fail(key, "missing key (expected an !!opencv-matrix)");
+    CheckMatrixShape(node, key);
     cv::Mat matrix;
     try {
       node >> matrix;
@@ -150,6 +152,25 @@ class CalibrationReader {
       }
     }
     return as_double;
+  }
+
+  // OpenCV allocates rows x cols before it reads the data: "cols: 1e9" (or a fuzzer's "T:5",
+  // read as a huge number) asked for gigabytes. Calibration matrices are at most 3x3 or 1x14.
+  void CheckMatrixShape(const cv::FileNode& node, const std::string& key) const {
+    if (!node.isMap()) Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data");
+    const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+    if (!rows.isInt() || !cols.isInt() || !data.isSeq()) {
+      Fail(key, "expected an !!opencv-matrix with whole numbers rows and cols and a list data");
+    }
+    const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+    if (r < 1 || r > kMaxMatrixSide || c < 1 || c > kMaxMatrixSide) {
+      Fail(key, "expected rows and cols in [1, " + std::to_string(kMaxMatrixSide) + "], found " +
+                    std::to_string(r) + " x " + std::to_string(c));
+    }
+    if (data.size() != static_cast<std::size_t>(r) * static_cast<std::size_t>(c)) {
+      Fail(key, "expected rows x cols = " + std::to_string(r * c) + " numbers in data, found " +
+                    std::to_string(data.size()));
+    }
   }
 
   static std::string SizeText(const cv::Mat& m) {

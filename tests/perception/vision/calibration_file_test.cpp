@@ -175,6 +175,11 @@ TEST_F(CalibrationFileTest, MalformedFilesNameFileLineAndKey) {
       {"huge_focal", Replace(kMono, "[ 170., 0., 159.5", "[ 1e300, 0., 159.5"), "camera_matrix", 5},
       {"huge_distortion", Replace(kMono, "[ -0.28, 0.09", "[ -1e9, 0.09"),
        "distortion_coefficients", 10},
+      // OpenCV allocated rows x cols before reading the data (found by fuzz_calibration)
+      {"huge_cols", Replace(kMono, "   cols: 5", "   cols: 1000000000"), "distortion_coefficients",
+       10},
+      {"data_too_short", Replace(kMono, "[ -0.28, 0.09, 0., 0., -0.012 ]", "[ -0.28 ]"),
+       "distortion_coefficients", 10},
       {"nonzero_k4",
        Replace(kMono, "   cols: 5\n   dt: d\n   data: [ -0.28, 0.09, 0., 0., -0.012 ]",
                "   cols: 8\n   dt: d\n   data: [ -0.28, 0.09, 0., 0., -0.012, 0.1, 0., 0. ]"),
