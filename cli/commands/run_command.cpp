@@ -5,8 +5,10 @@
 #include <memory>
 
 #include "cli/episode.h"
+#include "cli/memory_file.h"
 #include "cli/option_checks.h"
 #include "cli/scenario.h"
+#include "common/input_error.h"
 
 namespace kitchensim::cli {
 namespace {
@@ -17,6 +19,7 @@ struct RunOptions {
   std::optional<double> duration_s;
   std::string out = "out/run";
   std::string policy = "none";
+  std::string memory_in, memory_out;
 };
 
 }  // namespace
@@ -33,16 +36,21 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "Output folder for trace.csv, events.csv, run.json")
       ->capture_default_str();
   cmd->add_option("--policy", options->policy,
-                  "Decision policy of the task: global, local, head-only, hand-only, random "
-                  "(none: the scenario's)")
-      ->check(CLI::IsMember(KnownPolicies()))
+                  "Decision policy of the task: global, local, random, or one of the task file's "
+                  "policies such as head-only, hand-only (none: the scenario's)")
       ->capture_default_str();
+  cmd->add_option("--memory-in", options->memory_in,
+                  "Start each skill's memory factor m from this file (CSV skill,memory_factor, "
+                  "as --memory-out writes it): learning across a sequence of episodes");
+  cmd->add_option("--memory-out", options->memory_out,
+                  "Write every skill's memory factor at the end of the episode to this file");
   cmd->callback([options, &context] {
     const std::filesystem::path path = options->scenario.empty()
                                            ? DefaultScenarioPath()
                                            : std::filesystem::path(options->scenario);
     sim::MeshCache meshes;
     const Scenario scenario = LoadScenario(path, meshes);
+    CheckPolicy(scenario, options->policy);
     EpisodeOutputs outputs;
     outputs.dir = options->out;
     const auto start = std::chrono::steady_clock::now();
@@ -50,7 +58,17 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
     overrides.seed = options->seed;
     overrides.duration_s = options->duration_s;
     overrides.policy = options->policy;
+    if (!options->memory_in.empty() || !options->memory_out.empty()) {
+      if (!scenario.task) {
+        throw InputError("<command line>", 0, "--memory-in",
+                         "the scenario has no task whose skills have memory factors");
+      }
+    }
+    if (!options->memory_in.empty()) {
+      overrides.memory = ReadMemoryFile(options->memory_in, scenario.task->model->library());
+    }
     const EpisodeSummary s = RunEpisode(scenario, overrides, outputs);
+    if (!options->memory_out.empty()) WriteMemoryFile(options->memory_out, s.memory);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -65,7 +83,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
                 << ", impacts: " << s.impacts << ", disturbances: " << s.disturbances << "\n";
     if (scenario.task) {
       std::snprintf(line, sizeof(line),
-                    "  task: %d transitions, %d camera switches, %d corrections, %d collisions, "
+                    "  task: %d transitions, %d switches, %d corrections, %d collisions, "
                     "object %.3f m from B\n",
                     s.transitions, s.switches, s.corrections, s.collisions, s.place_error_m);
       context.out << line;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <set>
 #include <string>
 
 #include "common/input_error.h"
@@ -32,11 +33,11 @@ std::vector<std::string> Walk(const PetriNet& net, const std::vector<PlaceScore>
   DecisionUnit unit(net, DecisionOptions{policy, 0.0, 0.0});
   std::vector<std::string> visited{"start"};
   for (int tick = 0; tick < 10; ++tick) {
-    NetSignals signals;
+    std::set<std::string> left;
     for (std::size_t p = 0; p < net.places().size(); ++p) {
-      if (marking[p] > 0 && scores[p].utility() > 0.0)
-        signals.left_skills.insert(net.places()[p].skill);
+      if (marking[p] > 0 && scores[p].utility() > 0.0) left.insert(net.places()[p].skill);
     }
+    const NetSignals signals = petri::SignalsFromNames(net, {}, {}, left);
     const DecisionStep step = unit.Decide(marking, signals, scores, 0.01 * tick);
     for (int t : step.fire) {
       net.Fire(marking, t);
@@ -79,8 +80,7 @@ TEST_F(GlobalVersusLocalTest, DijkstraCostsAreTheSumsOfOneMinusUtility) {
   EXPECT_NEAR(cost[net_.PlaceIndex("b")], 0.1, 1e-12);
   EXPECT_NEAR(cost[net_.PlaceIndex("start")], 0.4 + 0.1, 1e-12);
 
-  NetSignals left;
-  left.left_skills = {"start_skill"};
+  const NetSignals left = petri::SignalsFromNames(net_, {}, {}, {"start_skill"});
   const DecisionStep step = unit.Decide(net_.InitialMarking(), left, scores_, 0.0);
   ASSERT_EQ(step.records.size(), 1u);
   const DecisionRecord& r = step.records[0];
@@ -124,8 +124,7 @@ TEST(GlobalDecisionTest, AConditionGuardedExitIsAPathOnlyWhileItsConditionHolds)
   EXPECT_NEAR(unit.CostToGoal(0, scores)[sight], 0.0, 1e-12);  // every path counts
   const NetSignals none;
   EXPECT_NEAR(unit.CostToGoal(0, scores, &none)[sight], 0.7, 1e-12);  // seen, then the grasp
-  NetSignals given_up;
-  given_up.conditions = {"object_not_found"};
+  const NetSignals given_up = petri::SignalsFromNames(net, {}, {"object_not_found"}, {});
   EXPECT_NEAR(unit.CostToGoal(0, scores, &given_up)[sight], 0.0, 1e-12);
 
   // on touch, staying (0.417 + 0.7) beats switching back to sight (1 + 0.7); with the give-up
@@ -173,13 +172,112 @@ TEST(SwitchDecisionTest, LocalSwitchesOnlyWhenTheAlternativeHasHigherUtility) {
   EXPECT_TRUE(step.fire.empty());
 }
 
-TEST(SwitchDecisionTest, AMandatoryTransitionWinsOverAnOptionalSwitch) {
-  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+// The approach with a corrective move: an occlusion of the stereo camera enables the lateral
+// move (a = 0.5), which competes with switching to the palm camera by E*a like any alternative.
+const char* kCorrection = R"(net: correction
+goal: grasped
+places:
+  - {name: head, skill: approach_head_stereo, tokens: 1}
+  - {name: hand, skill: approach_palm_camera}
+  - {name: lateral, skill: move_lateral}
+  - grasped
+transitions:
+  - {name: reached_head, from: [head], to: [grasped], guard: leave}
+  - {name: head_to_hand, from: [head], to: [hand], switch: true}
+  - {name: occluded, from: [head], to: [lateral], guard: {condition: stereo_occluded}}
+  - {name: cleared, from: [lateral], to: [head], guard: leave}
+)";
+
+std::vector<PlaceScore> CorrectionScores(double e_head, double e_hand) {
+  return {PlaceScore{e_head, 0.8}, PlaceScore{e_hand, 1.0}, PlaceScore{1.0, 0.5}, PlaceScore{}};
+}
+
+TEST(SwitchDecisionTest, ACorrectiveMoveCompetesWithSwitchingByUtility) {
+  const PetriNet net = petri::LoadNetString(kCorrection, "correction.yaml");
+  const NetSignals occluded = petri::SignalsFromNames(net, {}, {"stereo_occluded"}, {});
+  const int to_hand = net.TransitionIndex("head_to_hand");
+  const int to_lateral = net.TransitionIndex("occluded");
+  // the palm camera sees well (0.9 > 0.5): switch rather than correct
   DecisionUnit unit(net, {});
-  NetSignals left;
-  left.left_skills = {"approach_head_stereo"};
-  const DecisionStep step = unit.Decide(net.InitialMarking(), left, ApproachScores(1.0, 1.0), 0.0);
+  DecisionStep step = unit.Decide(net.InitialMarking(), occluded, CorrectionScores(0.0, 0.9), 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{to_hand});
+  ASSERT_EQ(step.records.size(), 1u);
+  // staying is no alternative while a guard demands leaving
+  EXPECT_EQ(step.records[0].candidates.size(), 2u);
+  // the palm camera sees poorly (0.3 < 0.5): correct
+  step = unit.Decide(net.InitialMarking(), occluded, CorrectionScores(0.0, 0.3), 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{to_lateral});
+}
+
+TEST(SwitchDecisionTest, AnAlternativeAtZeroIsNeverStartedAndTheUnitWaits) {
+  const char* kStart = R"(net: start
+goal: grasped
+places:
+  - {name: look, skill: localise_stereo, tokens: 1}
+  - {name: head, skill: approach_head_stereo}
+  - {name: hand, skill: approach_palm_camera}
+  - grasped
+transitions:
+  - {name: to_head, from: [look], to: [head], guard: leave}
+  - {name: to_hand, from: [look], to: [hand], guard: leave}
+  - {name: head_done, from: [head], to: [grasped], guard: leave}
+  - {name: hand_done, from: [hand], to: [grasped], guard: leave}
+)";
+  const PetriNet start = petri::LoadNetString(kStart, "start.yaml");
+  const NetSignals left = petri::SignalsFromNames(start, {}, {}, {"localise_stereo"});
+  DecisionUnit unit(start, {});
+  std::vector<PlaceScore> scores = {PlaceScore{1.0, 1.0}, PlaceScore{0.0, 0.8},
+                                    PlaceScore{0.0, 1.0}, PlaceScore{}};
+  DecisionStep step = unit.Decide(start.InitialMarking(), left, scores, 0.0);
+  EXPECT_TRUE(step.fire.empty());
+  ASSERT_EQ(step.records.size(), 1u);
+  EXPECT_TRUE(step.records[0].waiting);
+  EXPECT_NE(DescribeDecision(step.records[0]).find("waiting"), std::string::npos);
+  // the stereo camera sees: its approach starts
+  scores[1].efficiency = 0.5;
+  step = unit.Decide(start.InitialMarking(), left, scores, 0.1);
+  EXPECT_EQ(step.fire, std::vector<int>{start.TransitionIndex("to_head")});
+  EXPECT_FALSE(step.records[0].waiting);
+}
+
+TEST(SwitchDecisionTest, TiesAreRecordedAndGoToStayingThenToNetOrder) {
+  const PetriNet net = petri::LoadNetString(kCorrection, "correction.yaml");
+  DecisionUnit unit(net, {});
+  // the goal reached (grasped scores 1) and the palm camera at E*a = 1: a tie, the first wins
+  const NetSignals left = petri::SignalsFromNames(net, {}, {}, {"approach_head_stereo"});
+  const DecisionStep step =
+      unit.Decide(net.InitialMarking(), left, CorrectionScores(1.0, 1.0), 0.0);
   EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("reached_head")});
+  ASSERT_EQ(step.records.size(), 1u);
+  EXPECT_TRUE(step.records[0].tie);
+  EXPECT_NE(step.records[0].reason.find("tie"), std::string::npos);
+}
+
+TEST(SwitchDecisionTest, APriorityTheNetStatesAndInhibitorArcsOverruleUtility) {
+  const std::string prioritised =
+      std::string(kCorrection)
+          .replace(std::string(kCorrection).find("guard: {condition: stereo_occluded}}"),
+                   std::string("guard: {condition: stereo_occluded}}").size(),
+                   "guard: {condition: stereo_occluded}, priority: 1}");
+  const PetriNet net = petri::LoadNetString(prioritised, "prioritised.yaml");
+  const NetSignals occluded = petri::SignalsFromNames(net, {}, {"stereo_occluded"}, {});
+  DecisionUnit unit(net, {});
+  // the palm camera's 0.9 would win, but the net gives the correction priority
+  const DecisionStep step =
+      unit.Decide(net.InitialMarking(), occluded, CorrectionScores(0.0, 0.9), 0.0);
+  EXPECT_EQ(step.fire, std::vector<int>{net.TransitionIndex("occluded")});
+  // an inhibitor arc from the hand place: the head may not switch while a token is there
+  const std::string inhibited = std::string(kApproach).replace(
+      std::string(kApproach).find("{name: head_to_hand, from: [head], to: [hand], "
+                                  "switch: true}"),
+      std::string("{name: head_to_hand, from: [head], to: [hand], switch: true}").size(),
+      "{name: head_to_hand, from: [head], to: [hand], switch: true, "
+      "inhibitors: [grasped]}");
+  const PetriNet inhibited_net = petri::LoadNetString(inhibited, "inhibited.yaml");
+  Marking m = inhibited_net.InitialMarking();
+  EXPECT_TRUE(inhibited_net.IsTokenEnabled(m, inhibited_net.TransitionIndex("head_to_hand")));
+  m[inhibited_net.PlaceIndex("grasped")] = 1;
+  EXPECT_FALSE(inhibited_net.IsTokenEnabled(m, inhibited_net.TransitionIndex("head_to_hand")));
 }
 
 TEST(SwitchDecisionTest, GlobalSwitchComparesTheCostOfStayingWithTheCostOfSwitching) {
@@ -204,8 +302,9 @@ TEST(SwitchDecisionTest, HysteresisAndDwellTimeHoldBackASwitch) {
 
   DecisionUnit dwell(net, {DecisionPolicy::kLocal, 1.0, 0.0});
   const DecisionStep early = dwell.Decide(m, {}, ApproachScores(1.0, 1.0), 0.5);
+  // a switch held back by its dwell time is no alternative yet: nothing to decide, nothing logged
   EXPECT_TRUE(early.fire.empty());
-  EXPECT_EQ(early.records[0].reason, "dwell time not reached");
+  EXPECT_TRUE(early.records.empty());
   EXPECT_EQ(dwell.Decide(m, {}, ApproachScores(1.0, 1.0), 1.5).fire.size(), 1u);
 }
 
@@ -237,9 +336,7 @@ TEST(PreemptionTest, TheMainStepFiresBeforeTheListenerTakesThePermit) {
   DecisionUnit unit(net, {});
   Marking m = net.InitialMarking();
   // in the same tick the localisation finishes and an impact is heard
-  NetSignals signals;
-  signals.left_skills = {"localise_stereo"};
-  signals.events = {"sound"};
+  const NetSignals signals = petri::SignalsFromNames(net, {"sound"}, {}, {"localise_stereo"});
   std::vector<PlaceScore> scores(net.places().size());
   scores[net.PlaceIndex("approach_head")] = {1.0, 0.8};
   scores[net.PlaceIndex("approach_hand")] = {0.5, 1.0};
