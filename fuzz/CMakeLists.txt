@@ -15,6 +15,7 @@ set(kitchensim_fuzz_targets
   "fcl           kitchensim_control       -"
   "skills        kitchensim_control       skills"
   "net           kitchensim_control       tasks"
+  "task          kitchensim_control       tasks"
   "wav           kitchensim_perception    -"
   "calibration   kitchensim_perception    -"
   "mesh          kitchensim_sim           -"

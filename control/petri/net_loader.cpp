@@ -93,7 +93,9 @@ class NetReader {
       for (const Process& other : processes_) {
         if (other.name == process.name) node.Get("name").Fail("duplicate process name");
       }
-      process.priority = static_cast<int>(node.GetInt("priority", 0));
+      // in an int: a larger number would wrap (the transitions' priorities have the same range)
+      if (auto p = node.Find("priority"))
+        process.priority = static_cast<int>(p->AsIntIn(-1000, 1000));
       process.line = node.line();
       processes_.push_back(process);
       goals_.push_back(node.Get("goal"));

@@ -1,9 +1,11 @@
 #include "control/task/task_definition.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "control/decision/decision_unit.h"
 #include "control/petri/net_loader.h"
 
@@ -230,6 +232,14 @@ class TaskDefinitionReader {
     for (const std::string& name : policies->Keys()) {
       const YamlNode node = policies->Get(name);
       node.ExpectKeys({"decision", "ignore"});
+      // a policy is named on the command line and in summary.csv: a plain word (issue 18)
+      const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+      });
+      if (!word) {
+        node.Fail("expected a policy name of letters, digits, '-' and '_', found " +
+                  QuoteInput(name));
+      }
       if (task_->FindPolicy(name)) node.Fail("the policy '" + name + "' is defined already");
       TaskPolicy policy;
       policy.name = name;

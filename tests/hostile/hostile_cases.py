@@ -76,6 +76,9 @@ FLOOR = "nodes:\n  - name: floor\n    shape: {box: [4, 4, 0.1]}\n"  # lines 1-3 
 MUG = ("  - name: mug\n    pose: {xyz: [0, 0, 1]}\n    shape: {cylinder: {radius: 0.04, length: "
        "0.1}}\n    body: {type: dynamic, mass: 0.3}\n")  # lines 4-7
 ARRAY = os.path.join(ASSETS, "robots", "head_mics.yaml")
+CASE_STUDY_FILE = os.path.join(ASSETS, "tasks", "case_study.yaml")
+with open(CASE_STUDY_FILE) as f:
+    CASE_STUDY = f.read()
 CAMERA_FLL = os.path.join(ASSETS, "fuzzy", "camera_quality.fll")
 
 
@@ -268,7 +271,15 @@ case("scenario_empty", "scenario", run_scenario(), files={"s.yaml": ""}, form="l
      file="s.yaml")
 case("scenario_a_list", "scenario", run_scenario(), files={"s.yaml": "- 1\n- 2\n"},
      form="located", file="s.yaml")
-scenario("task_unknown_object", "task: {object: unicorn, place: [0.7, -0.2]}\n", 2, "task.object")
+scenario("task_unknown_object", "task: {file: %s, object: unicorn, place: [0.7, -0.2]}\n"
+         % CASE_STUDY_FILE, 2, "task.object")
+scenario("task_file_missing", "task: {file: nowhere.yaml, object: green_can, place: [0.7, -0.2]}\n",
+         2, "task.file", "not found")
+scenario("task_without_file", "task: {object: green_can, place: [0.7, -0.2]}\n", 2, "task")
+scenario("task_file_twice", "task:\n  file: %s\n  file: %s\n  object: green_can\n"
+         "  place: [0.7, -0.2]\n" % (CASE_STUDY_FILE, CASE_STUDY_FILE), 4, None, "duplicate key")
+scenario("task_unknown_policy", "task: {file: %s, object: green_can, place: [0.7, -0.2], "
+         "policy: \"greedy\\e[2J\"}\n" % CASE_STUDY_FILE, 2, "task.policy", "greedy")
 scenario("ok_minimal", "duration_s: 0.5\n", code=0, form="ok")
 
 # --- scenes -------------------------------------------------------------------------------------
@@ -571,8 +582,9 @@ def skills(id, skill_file, edit, line=None, contains=None):
         # the shipped skills name the rule bases relative to themselves
         text = text.replace("../fuzzy/", os.path.join(ASSETS, "fuzzy") + "/")
         files["skills/" + name] = edit(text) if name == skill_file else text
-    files["s.yaml"] = SCENARIO_HEAD + ("task: {object: green_can, place: [0.72, -0.22], skills: "
-                                       "skills}\n")
+    # the shipped task with its skills from this folder
+    files["t.yaml"] = CASE_STUDY.replace("skills: [../skills]", "skills: [skills]")
+    files["s.yaml"] = SCENARIO_HEAD + "task: {file: t.yaml, object: green_can, place: [0.72, -0.22]}\n"
     case("skills_" + id, "skills", run_scenario(), files=files, file="skills/" + skill_file,
          line=line, contains=contains)
 
@@ -583,6 +595,111 @@ skills("missing_rule_base", "localise_stereo.yaml",
        "not found")
 skills("deep_nesting", "listen.yaml", lambda t: t + "x: " + "{a: " * 200 + "\n", None, "nesting")
 skills("binary", "listen.yaml", lambda t: binary_garbage(1000, 23).decode("latin-1"), None)
+
+# --- task files (a net with skills:, resources:, robot:, policies: ...) -------------------------
+
+
+def task(id, edit, line=None, key=None, contains=None, form="located", code=2, text=None):
+    """The shipped case-study task with one edit, checked whole by `kitchensim net`."""
+    body = text if text is not None else edit(
+        CASE_STUDY.replace("skills: [../skills]", "skills: [%s]" % os.path.join(ASSETS, "skills")))
+    case("task_" + id, "task", ["net", "{dir}/t.yaml"], files={"t.yaml": body}, form=form,
+         code=code, file="t.yaml" if form == "located" else None, line=line, key=key,
+         contains=contains)
+
+
+def task_line(text):
+    """The line of the case-study task file that starts with `text`."""
+    for number, line in enumerate(CASE_STUDY.splitlines(), 1):
+        if line.lstrip().startswith(text):
+            return number
+    raise KeyError(text)
+
+
+def edit(old, new):
+    def apply(text):
+        assert old in text, old
+        return text.replace(old, new, 1)
+    return apply
+
+
+RESOURCES, ROBOT = task_line("head_stereo_camera:"), task_line("robot:")
+HEARING, POLICIES = task_line("hearing:"), task_line("head-only:")
+task("skills_missing", edit("skills: [%s]" % os.path.join(ASSETS, "skills"), "skills: [nowhere]"),
+     task_line("skills:"), None, "nowhere")
+task("skills_a_number", edit("skills: [%s]" % os.path.join(ASSETS, "skills"), "skills: 5"),
+     task_line("skills:"))
+task("resource_unknown_kind", edit("kind: stereo_camera", "kind: sonar"), RESOURCES, None,
+     "sonar")
+task("resource_noise_negative", edit("noise_n: 0.2", "noise_n: -0.2"), task_line("wrist_force"))
+task("resource_range_nan", edit("range_n: 200", "range_n: .nan"), task_line("wrist_force"))
+task("resource_fresh_frames_huge", edit("fresh_frames: 2,", "fresh_frames: 1e12,"), RESOURCES)
+task("resource_unknown_sensor", edit("sensors: [palm]", "sensors: [nose]"),
+     task_line("palm_camera:"), None, "nose")
+# a sensor is the scenario's: checked when a scenario binds the task
+CASES[-1].args = run_scenario()
+CASES[-1].files["s.yaml"] = (SCENARIO_HEAD + "task: {file: t.yaml, object: green_can, "
+                             "place: [0.72, -0.22]}\n")
+task("resource_unknown_key", edit("kind: arm}", "kind: arm, colour: red}"), task_line("arm:"), None,
+     "colour")
+task("robot_reach_negative", edit("reach_m: 0.95", "reach_m: -0.95"), ROBOT)
+task("robot_speed_huge", edit("max_tcp_speed_mps: 0.3", "max_tcp_speed_mps: 1e9"), ROBOT + 1)
+task("robot_ik_seeds_huge", edit("start_ik_seeds: 40", "start_ik_seeds: 4000000000"), ROBOT + 1)
+task("robot_gripper_nan", edit("gripper_open_width_m: 0.08", "gripper_open_width_m: .nan"),
+     ROBOT + 1)
+task("hearing_match_nan", edit("match_deg: 20", "match_deg: .nan"), HEARING)
+task("hearing_memory_negative", edit("memory_s: 2.0", "memory_s: -2.0"), HEARING + 1)
+task("association_radius_negative", edit("target_radius_m: 0.15", "target_radius_m: -0.15"),
+     task_line("association:"))
+task("policy_unknown_decision", edit("{decision: local, ignore: [palm_camera]}",
+                                     "{decision: psychic, ignore: [palm_camera]}"), POLICIES, None,
+     "psychic")
+task("policy_unknown_resource", edit("ignore: [palm_camera]", "ignore: [nose]"), POLICIES, None,
+     "nose")
+task("policy_twice", edit("  hand-only:", "  head-only: {decision: local}\n  hand-only:"),
+     POLICIES + 1, None, "duplicate key")
+task("policy_name_control_bytes", edit("  hand-only:", "  \"\\e[2Jhead\": {decision: local}\n"
+                                       "  hand-only:"), POLICIES + 1)
+task("condition_unknown", edit("{condition: fallen_object, which: carried}",
+                               "{condition: telepathy}"), task_line("carried_object_fell:"), None,
+     "telepathy")
+task("condition_unknown_parameter", edit("{condition: fallen_object, which: carried}",
+                                         "{condition: fallen_object, which: carried, colour: red}"),
+     task_line("carried_object_fell:"), None, "colour")
+task("condition_bad_choice", edit("{condition: fallen_object, which: carried}",
+                                  "{condition: fallen_object, which: sideways}"),
+     task_line("carried_object_fell:"), None, "sideways")
+task("process_priority_nan", edit("goal: listening, priority: 1}", "goal: listening, priority: .nan}"),
+     task_line("- {name: listener"))
+task("process_priority_huge", edit("goal: listening, priority: 1}",
+                                   "goal: listening, priority: 1e300}"), task_line("- {name: listener"))
+task("process_priority_wraps", edit("goal: listening, priority: 1}",
+                                    "goal: listening, priority: 4294967297}"),
+     task_line("- {name: listener"), None, "1000")
+task("transition_priority_huge", edit("min_dwell_s: 0.5, guard", "priority: 99999, min_dwell_s: 0.5, guard"),
+     task_line("min_dwell_s: 0.5, guard"), None, "1000")
+task("inhibitor_unknown_place", edit("switch: true,\n     min_dwell_s: 0.5, guard",
+                                     "switch: true, inhibitors: [nowhere],\n     min_dwell_s: 0.5, guard"),
+     task_line("- {name: stereo_to_touch"), None, "nowhere")
+task("completes_not_a_flag", edit("min_dwell_s: 0.5, guard", "completes: maybe, min_dwell_s: 0.5, guard"),
+     task_line("min_dwell_s: 0.5, guard"), None, "maybe")
+task("min_dwell_negative", edit("min_dwell_s: 0.5, guard", "min_dwell_s: -0.5, guard"),
+     task_line("min_dwell_s: 0.5, guard"))
+task("min_dwell_nan", edit("min_dwell_s: 0.5, guard", "min_dwell_s: .nan, guard"),
+     task_line("min_dwell_s: 0.5, guard"))
+task("effect_unknown", edit("effects: [target_touched_object]", "effects: [explode]"),
+     task_line("effects: [target_touched_object]"), None, "explode")
+task("guard_unknown_resource", edit("{condition: camera_occluded, resource: palm_camera}",
+                                    "{condition: camera_occluded, resource: nose}"),
+     task_line("guard: {condition: camera_occluded, resource: palm_camera}"), None, "nose")
+task("skill_unknown", edit("skill: grasp_tactile}", "skill: juggle}"),
+     task_line("- {name: grasp, skill"), None, "juggle")
+task("deep_nesting", None, 2, "nesting", text="net: t\nskills: " + "[" * 300 + "\n")
+task("binary", None, text="skills: [x]\n" + binary_garbage(1200, 31).decode("latin-1"))
+task("too_large", None, form="file", contains="at most 16 MiB",
+     text="skills: [x]\n" + "#" * (17 << 20) + "\n")
+CASES[-1].file = "t.yaml"
+task("ok_case_study", lambda t: t, code=0, form="ok")
 
 # --- task nets ----------------------------------------------------------------------------------
 
@@ -608,7 +725,8 @@ net("duplicate_key", NET + "transitions:\n  - {name: t, name: u, from: [start], 
 net("no_input", NET + "transitions:\n  - {name: t, from: [], to: [done]}\n", 5)
 net("deep_nesting", NET + "transitions: " + "[" * 300 + "\n", 4, "nesting")
 net("binary", binary_garbage(1200, 29).decode("latin-1"))
-net("ok_case_study", open(os.path.join(ASSETS, "tasks", "case_study.yaml")).read(), code=0,
+net("ok_case_study", CASE_STUDY.replace("skills: [../skills]",
+                                        "skills: [%s]" % os.path.join(ASSETS, "skills")), code=0,
     form="ok")
 
 # --- recordings (WAV) ---------------------------------------------------------------------------

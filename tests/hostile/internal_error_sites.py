@@ -27,7 +27,12 @@ INPUT_FILES = [
     "control/fuzzy/rule_base.cpp", "control/fuzzy/rule_file_checks.cpp",
     "control/petri/net_loader.cpp", "control/skills/skill_library.cpp",
     "perception/vision/calibration_file.cpp", "perception/audio/microphone_array.cpp",
-    "perception/audio/wav_file.cpp",
+    "perception/audio/wav_file.cpp", "control/task/task_definition.cpp",
+    "control/task/parameters.cpp", "control/task/task_resources.cpp", "control/task/vocabulary.cpp",
+    "control/task/vocabulary/arm_controllers.cpp", "control/task/vocabulary/conditions.cpp",
+    "control/task/vocabulary/effects.cpp", "control/task/vocabulary/hand_controllers.cpp",
+    "control/task/vocabulary/look_controllers.cpp", "control/task/task_model.cpp",
+    "cli/memory_file.cpp", "cli/task_episode.cpp", "cli/perception_stage.cpp",
 ]
 # Throws in those files that are not about the input, each with its reason.
 ALLOWED_THROWS = {
