@@ -5,6 +5,7 @@
 
 #include "cli/commands/commands.h"
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "common/version.h"
 
 namespace kitchensim::cli {
@@ -30,10 +31,10 @@ int RunCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     const int code = app.exit(e, out, err);
     return code == 0 ? 0 : 2;
   } catch (const InputError& e) {
-    err << e.what() << "\n";
+    err << PrintableMessage(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    err << "kitchensim: internal error: " << e.what() << "\n";
+    err << "kitchensim: internal error: " << PrintableMessage(e.what()) << "\n";
     return 1;
   }
 }

@@ -1,5 +1,6 @@
 #include "common/message_text.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -30,6 +31,17 @@ std::string EscapeInput(std::string_view text, std::size_t max_chars) {
       out += escaped;
     }
     ++written;
+  }
+  return out;
+}
+
+std::string PrintableMessage(std::string_view text) {
+  std::string out;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    if (start > 0) out += '\n';
+    out += EscapeInput(text.substr(start, end - start), std::string_view::npos);
+    start = end + 1;
   }
   return out;
 }

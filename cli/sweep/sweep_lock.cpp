@@ -40,7 +40,12 @@ SweepLock::SweepLock(const std::filesystem::path& dir) : path_(dir / "sweep.lock
   // is on a file nobody else sees, and we try again on the path's current file
   for (int attempt = 0;; ++attempt) {
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) SystemFailure(path_, "cannot create the lock file");
+    // a folder the sweep may not write is the user's to fix (exit code 2), not a bug
+    if (fd_ < 0) {
+      throw InputError(path_.string(), 0, "",
+                       std::string("cannot create the lock file (") + std::strerror(errno) +
+                           "): the --out folder must be writable");
+    }
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
       const std::string holder = ReadNote(fd_);

@@ -14,8 +14,9 @@ namespace kitchensim::cli {
 /// for the next one to take (and the note it left says whose it was).
 class SweepLock {
  public:
-  /// @throws InputError (exit code 2) naming the process that holds the lock.
-  /// @throws std::runtime_error when the lock file cannot be created.
+  /// @throws InputError (exit code 2) naming the process that holds the lock, or when the lock
+  /// file cannot be created (the folder is not writable).
+  /// @throws std::runtime_error when the file cannot be locked or written once open (I/O).
   explicit SweepLock(const std::filesystem::path& dir);
   ~SweepLock();
   SweepLock(const SweepLock&) = delete;

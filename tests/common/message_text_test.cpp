@@ -20,6 +20,15 @@ TEST(MessageTextTest, CutsLongTextWithAnEllipsis) {
   EXPECT_EQ(quoted, "'xxxxxxxxxx...'");
 }
 
+// the CLI's last line of defence: a message that echoed raw bytes keeps its lines, and its length
+TEST(MessageTextTest, AWholeMessageKeepsItsLinesAndEscapesTheRest) {
+  EXPECT_EQ(PrintableMessage(std::string("f.yaml:3: a: unknown '\x1b[2J\0'\nsee also", 37)),
+            "f.yaml:3: a: unknown '\\x1b[2J\\x00'\nsee also");
+  EXPECT_EQ(PrintableMessage(std::string(500, 'x')), std::string(500, 'x'));
+  EXPECT_EQ(PrintableMessage(""), "");
+  EXPECT_EQ(PrintableMessage("a\n"), "a\n");
+}
+
 TEST(MessageTextTest, NumbersAreShortAndReadable) {
   EXPECT_EQ(FormatNumber(DBL_MAX), "1.79769e+308");
   EXPECT_EQ(FormatNumber(-DBL_MAX), "-1.79769e+308");

@@ -31,6 +31,19 @@ TEST_F(SweepLockTest, ASecondHolderIsRefusedWithTheFirstsProcess) {
   }
 }
 
+// an --out that cannot hold the lock is the user's mistake (exit code 2), not "internal error";
+// (a file where the folder should be: the tests run as root, who may write any folder)
+TEST_F(SweepLockTest, AFolderThatCannotHoldTheLockIsAnInputError) {
+  Write("not_a_folder", "x");
+  try {
+    const SweepLock lock(dir_ / "not_a_folder");
+    FAIL() << "a lock inside a file";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir_ / "not_a_folder" / "sweep.lock").string());
+    EXPECT_NE(e.message().find("cannot create the lock file"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SweepLockTest, TheLockFileGoesWithTheLock) {
   { const SweepLock lock(dir_); }
   EXPECT_FALSE(fs::exists(dir_ / "sweep.lock"));
