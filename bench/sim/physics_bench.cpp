@@ -8,8 +8,10 @@
 //   build/bench/sim/physics_bench [--benchmark_repetitions=N]
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -168,11 +170,23 @@ void BM_KitchenWorldWithRobot(benchmark::State& state) {
   state.counters["sim_s"] = 1.0;
 }
 
+// This thread's CPU time: on a shared machine a wall clock also counts the time the thread
+// waited for a core, which lands on the step or the check at random.
+struct ThreadCpuClock {
+  using duration = std::chrono::nanoseconds;
+  using time_point = std::chrono::time_point<ThreadCpuClock, duration>;
+  static time_point now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return time_point(duration(std::int64_t{t.tv_sec} * 1000000000 + t.tv_nsec));
+  }
+};
+
 // The physics monitor's cost (issue 18) as a fraction of the steps it watches, both timed in
 // the same loop: the kitchen with its robot and every prop, a mug dropped onto the counter at
 // the start of each simulated second so that contacts come and go.
 void BM_PhysicsMonitorCost(benchmark::State& state) {
-  using Clock = std::chrono::steady_clock;
+  using Clock = ThreadCpuClock;
   Clock::duration stepping{}, checking{};
   std::size_t faults = 0;
   for (auto _ : state) {

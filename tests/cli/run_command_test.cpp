@@ -48,6 +48,34 @@ TEST_F(RunCommandTest, DefaultScenarioWritesItsOutputs) {
   EXPECT_NE(ReadFile(dir_ / "default" / "run.json").find("\"seed\": 1"), std::string::npos);
 }
 
+// The physics monitor (issue 18) ends the episode at its first fault and says so in every
+// output: a mug starting 7 m beyond the side of a 4 m floor has left the room.
+TEST_F(RunCommandTest, APhysicsFaultFailsTheEpisodeAndIsRecorded) {
+  Write("room.yaml", R"(nodes:
+  - name: floor
+    pose: {xyz: [0, 0, -0.05]}
+    shape: {box: [4, 4, 0.1]}
+    body: {type: static}
+  - name: mug
+    pose: {xyz: [9, 0, 0.5]}
+    shape: {cylinder: {radius: 0.04, length: 0.095}}
+    body: {type: dynamic, mass: 0.3}
+)");
+  const auto scenario = Write("s.yaml", "scene: room.yaml\nduration_s: 1\n");
+  std::string out;
+  // a failed episode, not bad input (2) and not success (0)
+  const int code = RunCli({"run", scenario.string(), "--out", (dir_ / "out").string()}, &out);
+  EXPECT_NE(code, 0) << out;
+  EXPECT_NE(code, 2) << out;
+  EXPECT_NE(out.find("outcome: failed (physics: "), std::string::npos) << out;
+  EXPECT_NE(out.find("mug"), std::string::npos) << out;
+  // found after the first step, and nothing simulated after it
+  EXPECT_NE(out.find("physics steps: 1,"), std::string::npos) << out;
+  const std::string events = ReadFile(dir_ / "out" / "events.csv");
+  EXPECT_NE(events.find(",physics,outside_room,mug,"), std::string::npos) << events;
+  EXPECT_NE(ReadFile(dir_ / "out" / "run.json").find("physics: "), std::string::npos);
+}
+
 TEST_F(RunCommandTest, SameSeedIsByteIdenticalOtherSeedsDiffer) {
   // the kitchen world without the robot's task: a mug dropped at a random time and place, the
   // occluder sliding in, the light dimming
