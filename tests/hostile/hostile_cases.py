@@ -17,6 +17,8 @@ Message forms, checked on the first line of stderr:
     cli      <command line>: OPTION: MESSAGE
     usage    CLI11's usage error (exit 2): an unknown option, a missing argument
     ok       exit 0: a valid input next to the hostile ones, so that the runner itself is tested
+    failed   exit 3: a scene that loads but that the physics monitor stops; `contains` is looked
+             for in the output, where the episode's outcome and reason are
 Every case besides: no "internal error", no sanitizer report or signal, no hang (timeout), no
 temporary file left in the case's folder, printable ASCII only, no number of 60 digits.
 
@@ -281,6 +283,16 @@ scenario("task_file_twice", "task:\n  file: %s\n  file: %s\n  object: green_can\
 scenario("task_unknown_policy", "task: {file: %s, object: green_can, place: [0.7, -0.2], "
          "policy: \"greedy\\e[2J\"}\n" % CASE_STUDY_FILE, 2, "task.policy", "greedy")
 scenario("ok_minimal", "duration_s: 0.5\n", code=0, form="ok")
+# scenes that load but that the physics monitor stops after its first step: a failed episode
+# with the fault as its reason (exit 3 for a failed episode is issue 17's rule; main says 1)
+ROOM = ("nodes:\n  - name: floor\n    pose: {xyz: [0, 0, -0.05]}\n    shape: {box: [4, 4, 0.1]}\n"
+        "    body: {type: static}\n  - name: mug\n    pose: {xyz: %s}\n    shape: {cylinder: "
+        "{radius: 0.04, length: 0.095}}\n    body: {type: dynamic, mass: 0.3}\n")
+for id, xyz, reason in [("outside_room", "[9, 0, 0.5]", "physics: mug left the room"),
+                        ("below_floor", "[0, 0, -3]", "physics: mug is below the floor")]:
+    case("physics_" + id, "scenario", run_scenario(), form="failed", code=3, contains=reason,
+         issue17=True, files={"s.yaml": "scene: room.yaml\nduration_s: 1\n",
+                              "room.yaml": ROOM % xyz})
 
 # --- scenes -------------------------------------------------------------------------------------
 
@@ -352,6 +364,8 @@ scene("mesh_deep_gltf", MESH + "deep.gltf}}\n", 5, None, "nesting",
 scene("mesh_deep_dae", MESH + "deep.dae}}\n", 5, None, "nested more than 100",
       files={"deep.dae": "<COLLADA>" + "<node>" * 50000})
 scene("mesh_binary_stl", MESH + "junk.stl}}\n", 5, files={"junk.stl": binary_garbage(4000, 3)})
+scene("mesh_nul_byte", MESH + "nul.obj}}\n", 5, None, "NUL byte",
+      files={"nul.obj": "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 \x00\n"})
 scene("mesh_empty", MESH + "empty.obj}}\n", 5, None, "cannot read mesh", files={"empty.obj": ""})
 scene("mesh_binary_glb", MESH + "junk.glb}}\n", 5, files={"junk.glb": b"glTF" + binary_garbage(400)})
 scene("mesh_scale_zero", "  - name: m\n    shape: {mesh: {file: tet.obj, scale: 0}}\n", 5,
@@ -373,6 +387,26 @@ scene("robot_broken", "robots:\n  - {name: r, urdf: r.urdf}\n", 3, None, file="r
              "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n"
              "  </link>\n</robot>\n"})
 scene("ok_floor_and_mug", MUG, code=0, form="ok")
+# a robot's sensors file (sim/scene/robot_sensors.h), beside a URDF with one link "a"
+SENSORS_URDF = {"r.urdf": '<robot name="r">\n  <link name="a"><inertial><mass value="1"/><inertia '
+                          'ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>'
+                          '</link>\n</robot>\n'}
+SENSORS = "robots:\n  - {name: r, urdf: r.urdf, sensors: s.yaml}\n"  # lines 4-5
+
+
+def sensors(id, text, line=None, contains=None):
+    scene("sensors_" + id, SENSORS, line, None, contains, file="s.yaml",
+          files=dict(SENSORS_URDF, **{"s.yaml": text}), form="located" if line else "file")
+
+
+scene("sensors_missing", SENSORS, 5, None, "not found", files=SENSORS_URDF)
+sensors("unknown_link", "tactile_pads: [nose]\n", 1, "expected a link")
+sensors("duplicate_key", "tactile_pads: [a]\ntactile_pads: [a]\n", 2, "duplicate key")
+sensors("unknown_key", "tactile_pads: [a]\nnose: [a]\n", 2, "unknown key")
+sensors("stereo_same_camera", "cameras:\n  a: {}\nstereo_pairs: [[a, a]]\n", 3, "two different")
+sensors("stereo_unknown_camera", "cameras:\n  a: {}\nstereo_pairs: [[a, b]]\n", 3, "'b'")
+sensors("finger_not_a_joint", "gripper: {name: g, finger_joints: [a]}\n", 1, "joint")
+sensors("deep", "cameras: " + "[" * 5000 + "\n", 1, "nesting")
 case("scene_too_large", "scene", scene_command(), files={"scene.yaml": FLOOR + "#" * (17 << 20)},
      form="file", file="scene.yaml", contains="at most 16 MiB")
 
@@ -1001,7 +1035,7 @@ def files_in(folder):
     return out
 
 
-def check(case, folder, code, err, elapsed, timed_out):
+def check(case, folder, code, err, elapsed, timed_out, out=""):
     """The problems of one run, as (category, text) pairs."""
     problems = []
     if timed_out:
@@ -1045,7 +1079,7 @@ def check(case, folder, code, err, elapsed, timed_out):
     if case.key and case.form != "cli" and not rest.startswith(case.key + ": "):
         problems.append(("errors without a location", "expected the key %s: in: %s" %
                          (case.key, first)))
-    if case.contains and case.contains not in err:
+    if case.contains and case.contains not in (err + out if case.form == "failed" else err):
         problems.append(("wrong messages", "expected %r in: %s" % (case.contains, first)))
     return problems
 
@@ -1065,14 +1099,14 @@ def run_case(case, kitchensim, work, timeout):
     try:
         p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
                            timeout=case.timeout or timeout)
-        code, err = p.returncode, p.stderr.decode("latin-1")
+        code, err, out = p.returncode, p.stderr.decode("latin-1"), p.stdout.decode("latin-1")
     except subprocess.TimeoutExpired as e:
-        code, err, timed_out = -1, (e.stderr or b"").decode("latin-1"), True
+        code, err, out, timed_out = -1, (e.stderr or b"").decode("latin-1"), "", True
     elapsed = time.monotonic() - start
     if holder:
         holder.kill()
         holder.wait()
-    problems = check(case, folder, code, err, elapsed, timed_out)
+    problems = check(case, folder, code, err, elapsed, timed_out, out)
     leftovers = [f for f in files_in(folder) - before if re.search(r"\.tmp(\.|$)|~$", f)]
     if leftovers:
         problems.append(("leftovers", "temporary files left: %s" % ", ".join(sorted(leftovers))))
