@@ -19,4 +19,10 @@ void RecordPhysicsFault(const sim::PhysicsFault& fault, EventLog& events, std::s
 /// broke down before that time, and nothing made from the world would mean anything.
 void StopOnPhysicsFault(sim::PhysicsMonitor& monitor, const std::string& file);
 
+/// The same for an episode simulated whole to that time (a scenario with its task): the
+/// summary's failure reason as RecordPhysicsFault set it, at the episode's end time.
+/// @throws InputError `file: physics: ...` when the episode failed on a physics fault.
+void StopOnPhysicsFailure(const std::string& failure_reason, double time_s,
+                          const std::string& file);
+
 }  // namespace kitchensim::cli

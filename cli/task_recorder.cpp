@@ -59,7 +59,7 @@ void TaskRecorder::RecordEvents(double t_s, const control::TaskExecutive& execut
   const control::petri::PetriNet& net = model_.net();
   const std::vector<int>& skill_of = model_.definition().skill_of_place();
   for (const auto& f : executive.fired()) {
-    events.Add({t_s, "transition", f.name, f.from, f.to, 0.0, Eigen::Vector3d::Zero(), ""});
+    events.Add({t_s, "transition", f.name, f.from, f.to, kNoValue, kNoPoint, ""});
     ++counts_.transitions;
     const control::petri::Transition& tr = net.transitions()[f.transition];
     if (tr.optional_switch) ++counts_.switches;
@@ -75,18 +75,18 @@ void TaskRecorder::RecordEvents(double t_s, const control::TaskExecutive& execut
     if (d.waiting) {
       waiting.insert(d.place);
       if (!waiting_.count(d.place)) {
-        events.Add({t_s, "decision", "wait", d.place, "", 0.0, Eigen::Vector3d::Zero(),
+        events.Add({t_s, "decision", "wait", d.place, "", kNoValue, kNoPoint,
                     control::decision::DescribeDecision(d)});
       }
     }
     if (!d.fires()) continue;
     const auto& c = d.candidates[d.chosen];
-    events.Add({t_s, "decision", c.transition, d.place, c.target, c.utility,
-                Eigen::Vector3d::Zero(), control::decision::DescribeDecision(d)});
+    events.Add({t_s, "decision", c.transition, d.place, c.target, c.utility, kNoPoint,
+                control::decision::DescribeDecision(d)});
   }
   waiting_ = std::move(waiting);
   for (const std::string& note : executive.notes()) {
-    events.Add({t_s, "note", "report", world.scene().node(object_node_).name, "", 0.0,
+    events.Add({t_s, "note", "report", world.scene().node(object_node_).name, "", kNoValue,
                 world.world_pose(object_node_).translation(), note});
   }
 }

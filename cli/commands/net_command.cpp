@@ -3,6 +3,8 @@
 #include <memory>
 #include <string>
 
+#include "cli/asset_argument.h"
+#include "cli/output_format.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "control/petri/net_export.h"
@@ -41,6 +43,13 @@ std::vector<std::string> Findings(const control::petri::PetriNet& net) {
 }
 
 void Run(const NetOptions& options, CommandContext& context) {
+  if (!options.out.empty()) {
+    if (options.format == "text") CheckOutputExtension(options.out, "--out", {".txt"}, "text");
+    if (options.format == "dot") CheckOutputExtension(options.out, "--out", {".dot", ".gv"}, "DOT");
+    if (options.format == "pnml") {
+      CheckOutputExtension(options.out, "--out", {".pnml", ".xml"}, "PNML");
+    }
+  }
   // a task file (a net with skills) is checked whole: skills, resources, every vocabulary name
   const YamlNode root = YamlNode::LoadFile(options.task);
   std::shared_ptr<const control::TaskDefinition> task;
@@ -75,13 +84,18 @@ void AddNetCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<NetOptions>();
   CLI::App* command = app.add_subcommand(
       "net",
-      "Validate a Petri-net task (a task file whole: its skills, resources and every vocabulary "
-      "name) and print it with its conflicts and dead ends");
-  command->add_option("task", options->task, "the task net (YAML)")->required();
+      "Validate a Petri-net task (a task file whole: its skills, resources and every vocabulary\n"
+      "name) and print it with its conflicts and dead ends. Exit codes: 0 printed, 2 invalid\n"
+      "input or an unwritable output, 1 internal error.");
+  command->add_option("task", options->task, "the task net (YAML)")
+      ->required()
+      ->transform(AssetArgument());
   command->add_option("--format", options->format, "text, dot (Graphviz) or pnml (ISO/IEC 15909-2)")
       ->check(CLI::IsMember({"text", "dot", "pnml"}))
       ->capture_default_str();
-  command->add_option("--out", options->out, "write here (atomically) instead of standard output");
+  command->add_option("--out", options->out,
+                      "write here (atomically; .txt, .dot or .gv, .pnml or .xml as --format says) "
+                      "instead of standard output");
   command->callback([options, &context]() { Run(*options, context); });
 }
 

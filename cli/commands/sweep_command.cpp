@@ -9,9 +9,11 @@
 #include <memory>
 #include <thread>
 
+#include "cli/asset_argument.h"
 #include "cli/option_checks.h"
 #include "cli/sweep/sweep_runner.h"
 #include "cli/sweep/sweep_spec.h"
+#include "common/atomic_file.h"
 #include "common/input_error.h"
 
 namespace kitchensim::cli {
@@ -57,8 +59,14 @@ std::pair<int, int> ResolveShard(const std::string& option) {
 void AddSweepCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<SweepCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "sweep", "Run (or resume) a Monte-Carlo sweep: episodes.csv, aggregate.csv, sweep.json");
-  cmd->add_option("spec", options->spec, "Sweep file (YAML, see assets/sweeps)")->required();
+      "sweep",
+      "Run (or resume) a Monte-Carlo sweep: episodes.csv, aggregate.csv, sweep.json. Each row's\n"
+      "configuration_hash is the one its replay's run.json has. Exit codes: 0 the sweep ran\n"
+      "(whatever its episodes' outcomes), 2 invalid input or an unwritable output, 1 internal\n"
+      "error.");
+  cmd->add_option("spec", options->spec, "Sweep file (YAML, see assets/sweeps)")
+      ->required()
+      ->transform(AssetArgument());
   cmd->add_option("--jobs,-j", options->jobs, "Episodes run in parallel (one thread each)")
       ->check(WholeNumberIn("--jobs", 1, 1024))
       ->capture_default_str();
@@ -82,6 +90,8 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
     run.progress = &context.err;
     // a bar only when the progress goes to the process's own stderr and that is a terminal
     run.progress_terminal = &context.err == &std::cerr && ::isatty(STDERR_FILENO);
+    // temporary files a killed run left (SIGKILL, a lost node) are not results
+    RemoveStaleTemporaryFiles(run.out);
     const auto start = std::chrono::steady_clock::now();
     const SweepReport r = RunSweep(spec, run);
     const double wall_s =
