@@ -47,7 +47,7 @@ EpisodeSummary RunOne(const Scenario& scenario, const EpisodeDraw& draw, const s
   EpisodeOutputs outputs;
   if (options.traces) {
     outputs.dir = options.out / "traces" / ("episode_" + std::to_string(draw.index) + "_" + policy);
-    std::filesystem::create_directories(outputs.dir);
+    CreateOutputFolder(outputs.dir);
   }
   try {
     EpisodeSummary s = RunEpisode(scenario, overrides, outputs);
@@ -101,7 +101,7 @@ SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
   const ScenarioTemplate scenario_template(spec.scenario, meshes);
   scenario_template.CheckRanges(spec, meshes);
 
-  std::filesystem::create_directories(options.out);
+  CreateOutputFolder(options.out);
   // one sweep at a time per folder, held until the sweep returns
   const SweepLock lock(options.out);
   if (lock.taken_over_from() && options.progress) {
@@ -256,7 +256,7 @@ std::size_t MergeSweeps(const std::vector<std::filesystem::path>& dirs,
   }
   std::vector<EpisodeRecord> all;
   for (auto& [key, r] : rows) all.push_back(std::move(r));
-  std::filesystem::create_directories(out);
+  CreateOutputFolder(out);
   WriteFileAtomically(out / "sweep.json", manifest);
   WriteResults(spec, out, all);
   return all.size();
