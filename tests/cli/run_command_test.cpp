@@ -71,10 +71,9 @@ TEST_F(RunCommandTest, APhysicsFaultFailsTheEpisodeAndIsRecorded) {
 )");
   const auto scenario = Write("s.yaml", "scene: room.yaml\nduration_s: 1\n");
   std::string out;
-  // a failed episode, not bad input (2) and not success (0)
+  // a failed episode: exit 3, not bad input (2) and not success (0)
   const int code = RunCli({"run", scenario.string(), "--out", (dir_ / "out").string()}, &out);
-  EXPECT_NE(code, 0) << out;
-  EXPECT_NE(code, 2) << out;
+  EXPECT_EQ(code, 3) << out;
   EXPECT_NE(out.find("outcome: failed (physics: "), std::string::npos) << out;
   EXPECT_NE(out.find("mug"), std::string::npos) << out;
   // found after the first step, and nothing simulated after it

@@ -1,7 +1,6 @@
 # The catalogue of hostile inputs (issue 18): every case must give its exit code and message
 # form with no crash, hang, accepted bad input, temporary file left or location missing. Run in
-# shards so that ctest -j spreads them; each prints its counts. The cases that need issue 17's
-# file writer run with KITCHENSIM_ISSUE17=1 (see hostile_cases.py).
+# shards so that ctest -j spreads them; each prints its counts.
 set(kitchensim_hostile_shards 8)
 math(EXPR last "${kitchensim_hostile_shards} - 1")
 foreach(shard RANGE ${last})

@@ -22,9 +22,9 @@ Message forms, checked on the first line of stderr:
 Every case besides: no "internal error", no sanitizer report or signal, no hang (timeout), no
 temporary file left in the case's folder, printable ASCII only, no number of 60 digits.
 
-Cases marked issue17 need the single file writer of issue 17 (write failures exit 2, temporary
-files cleaned after errors, the --out extension rule); they run only with KITCHENSIM_ISSUE17=1
-and are counted as pending otherwise.
+The cases of outputs (write failures exit 2 naming the output, temporary files cleaned after
+errors, the --out extension rule) check issue 17's single file writer; the whole episodes that
+the physics monitor stops check its exit code 3 for a failed task.
 """
 
 import argparse
@@ -47,7 +47,7 @@ SHARED = os.path.abspath(os.path.join(SOURCE, "..", "shared"))
 
 class Case:
     def __init__(self, id, kind, args, files=None, code=2, form="located", file=None, line=None,
-                 key=None, contains=None, issue17=False, hold_lock=None, timeout=None):
+                 key=None, contains=None, hold_lock=None, timeout=None):
         self.id = id
         self.kind = kind  # scene, scenario, sweep, urdf, fll, fis, fcl, skills, net, wav, ...
         self.args = args  # the command after "kitchensim"; {dir} is the case's folder
@@ -58,7 +58,6 @@ class Case:
         self.line = line  # the line it must name, when known
         self.key = key  # the key it must name, when known
         self.contains = contains  # a part of the message
-        self.issue17 = issue17
         self.hold_lock = hold_lock  # a folder whose sweep.lock another process holds
         self.timeout = timeout
 
@@ -284,14 +283,14 @@ scenario("task_unknown_policy", "task: {file: %s, object: green_can, place: [0.7
          "policy: \"greedy\\e[2J\"}\n" % CASE_STUDY_FILE, 2, "task.policy", "greedy")
 scenario("ok_minimal", "duration_s: 0.5\n", code=0, form="ok")
 # scenes that load but that the physics monitor stops after its first step: a failed episode
-# with the fault as its reason (exit 3 for a failed episode is issue 17's rule; main says 1)
+# with the fault as its reason, exit 3
 ROOM = ("nodes:\n  - name: floor\n    pose: {xyz: [0, 0, -0.05]}\n    shape: {box: [4, 4, 0.1]}\n"
         "    body: {type: static}\n  - name: mug\n    pose: {xyz: %s}\n    shape: {cylinder: "
         "{radius: 0.04, length: 0.095}}\n    body: {type: dynamic, mass: 0.3}\n")
 for id, xyz, reason in [("outside_room", "[9, 0, 0.5]", "physics: mug left the room"),
                         ("below_floor", "[0, 0, -3]", "physics: mug is below the floor")]:
     case("physics_" + id, "scenario", run_scenario(), form="failed", code=3, contains=reason,
-         issue17=True, files={"s.yaml": "scene: room.yaml\nduration_s: 1\n",
+         files={"s.yaml": "scene: room.yaml\nduration_s: 1\n",
                               "room.yaml": ROOM % xyz})
 
 # --- scenes -------------------------------------------------------------------------------------
@@ -611,6 +610,8 @@ def skills(id, skill_file, edit, line=None, contains=None):
     """A copy of the shipped skills with `skill_file` edited by `edit`, used by a task."""
     files = {}
     for name in sorted(os.listdir(os.path.join(ASSETS, "skills"))):
+        if os.path.isdir(os.path.join(ASSETS, "skills", name)):
+            continue  # the assembly task's own skills: the case study does not use them
         with open(os.path.join(ASSETS, "skills", name)) as f:
             text = f.read()
         # the shipped skills name the rule bases relative to themselves
@@ -734,6 +735,7 @@ task("too_large", None, form="file", contains="at most 16 MiB",
      text="skills: [x]\n" + "#" * (17 << 20) + "\n")
 CASES[-1].file = "t.yaml"
 task("ok_case_study", lambda t: t, code=0, form="ok")
+
 
 # --- task nets ----------------------------------------------------------------------------------
 
@@ -956,8 +958,8 @@ sweep("lock_held", SWEEP + "episodes: 1\n", None, None, "another sweep is writin
       "folder (process", form="file", file="out/sweep.lock", hold_lock="out")
 JOURNAL_HEADER = ("index,policy,seed,outcome,failure_reason,sim_time_s,physics_steps,"
                   "control_ticks,impacts,disturbances,task_time_s,transitions,switches,"
-                  "corrections,collisions,place_error_m,scenario_draws\n")
-JOURNAL_ROW = "0,none,1,completed,,1,240,100,0,0,,0,0,0,0,,\n"
+                  "corrections,collisions,place_error_m,scenario_draws,configuration_hash\n")
+JOURNAL_ROW = "0,none,1,completed,,1,240,100,0,0,,0,0,0,0,,,\n"
 sweep("journal_of_another_sweep", SWEEP + "episodes: 2\n", 1, None, "another sweep",
       files={"out/journal.csv": "a,b,c\n1,2,3\n"}, file="out/journal.csv")
 sweep("journal_short_row", SWEEP + "episodes: 2\n", 3, None, "found 3",
@@ -978,7 +980,8 @@ sweep("journal_binary_row", SWEEP + "episodes: 2\n", 2, None, "\\x",
 for i, (args, files) in enumerate([
         (["run", TINY, "--duration", "0.01", "--out", "/proc/kitchensim"], {}),
         (["run", TINY, "--duration", "0.01", "--out", "{dir}/file"], {"file": "not a folder"}),
-        (["listen", TINY, "--duration", "0.1", "--out", "{dir}/nowhere/deeper/m.wav"], {}),
+        (["listen", TINY, "--duration", "0.1", "--out", "{dir}/file/deeper/m.wav"],
+         {"file": "not a folder"}),
         (["listen", TINY, "--duration", "0.1", "--out", "{dir}/folder"], {"folder/x": "x"}),
         (["export", KITCHEN, "--out", "{dir}/kitchen.obj"], {}),
         (["export", KITCHEN, "--out", "{dir}/folder"], {"folder/x": "x"}),
@@ -991,7 +994,18 @@ for i, (args, files) in enumerate([
         (["sweep", os.path.join(ASSETS, "sweeps", "default_acceptance.yaml"), "--out",
           "/proc/kitchensim"], {}),
 ]):
-    case("output_%d" % i, "output", args, files=files, form="usage", issue17=True)
+    case("output_%d" % i, "output", args, files=files, form="usage")
+# an output that cannot be written names itself; one of the wrong kind is an --out error
+for i, c in enumerate(c for c in CASES if c.kind == "output"):
+    if i in (0, 1, 2, 6, 8, 9):
+        c.form = "file"
+        out = c.args[c.args.index("--out") + 1].replace("{dir}/", "")
+        c.file = os.path.dirname(out) if i == 2 else out  # output_2: the folder a file is in
+    else:
+        c.form, c.key = "cli", "--out"
+# the writer makes the folders an output needs
+case("output_missing_folders", "output", ["listen", TINY, "--duration", "0.1", "--out",
+                                          "{dir}/nowhere/deeper/m.wav"], code=0, form="ok")
 
 
 # --- the runner ---------------------------------------------------------------------------------
@@ -1135,8 +1149,7 @@ def main():
 
     if options.list:
         for c in CASES:
-            print("%-40s %-12s exit %d  %s%s" % (c.id, c.kind, c.code, c.form,
-                                                 "  (issue 17)" if c.issue17 else ""))
+            print("%-40s %-12s exit %d  %s" % (c.id, c.kind, c.code, c.form))
         print("%d cases" % len(CASES))
         return 0
     if options.write:
@@ -1154,17 +1167,12 @@ def main():
         return 0
 
     k, n = (int(x) for x in options.shard.split("/"))
-    with_issue17 = os.environ.get("KITCHENSIM_ISSUE17") == "1"
     counts = {c: 0 for c in CATEGORIES}
-    pending = 0
     ran = 0
     report = []
     start = time.monotonic()
     for index, c in enumerate(CASES):
         if index % n != k or (options.only and options.only not in c.id):
-            continue
-        if c.issue17 and not with_issue17:
-            pending += 1
             continue
         problems, elapsed, first = run_case(c, options.kitchensim, options.work, options.timeout)
         ran += 1
@@ -1176,9 +1184,9 @@ def main():
     if options.report:
         with open(options.report, "w") as f:
             json.dump(report, f, indent=1)
-    print("hostile inputs, shard %s: %d cases in %.0f s: %s; pending issue 17: %d" %
+    print("hostile inputs, shard %s: %d cases in %.0f s: %s" %
           (options.shard, ran, time.monotonic() - start,
-           ", ".join("%s %d" % (c, counts[c]) for c in CATEGORIES), pending))
+           ", ".join("%s %d" % (c, counts[c]) for c in CATEGORIES)))
     return 1 if any(counts.values()) else 0
 
 

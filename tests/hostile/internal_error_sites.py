@@ -33,6 +33,8 @@ INPUT_FILES = [
     "control/task/vocabulary/effects.cpp", "control/task/vocabulary/hand_controllers.cpp",
     "control/task/vocabulary/look_controllers.cpp", "control/task/task_model.cpp",
     "cli/memory_file.cpp", "cli/task_episode.cpp", "cli/perception_stage.cpp",
+    "cli/asset_argument.cpp", "cli/output_format.cpp", "cli/episode_view.cpp",
+    "cli/trace_states.cpp",
 ]
 # Throws in those files that are not about the input, each with its reason.
 ALLOWED_THROWS = {
@@ -56,7 +58,8 @@ def main():
                 path = os.path.join(root, name)
                 with open(path) as f:
                     for number, line in enumerate(f, 1):
-                        if "internal error" in line and not line.lstrip().startswith("//"):
+                        # the message itself; the commands' help texts name exit code 1 too
+                        if "internal error:" in line and not line.lstrip().startswith("//"):
                             sites.append((os.path.relpath(path, SOURCE), number, line.strip()))
     if [s[0] for s in sites] != ["cli/app.cpp"]:
         problems.append("expected one place that prints \"internal error\", cli/app.cpp, found: %s"
@@ -65,7 +68,7 @@ def main():
         with open(os.path.join(SOURCE, "cli", "app.cpp")) as f:
             text = f.read()
         handlers = re.findall(r"catch \(const ([\w:]+)&", text)
-        at = text.index("internal error")
+        at = text.index("internal error:")
         last = text.rfind("catch (", 0, at)
         if not text.startswith("catch (const std::exception&", last):
             problems.append("cli/app.cpp prints \"internal error\" outside its std::exception "
