@@ -1,7 +1,10 @@
 #include "cli/task_config.h"
 
+#include <cmath>
+
 #include "cli/scenario.h"
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "control/task/vocabulary.h"
 #include "sim/scene/pose_yaml.h"
 
@@ -27,7 +30,7 @@ control::TaskSpec ReadSpec(const YamlNode& node, const sim::Scene& scene,
   spec.object_width_m = look.size_m;
   if (const auto z = node.Find("surface_z_m")) spec.surface_z_m = z->AsDoubleIn(0.0, 3.0);
   if (const auto search = node.Find("search")) {
-    spec.p_W_search = search->AsVector3();
+    spec.p_W_search = sim::ReadPosition(*search);
   } else if (X_WO_start) {
     spec.p_W_search = X_WO_start->translation();
   } else {
@@ -35,10 +38,20 @@ control::TaskSpec ReadSpec(const YamlNode& node, const sim::Scene& scene,
   }
   // B as [x, y] on the surface, or [x, y, z] on a support of its own height (a fixture)
   const YamlNode place = node.Get("place");
-  const std::vector<double> p = place.AsDoubles(place.IsSequence() && place.size() == 3 ? 3 : 2);
+  if (!place.IsSequence() || (place.size() != 2 && place.size() != 3)) {
+    place.Fail(
+        "expected [x, y] on the surface or [x, y, z] on a support of that height [m], found " +
+        (place.IsSequence() ? "a list of " + std::to_string(place.size())
+                            : std::string("no list")));
+  }
+  const std::vector<double> p = place.AsDoubles(place.size());
+  if (std::abs(p[0]) > sim::kMaxPositionM || std::abs(p[1]) > sim::kMaxPositionM) {
+    place.Fail("expected x and y in " + FormatRange(-sim::kMaxPositionM, sim::kMaxPositionM, "m") +
+               ", found " + FormatNumber(p[0]) + ", " + FormatNumber(p[1]));
+  }
   spec.p_W_place = {p[0], p[1], p.size() == 3 ? p[2] : spec.surface_z_m};
   if (p.size() == 3 && (p[2] < 0.0 || p[2] > 3.0)) {
-    place.Fail("expected the support's height z in [0, 3] m, found " + std::to_string(p[2]));
+    place.Fail("expected the support's height z in [0, 3] m, found " + FormatNumber(p[2]));
   }
   if (const auto h = node.Find("carry_height_m")) spec.carry_height_m = h->AsDoubleIn(0.1, 0.5);
   if (const auto step = node.Find("place_step")) {

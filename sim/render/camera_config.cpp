@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/message_text.h"
 #include "perception/vision/calibration_file.h"
 
 namespace kitchensim::sim {
@@ -42,8 +43,8 @@ void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec,
   }
   if (!scene.Find(spec->mount)) {
     const YamlNode at = node.Find("mount").value_or(node);
-    at.Fail("expected the name of a scene node to mount camera '" + spec->name + "' on, found '" +
-            spec->mount + "'");
+    at.Fail("expected the name of a scene node to mount camera " + QuoteInput(spec->name) +
+            " on, found " + QuoteInput(spec->mount));
   }
   auto read_size = [&](const char* key, int fallback) {
     auto n = node.Find(key);

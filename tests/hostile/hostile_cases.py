@@ -736,6 +736,66 @@ task("too_large", None, form="file", contains="at most 16 MiB",
 CASES[-1].file = "t.yaml"
 task("ok_case_study", lambda t: t, code=0, form="ok")
 
+# the second task, assets/tasks/assembly.yaml, with the keys it brought: a camera's silhouette,
+# a transition's needs_utility, and in its scenarios a place on a support, [x, y, z]
+ASSEMBLY_FILE = os.path.join(ASSETS, "tasks", "assembly.yaml")
+with open(ASSEMBLY_FILE) as f:
+    ASSEMBLY = f.read().replace("../skills/", os.path.join(ASSETS, "skills") + "/")
+ASSEMBLY_SCENARIO_FILE = os.path.join(ASSETS, "scenarios", "assembly_01_cell.yaml")
+with open(ASSEMBLY_SCENARIO_FILE) as f:
+    ASSEMBLY_SCENARIO = f.read().replace("../scenes/", os.path.join(ASSETS, "scenes") + "/")
+
+
+def assembly_line(text):
+    for number, line in enumerate(ASSEMBLY.splitlines(), 1):
+        if line.lstrip().startswith(text):
+            return number
+    raise KeyError(text)
+
+
+def assembly(id, old, new, line=None, contains=None, code=2, form="located"):
+    assert old in ASSEMBLY, old
+    task("assembly_" + id, None, line, None, contains, code=code, form=form,
+         text=ASSEMBLY.replace(old, new, 1))
+
+
+CELL = assembly_line("cell_camera_left:")
+assembly("silhouette_unknown", "silhouette: upright_cylinder}", "silhouette: cube}", CELL + 1,
+         "cube")
+assembly("silhouette_control_bytes", "silhouette: upright_cylinder}",
+         "silhouette: \"cyl\\e[2Jinder\"}", CELL + 1, "\\x1b")
+assembly("silhouette_a_list", "silhouette: upright_cylinder}", "silhouette: [disc]}", CELL + 1)
+assembly("silhouette_on_stereo", "fresh_frames: 2,\n                       occlusion_frames: 2}",
+         "fresh_frames: 2,\n                       occlusion_frames: 2, silhouette: disc}",
+         assembly_line("head_stereo_camera:") + 1, "stereo")
+assembly("needs_utility_not_a_flag", "needs_utility: true}", "needs_utility: maybe}",
+         assembly_line("- {name: at_fixture,"), "maybe")
+assembly("needs_utility_twice", "needs_utility: true}", "needs_utility: true, needs_utility: no}",
+         assembly_line("- {name: at_fixture,"), "duplicate key")
+task("ok_assembly", None, code=0, form="ok", text=ASSEMBLY)
+
+
+def assembly_place(id, place, contains=None, code=2, form="located"):
+    """assembly_01_cell with its task's place edited, run for a moment."""
+    old = "place: [0.72, -0.25, 0.96]"
+    assert old in ASSEMBLY_SCENARIO
+    text = ASSEMBLY_SCENARIO.replace("file: ../tasks/assembly.yaml", "file: " + ASSEMBLY_FILE)
+    text = text.replace(old, "place: " + place)
+    line = [n for n, l in enumerate(text.splitlines(), 1) if l.lstrip().startswith("place:")][0]
+    case("assembly_place_" + id, "scenario", run_scenario(), files={"s.yaml": text}, code=code,
+         form=form, file="s.yaml" if form == "located" else None,
+         line=line if form == "located" else None, contains=contains)
+
+
+assembly_place("z_above_range", "[0.72, -0.25, 5]", "[0, 3] m")
+assembly_place("z_negative", "[0.72, -0.25, -0.1]", "[0, 3] m")
+assembly_place("z_nan", "[0.72, -0.25, .nan]", "expected a number")
+assembly_place("four_numbers", "[0.72, -0.25, 0.96, 1]", "[x, y, z]")
+assembly_place("one_number", "[0.72]", "[x, y]")
+assembly_place("x_huge", "[1e300, -0.25, 0.96]", "m")
+assembly_place("a_word", "fixture", "[x, y]")
+# valid: the episode runs (0.01 s, the task unfinished: a failed task, exit 3)
+assembly_place("ok", "[0.72, -0.25, 0.96]", "outcome: failed", code=3, form="failed")
 
 # --- task nets ----------------------------------------------------------------------------------
 
