@@ -15,6 +15,8 @@ add_library(kitchensim_experiment
   load_warnings.cpp
   output_format.cpp
   memory_file.cpp
+  option_checks.cpp
+  physics_fault_record.cpp
   perception_stage.cpp
   resolved_configuration.cpp
   run_manifest.cpp
@@ -49,6 +51,7 @@ add_library(kitchensim_experiment
   sweep/parameter_path.cpp
   sweep/statistics.cpp
   sweep/sweep_manifest.cpp
+  sweep/sweep_lock.cpp
   sweep/sweep_progress.cpp
   sweep/sweep_runner.cpp
   sweep/sweep_spec.cpp

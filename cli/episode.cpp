@@ -7,6 +7,7 @@
 #include "cli/collision_monitor.h"
 #include "cli/episode_audio.h"
 #include "cli/event_log.h"
+#include "cli/physics_fault_record.h"
 #include "cli/resolved_configuration.h"
 #include "cli/run_manifest.h"
 #include "cli/task_episode.h"
@@ -119,6 +120,7 @@ class Episode {
         frames_(outputs.frames),
         random_(overrides.seed.value_or(scenario.seed)),
         world_(*scenario.scene, scenario.physics),
+        monitor_(world_),
         disturbances_(scenario.disturbances, random_.Derive("disturbances")) {
     summary_.seed = overrides.seed.value_or(scenario.seed);
     summary_.sampled = disturbances_.sampled();
@@ -163,8 +165,9 @@ class Episode {
   long rays_cast() const { return task_ ? task_->sensors().rays_cast() : 0; }
 
   /// Physics substeps up to t: disturbances fire, contacts become impacts (and sounds), the
-  /// robot's collisions are watched.
-  void StepPhysics(double t_s);
+  /// robot's collisions are watched. False when the physics monitor found a fault (the episode
+  /// has failed, with the fault recorded): nothing after it is meaningful.
+  bool StepPhysics(double t_s);
   /// The microphones hear up to t; the sound events they detected.
   std::vector<SoundEventRecord> Listen(double t_s);
   /// The task's four stages at t (DESIGN.md "One control tick").
@@ -193,6 +196,7 @@ class Episode {
   EpisodeSummary summary_;
   RandomStream random_;
   sim::PhysicsWorld world_;
+  sim::PhysicsMonitor monitor_;  // physics faults end the episode (issue 18)
   sim::DisturbanceSchedule disturbances_;
   std::vector<std::unique_ptr<sim::RobotArticulation>> robots_;
   std::unique_ptr<TaskEpisode> task_;
@@ -229,7 +233,7 @@ void Episode::DeclareColumns() {
   if (task_) task_->recorder().DeclareColumns(trace_);
 }
 
-void Episode::StepPhysics(double t_s) {
+bool Episode::StepPhysics(double t_s) {
   while (world_.time() < t_s - 1e-9) {
     std::vector<sim::ImpactEvent> impacts;
     {
@@ -240,6 +244,10 @@ void Episode::StepPhysics(double t_s) {
         ++summary_.disturbances;
       }
       world_.Step();
+      if (const auto fault = monitor_.Check()) {
+        RecordPhysicsFault(*fault, events_, summary_.outcome, summary_.failure_reason);
+        return false;
+      }
       if (profile_) ++profile_->physics_steps;
       impacts = world_.TakeImpacts();
       if (collisions_) {
@@ -260,6 +268,7 @@ void Episode::StepPhysics(double t_s) {
       if (audio_) audio_->AddImpact(impact);
     }
   }
+  return true;
 }
 
 std::vector<SoundEventRecord> Episode::Listen(double t_s) {
@@ -422,7 +431,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     // tick / rate is the double nearest the tick's time (tick * dt drifts: 0.35000000000000003)
     const double t = static_cast<double>(tick) / scenario.control_rate_hz;
     if (episode.Interrupted()) break;
-    episode.StepPhysics(t);
+    if (!episode.StepPhysics(t)) break;
     ++episode.summary().control_ticks;
     const std::vector<SoundEventRecord> sounds = episode.Listen(t);
     episode.BeginRow(t);

@@ -1,5 +1,6 @@
 #include "cli/episode_view.h"
 
+#include "cli/physics_fault_record.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "common/yaml_node.h"
@@ -49,6 +50,7 @@ std::unique_ptr<EpisodeView> EpisodeView::Open(const fs::path& file, std::option
     } else {
       view->scene_ = std::make_shared<const sim::Scene>(sim::LoadScene(file, meshes));
       view->description_ = "scene " + file.string();
+      view->file_ = file.string();
     }
   }
   if (view->scenario_) view->scene_ = view->scenario_->scene;
@@ -61,7 +63,11 @@ WorldState EpisodeView::At(double t_s) {
   if (states_) return states_->At(states_->RowAt(t_s));
   // a bare scene: its bodies under gravity, nothing else
   sim::PhysicsWorld world(*scene_, sim::PhysicsConfig{});
-  while (world.time() < t_s - 1e-9) world.Step();
+  sim::PhysicsMonitor monitor(world);
+  while (world.time() < t_s - 1e-9) {
+    world.Step();
+    StopOnPhysicsFault(monitor, file_);
+  }
   WorldState state;
   state.time_s = world.time();
   state.X_WN = world.world_poses();

@@ -47,6 +47,7 @@ class EpisodeView {
   std::uint64_t seed_ = 1;
   std::unique_ptr<TraceStates> states_;
   std::string description_;
+  std::string file_;  ///< a bare scene's, for the physics monitor's error
 };
 
 }  // namespace kitchensim::cli

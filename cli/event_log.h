@@ -14,7 +14,8 @@ inline const Eigen::Vector3d kNoPoint = Eigen::Vector3d::Constant(kNoValue);
 /// One row of events.csv. Columns:
 ///   time_s, category, kind, subject, other, value, x_m, y_m, z_m, then one column per key of
 ///   the `detail` pairs that any event has (sorted by name), then note
-/// category: impact | disturbance | sound | transition | decision | collision | fault | note
+/// category: impact | disturbance | sound | transition | decision | collision | fault | physics |
+///   note
 /// `detail` is either `key=value;key=value` pairs, which become those columns (empty in rows
 /// without the key), or prose, which goes to `note`. For impacts: subject and other are the two
 /// nodes, value the normal impulse [N s], x/y/z the contact point in the world, detail

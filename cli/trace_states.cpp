@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cli/episode.h"
+#include "cli/physics_fault_record.h"
 #include "cli/trace_columns.h"
 #include "common/input_error.h"
 #include "common/random.h"
@@ -131,7 +132,9 @@ CsvTable SimulateTrace(const Scenario& scenario, double t_s, std::uint64_t seed)
   std::string text;
   EpisodeOutputs outputs;
   outputs.trace_text = &text;
-  RunEpisode(scenario, overrides, outputs);
+  const EpisodeSummary summary = RunEpisode(scenario, overrides, outputs);
+  // what is shown of a world whose physics broke down would mean nothing
+  StopOnPhysicsFailure(summary.failure_reason, summary.sim_time_s, scenario.file.string());
   return ParseCsvTable(text, scenario.file.string() + " (simulated)");
 }
 

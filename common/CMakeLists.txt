@@ -15,8 +15,11 @@ add_library(kitchensim_common
   temporary_file_cleanup.cpp
   csv.cpp
   input_error.cpp
+  input_limits.cpp
+  message_text.cpp
   json_writer.cpp
   random.cpp
+  urdf_attributes.cpp
   robot_description.cpp
   sha256.cpp
   xml_outline.cpp

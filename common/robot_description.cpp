@@ -3,16 +3,19 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 
 #include "common/csv.h"
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
+#include "common/urdf_attributes.h"
 #include "common/xml_outline.h"
 
 namespace kitchensim {
@@ -163,19 +166,46 @@ class UrdfOutline {
   std::string file_;
 };
 
-std::string ReadFile(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) {
-    throw InputError(file.string(), 0, "", "URDF file not found");
+// urdfdom names the link or joint at fault in brackets ("... for Link [arm]"): the line of the
+// element with that name, else the robot's.
+int LineOfNamedElement(const XmlOutline& xml, const std::string& message) {
+  const std::size_t open = message.find('[');
+  const std::size_t close = open == std::string::npos ? open : message.find(']', open);
+  if (close != std::string::npos) {
+    const std::string name = message.substr(open + 1, close - open - 1);
+    for (int child : xml.elements()[xml.root()].children) {
+      if (xml.elements()[child].Attribute("name") == name) return xml.elements()[child].line;
+    }
   }
-  if (fs::is_directory(file, ec)) {
-    throw InputError(file.string(), 0, "", "expected a URDF file, found a folder");
+  return xml.elements()[xml.root()].line;
+}
+
+// The rotational inertia of a rigid body is symmetric positive definite and its principal
+// moments obey the triangle inequality (I1 + I2 >= I3: no mass distribution gives less).
+// 0.1 % of slack lets files rounded to a few digits through.
+void CheckInertia(const Eigen::Matrix3d& I, double mass, const UrdfOutline& u, int line,
+                  const std::string& key) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(I);
+  const Eigen::Vector3d moments = solver.eigenvalues();  // ascending
+  const auto text = [&] {
+    return FormatNumber(moments[0]) + ", " + FormatNumber(moments[1]) + ", " +
+           FormatNumber(moments[2]);
+  };
+  if (mass > 0.0 && !(moments[0] > 0.0)) {
+    u.Fail(line, key,
+           "expected a positive definite inertia (all principal moments above 0 kg m^2), found "
+           "principal moments " +
+               text());
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "cannot read the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  if (!(moments[0] >= 0.0)) {
+    u.Fail(line, key, "expected principal moments of inertia >= 0 kg m^2, found " + text());
+  }
+  if (moments[0] + moments[1] < moments[2] * (1.0 - 1e-3)) {
+    u.Fail(line, key,
+           "the principal moments of inertia " + text() +
+               " kg m^2 violate the triangle inequality (the two smaller must add up to at least "
+               "the largest)");
+  }
 }
 
 // Checks on the element skeleton that urdfdom either does not make or reports without a line.
@@ -226,7 +256,7 @@ void CheckStructure(const UrdfOutline& u) {
     const std::string type = u.Require(index, "type", key + ".type");
     if (!kSupported.count(type)) {
       u.Fail(line, key + ".type",
-             "expected fixed, revolute, continuous or prismatic, found '" + type + "'");
+             "expected fixed, revolute, continuous or prismatic, found " + QuoteInput(type));
     }
     for (const char* role : {"parent", "child"}) {
       const int element = xml.FirstChildNamed(index, role);
@@ -428,7 +458,7 @@ UrdfdomMessages ParseWithUrdfdom(const std::string& text, urdf::ModelInterfaceSh
   try {
     *model = urdf::parseURDF(text);
   } catch (const std::exception& e) {
-    *reason = std::string(": ") + e.what();
+    *reason = e.what();
   }
   console_bridge::restorePreviousOutputHandler();
   return messages;
@@ -439,16 +469,20 @@ UrdfdomMessages ParseWithUrdfdom(const std::string& text, urdf::ModelInterfaceSh
 RobotDescription LoadRobotDescription(const fs::path& urdf_file,
                                       const std::vector<fs::path>& search_path) {
   const std::string file = urdf_file.string();
-  const std::string text = ReadFile(urdf_file);
+  const std::string text = ReadInputFile(urdf_file, limits::kMaxTextBytes, "URDF");
   const UrdfOutline u(XmlOutline::Scan(text, file), file);
   CheckStructure(u);
+  internal::CheckUrdfAttributes(u.outline(), file);
 
   urdf::ModelInterfaceSharedPtr model;
   std::string reason;
   const UrdfdomMessages messages = ParseWithUrdfdom(text, &model, &reason);
   if (!model) {
-    for (const std::string& m : messages.lines) reason += (reason.empty() ? ": " : "; ") + m;
-    u.Fail(0, "", "urdfdom rejected the robot description" + reason);
+    // the exception's text, then what urdfdom logged (an error names the element at fault)
+    for (const std::string& m : messages.lines) reason += (reason.empty() ? "" : "; ") + m;
+    reason = reason.empty() ? "no reason given" : EscapeInput(reason, 200);
+    u.Fail(LineOfNamedElement(u.outline(), reason), "",
+           "urdfdom rejected the robot description: " + reason);
   }
 
   RobotDescription robot;
@@ -477,6 +511,10 @@ RobotDescription LoadRobotDescription(const fs::path& urdf_file,
       if (!(i.mass >= 0.0)) {
         u.Fail(out.line, "link[" + name + "].inertial.mass", "expected a mass >= 0 kg");
       }
+      const int inertial_index = u.outline().FirstChildNamed(index, "inertial");
+      const int inertia_index = u.outline().FirstChildNamed(inertial_index, "inertia");
+      CheckInertia(I_I, i.mass, u, u.Element(inertia_index).line,
+                   "link[" + name + "].inertial.inertia");
       out.inertial = inertial;
     }
     const std::string key = "link[" + name + "]";

@@ -33,7 +33,6 @@ seed: 1
 duration_s: 17.5
 task:
   file: ../tasks/case_study.yaml
-  file: ../tasks/case_study.yaml
   object: green_can
   start: {xyz: [0.72, 0.08, 0.961]}
   place: [0.72, -0.22]

@@ -8,7 +8,10 @@
 //   build/bench/sim/physics_bench [--benchmark_repetitions=N]
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -18,6 +21,7 @@
 #include "sim/physics/bullet_conversions.h"
 #include "sim/physics/bullet_world.h"
 #include "sim/physics/collision_shapes.h"
+#include "sim/physics/physics_monitor.h"
 #include "sim/physics/physics_world.h"
 #include "sim/robot/robot_articulation.h"
 #include "sim/scene/scene_loader.h"
@@ -180,7 +184,57 @@ void BM_KitchenWorldWithRobot(benchmark::State& state) {
   state.counters["sim_s"] = 1.0;
 }
 
+// This thread's CPU time: on a shared machine a wall clock also counts the time the thread
+// waited for a core, which lands on the step or the check at random.
+struct ThreadCpuClock {
+  using duration = std::chrono::nanoseconds;
+  using time_point = std::chrono::time_point<ThreadCpuClock, duration>;
+  static time_point now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return time_point(duration(std::int64_t{t.tv_sec} * 1000000000 + t.tv_nsec));
+  }
+};
+
+// The physics monitor's cost (issue 18) as a fraction of the steps it watches, both timed in
+// the same loop: the kitchen with its robot and every prop, a mug dropped onto the counter at
+// the start of each simulated second so that contacts come and go.
+void BM_PhysicsMonitorCost(benchmark::State& state) {
+  using Clock = ThreadCpuClock;
+  Clock::duration stepping{}, checking{};
+  std::size_t faults = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    KitchenWithRobot k;
+    sim::PhysicsMonitor monitor(k.world);
+    const int mug = *Kitchen().Find("white_mug");
+    Eigen::Isometry3d X = Kitchen().initial_world_poses()[mug];
+    X.translation().z() += 0.3;
+    k.world.SetBodyState(mug, X, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 3, 0));
+    state.ResumeTiming();
+    for (int i = 0; i < kStepsPerIteration; ++i) {
+      const Clock::time_point t0 = Clock::now();
+      k.world.Step();
+      const Clock::time_point t1 = Clock::now();
+      faults += monitor.Check().has_value();
+      checking += Clock::now() - t1;
+      stepping += t1 - t0;
+    }
+  }
+  benchmark::DoNotOptimize(faults);
+  state.counters["monitor_fraction"] =
+      std::chrono::duration<double>(checking) / std::chrono::duration<double>(stepping);
+  state.counters["monitor_us_per_step"] = benchmark::Counter(
+      std::chrono::duration<double, std::micro>(checking).count() / kStepsPerIteration,
+      benchmark::Counter::kAvgIterations);
+  state.counters["faults"] = static_cast<double>(faults);
+}
+
 BENCHMARK(BM_BareBullet)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PhysicsMonitorCost)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_KitchenWorld)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
@@ -226,6 +280,13 @@ int main(int argc, char** argv) {
             std::printf("  bare Bullet at the idle step's iterations %8.2f ms: ours / that %.3f\n",
                         bare_free, ours_robot / bare_free);
           }
+        }
+        const double fraction = reporter.Counter("BM_PhysicsMonitorCost", "monitor_fraction");
+        if (fraction > 0) {
+          std::printf("\nthe physics monitor on the kitchen with its robot and a dropped mug:\n");
+          std::printf("  %.2f us per step, %.2f %% of stepping (target <= 2 %%), %g faults\n",
+                      reporter.Counter("BM_PhysicsMonitorCost", "monitor_us_per_step"),
+                      100.0 * fraction, reporter.Counter("BM_PhysicsMonitorCost", "faults"));
         }
       });
 }

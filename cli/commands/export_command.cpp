@@ -5,6 +5,7 @@
 #include "cli/asset_argument.h"
 #include "cli/episode_view.h"
 #include "cli/load_warnings.h"
+#include "cli/option_checks.h"
 #include "common/csv.h"
 #include "common/input_error.h"
 #include "sim/scene/gltf_export.h"
@@ -105,10 +106,11 @@ void AddExportCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "Output .glb or .gltf file")->required();
   cmd->add_option("--time", options->time_s,
                   "Export the world at this time of the episode [s] (a still)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NumberIn("--time", 0, kMaxDurationS, "s"));
   cmd->add_flag("--animation", options->animation,
                 "For a scenario: simulate its whole episode and export it as an animation");
-  cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's or run.json's)");
+  cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's or run.json's)")
+      ->check(SeedValue("--seed"));
   cmd->callback([options, &context] { Run(*options, context); });
 }
 

@@ -6,6 +6,7 @@
 #include "cli/asset_argument.h"
 #include "cli/episode.h"
 #include "cli/load_warnings.h"
+#include "cli/option_checks.h"
 #include "cli/output_format.h"
 #include "cli/scenario.h"
 #include "common/input_error.h"
@@ -74,9 +75,10 @@ void AddListenCommand(CLI::App& app, CommandContext& context) {
                    "Scenario file (YAML); without it the default scenario shipped in assets")
       ->transform(AssetArgument());
   command->add_option("--out", options->out, "the WAV file to write (.wav)")->required();
-  command->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
+  command->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)")
+      ->check(SeedValue("--seed"));
   command->add_option("--duration", options->duration_s, "Simulated duration in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn("--duration", 1e-3, kMaxDurationS, "s"));
   command->add_option("--format", options->format, "Sample format: float (exact) or pcm16")
       ->check(CLI::IsMember({"float", "pcm16"}))
       ->capture_default_str();

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli/option_checks.h"
 #include "cli/output_format.h"
 #include "cli/scenario.h"
 #include "common/atomic_file.h"
@@ -204,8 +205,10 @@ void AddLocateCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--hsv", options->hsv,
                       "colour range h_lo,h_hi,s_min,s_max,v_min,v_max (hue in degrees, wraps "
                       "when h_lo > h_hi; others in [0, 1]) instead of the object's colour");
-  command->add_option("--size-m", options->size_m,
-                      "object diameter [m] for a single camera (default: the look table's)");
+  command
+      ->add_option("--size-m", options->size_m,
+                   "object diameter [m] for a single camera (default: the look table's)")
+      ->check(NumberIn("--size-m", 1e-3, 10, "m"));
   command
       ->add_option("--shape", options->shape,
                    "silhouette model for a single camera: disc or sphere")
@@ -214,6 +217,7 @@ void AddLocateCommand(CLI::App& app, CommandContext& context) {
                       "camera name for the CSV column (default: stereo for a pair, the image's "
                       "file name for a single image)");
   command->add_option("--time", options->time_s, "time stamp of the images [s]")
+      ->check(NumberIn("--time", 0, 1e9, "s"))
       ->capture_default_str();
   command->add_option("--out", options->out,
                       "write the CSV here (.csv) instead of to standard output");

@@ -5,6 +5,7 @@
 
 #include "cli/episode.h"
 #include "cli/frame_options.h"
+#include "cli/option_checks.h"
 #include "cli/run_summary.h"
 #include "cli/sweep/episode_draw.h"
 #include "cli/sweep/episode_table.h"
@@ -37,7 +38,9 @@ void AddReplayCommand(CLI::App& app, CommandContext& context) {
       "is written), 2 invalid input or an unwritable output, 1 internal error (also when the\n"
       "replayed row differs from the sweep's: the run is not reproducible).");
   cmd->add_option("dir", options->dir, "The sweep's output folder (with sweep.json)")->required();
-  cmd->add_option("--episode", options->episode, "Episode index (from 0)")->required();
+  cmd->add_option("--episode", options->episode, "Episode index (from 0)")
+      ->required()
+      ->check(WholeNumberIn("--episode", 0, kMaxEpisodes - 1));
   cmd->add_option("--policy", options->policy, "Policy (default: the sweep's first)");
   cmd->add_option("--out", options->out, "Folder for the run's outputs")->capture_default_str();
   AddFrameOptions(*cmd, options->frames);

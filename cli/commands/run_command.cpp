@@ -9,6 +9,7 @@
 #include "cli/frame_options.h"
 #include "cli/load_warnings.h"
 #include "cli/memory_file.h"
+#include "cli/option_checks.h"
 #include "cli/run_summary.h"
 #include "cli/scenario.h"
 #include "cli/sweep/episode_table.h"
@@ -68,9 +69,10 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("scenario", options->scenario,
                   "Scenario file (YAML); without it the default scenario shipped in assets")
       ->transform(AssetArgument());
-  cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)");
+  cmd->add_option("--seed", options->seed, "Episode seed (overrides the scenario's)")
+      ->check(SeedValue("--seed"));
   cmd->add_option("--duration", options->duration_s, "Simulated duration in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn("--duration", 1e-3, kMaxDurationS, "s"));
   cmd->add_option("--out", options->out, "Output folder for the files above")
       ->capture_default_str();
   cmd->add_option("--policy", options->policy,

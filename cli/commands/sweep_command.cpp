@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/asset_argument.h"
+#include "cli/option_checks.h"
 #include "cli/sweep/sweep_runner.h"
 #include "cli/sweep/sweep_spec.h"
 #include "common/atomic_file.h"
@@ -67,7 +68,7 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
       ->required()
       ->transform(AssetArgument());
   cmd->add_option("--jobs,-j", options->jobs, "Episodes run in parallel (one thread each)")
-      ->check(CLI::Range(1, 1024))
+      ->check(WholeNumberIn("--jobs", 1, 1024))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Output folder; run the same command again to resume")
       ->capture_default_str();
@@ -77,7 +78,7 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--traces", options->traces, "Keep every row's trace.csv/events.csv/run.json");
   cmd->add_option("--wall-limit", options->wall_limit_s,
                   "Wall-time limit per episode in seconds: past it the row fails")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn("--wall-limit", 1e-6, 1e7, "s"));
   cmd->callback([options, &context] {
     const SweepSpec spec = LoadSweepSpec(options->spec);
     SweepOptions run;

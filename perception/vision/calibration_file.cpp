@@ -8,26 +8,71 @@
 
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/input_limits.h"
+#include "common/message_text.h"
+#include "common/xml_outline.h"
 
 namespace kitchensim::perception {
 namespace {
+
+// Bounds far outside any real camera, inside what OpenCV's remapping and rectification can
+// allocate and compute with.
+constexpr int kMaxImageSidePx = 65536;
+constexpr double kMaxFocalPx = 1e7;
+constexpr double kMaxPrincipalPointPx = 1e6;
+constexpr double kMaxDistortion = 1e3;
+// a baseline given in millimetres passes, with a note (NoteMillimetres)
+constexpr double kMaxBaselineM = 1e4;
+constexpr int kMaxMatrixSide = 16;
+
+// OpenCV's FileStorage parsers recurse per level too, and say where they stopped only as
+// "(LINE)" inside their message: the nesting is checked first, and the line taken from there.
+void CheckNesting(const std::string& text, bool xml, bool json, const std::string& file) {
+  if (xml) {
+    internal::XmlOutline::Scan(text, file);
+  } else if (json) {
+    CheckBracketNesting(text, file, "[{", "]}");
+  } else {
+    CheckYamlNesting(text, file);
+  }
+}
+
+int LineInOpenCvMessage(const std::string& message, int lines_prepended) {
+  const std::size_t open = message.find('(');
+  const std::size_t close = open == std::string::npos ? open : message.find(')', open);
+  if (close == std::string::npos || close == open + 1) return 0;
+  int line = 0;
+  for (std::size_t i = open + 1; i < close; ++i) {
+    if (message[i] < '0' || message[i] > '9' || line > 100'000'000) return 0;
+    line = line * 10 + (message[i] - '0');
+  }
+  return std::max(0, line - lines_prepended);
+}
 
 // A FileStorage opened from a file's text, which remembers the text so that errors can name
 // the line of a key (FileStorage itself reports no line numbers for YAML).
 class CalibrationReader {
  public:
   explicit CalibrationReader(const std::filesystem::path& path) : file_(path.string()) {
-    text_ = ReadFile(path);
+    text_ = ReadInputFile(path, limits::kMaxTextBytes, "calibration");
     std::string to_parse = text_;
     const std::size_t first = to_parse.find_first_not_of(" \t\r\n");
-    const bool xml_or_json =
-        first != std::string::npos && (to_parse[first] == '<' || to_parse[first] == '{');
+    const bool xml = first != std::string::npos && to_parse[first] == '<';
+    const bool json = first != std::string::npos && to_parse[first] == '{';
+    CheckNesting(text_, xml, json, file_);
     // OpenCV's in-memory reader insists on the directive that its writer always emits
-    if (!xml_or_json && to_parse.rfind("%YAML", 0) != 0) to_parse = "%YAML:1.0\n" + to_parse;
+    int prepended = 0;
+    if (!xml && !json && to_parse.rfind("%YAML", 0) != 0) {
+      to_parse = "%YAML:1.0\n" + to_parse;
+      prepended = 1;
+    }
     try {
       storage_.open(to_parse, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     } catch (const cv::Exception& e) {
-      throw InputError(file_, 0, "", "not a readable OpenCV FileStorage file: " + e.err);
+      // OpenCV's parsers pass "(LINE): what" where its error() expects the function name
+      const std::string& where = e.func.find("): ") != std::string::npos ? e.func : e.err;
+      throw InputError(file_, LineInOpenCvMessage(where, prepended), "",
+                       "not a readable OpenCV FileStorage file: " + OpenCvReason(where));
     }
     if (!storage_.isOpened() || !storage_.root().isMap()) {
       throw InputError(file_, 0, "", "not an OpenCV FileStorage map of calibration keys");
@@ -53,6 +98,12 @@ class CalibrationReader {
     return 0;
   }
 
+  // OpenCV's message after its "(LINE): " prefix, made printable.
+  static std::string OpenCvReason(const std::string& err) {
+    const std::size_t colon = err.find("): ");
+    return EscapeInput(colon == std::string::npos ? err : err.substr(colon + 3), 200);
+  }
+
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
     throw InputError(file_, key.empty() ? 0 : LineOf(key), key, message);
   }
@@ -71,13 +122,17 @@ class CalibrationReader {
     if (node.empty()) Fail(key, "missing key (expected a positive integer)");
     if (!node.isInt()) Fail(key, "expected a positive integer");
     const int value = static_cast<int>(node);
-    if (value <= 0) Fail(key, "expected a positive integer, found " + std::to_string(value));
+    if (value <= 0 || value > kMaxImageSidePx) {
+      Fail(key, "expected an image size in [1, " + std::to_string(kMaxImageSidePx) +
+                    "] px, found " + std::to_string(value));
+    }
     return value;
   }
 
   cv::Mat ReadMatrix(const std::string& key) const {
     const cv::FileNode node = storage_[key];
     if (node.empty()) Fail(key, "missing key (expected an !!opencv-matrix)");
+    CheckMatrixShape(node, key);
     cv::Mat matrix;
     if (node.isMap() && node["dt"].empty() && !node["data"].empty()) {
       matrix = ReadRosMatrix(key, node);
@@ -85,7 +140,8 @@ class CalibrationReader {
       try {
         node >> matrix;
       } catch (const cv::Exception& e) {
-        Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data: " + e.err);
+        Fail(key,
+             "expected an !!opencv-matrix with rows, cols, dt and data: " + OpenCvReason(e.err));
       }
     }
     if (matrix.empty()) Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data");
@@ -98,6 +154,25 @@ class CalibrationReader {
       }
     }
     return as_double;
+  }
+
+  // OpenCV allocates rows x cols before it reads the data: "cols: 1e9" (or a fuzzer's "T:5",
+  // read as a huge number) asked for gigabytes. Calibration matrices are at most 3x3 or 1x14.
+  void CheckMatrixShape(const cv::FileNode& node, const std::string& key) const {
+    if (!node.isMap()) Fail(key, "expected an !!opencv-matrix with rows, cols, dt and data");
+    const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+    if (!rows.isInt() || !cols.isInt() || !data.isSeq()) {
+      Fail(key, "expected an !!opencv-matrix with whole numbers rows and cols and a list data");
+    }
+    const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+    if (r < 1 || r > kMaxMatrixSide || c < 1 || c > kMaxMatrixSide) {
+      Fail(key, "expected rows and cols in [1, " + std::to_string(kMaxMatrixSide) + "], found " +
+                    std::to_string(r) + " x " + std::to_string(c));
+    }
+    if (data.size() != static_cast<std::size_t>(r) * static_cast<std::size_t>(c)) {
+      Fail(key, "expected rows x cols = " + std::to_string(r * c) + " numbers in data, found " +
+                    std::to_string(data.size()));
+    }
   }
 
   static std::string SizeText(const cv::Mat& m) {
@@ -135,6 +210,11 @@ class CalibrationReader {
     auto dist = cv::Vec<double, CameraModel::kDistortionTerms>::all(0.0);
     for (std::size_t i = 0; i < n; ++i) {
       dist[static_cast<int>(i)] = m.at<double>(static_cast<int>(i));
+      if (std::abs(dist[static_cast<int>(i)]) > kMaxDistortion) {
+        Fail(key, "expected distortion coefficients in " +
+                      FormatRange(-kMaxDistortion, kMaxDistortion, "") + ", found " +
+                      FormatNumber(dist[static_cast<int>(i)]));
+      }
     }
     return dist;
   }
@@ -149,16 +229,27 @@ class CalibrationReader {
       Fail("image_size", "expected [width, height] in pixels");
     }
     const cv::Size size(static_cast<int>(node[0]), static_cast<int>(node[1]));
-    if (size.width <= 0 || size.height <= 0) Fail("image_size", "expected positive sizes");
+    if (size.width <= 0 || size.height <= 0 || size.width > kMaxImageSidePx ||
+        size.height > kMaxImageSidePx) {
+      Fail("image_size", "expected [width, height] in [1, " + std::to_string(kMaxImageSidePx) +
+                             "] px, found [" + std::to_string(size.width) + ", " +
+                             std::to_string(size.height) + "]");
+    }
     return size;
   }
 
   void CheckIntrinsics(const CameraModel& model, const std::string& key) const {
     const cv::Matx33d& K = model.K;
-    if (!(K(0, 0) > 0.0) || !(K(1, 1) > 0.0)) {
-      std::ostringstream found;
-      found << "expected positive focal lengths fx, fy, found " << K(0, 0) << ", " << K(1, 1);
-      Fail(key, found.str());
+    if (!(K(0, 0) > 0.0) || !(K(1, 1) > 0.0) || K(0, 0) > kMaxFocalPx || K(1, 1) > kMaxFocalPx) {
+      Fail(key, "expected focal lengths fx, fy in (0, " + FormatNumber(kMaxFocalPx) +
+                    "] px, found " + FormatNumber(K(0, 0)) + ", " + FormatNumber(K(1, 1)));
+    }
+    if (std::abs(K(0, 1)) > kMaxFocalPx || std::abs(K(0, 2)) > kMaxPrincipalPointPx ||
+        std::abs(K(1, 2)) > kMaxPrincipalPointPx) {
+      Fail(key, "expected a skew within " + FormatNumber(kMaxFocalPx) +
+                    " px and a principal point within " + FormatNumber(kMaxPrincipalPointPx) +
+                    " px of the origin, found s " + FormatNumber(K(0, 1)) + ", cx " +
+                    FormatNumber(K(0, 2)) + ", cy " + FormatNumber(K(1, 2)));
     }
     if (K(1, 0) != 0.0 || K(2, 0) != 0.0 || K(2, 1) != 0.0 || K(2, 2) != 1.0) {
       Fail(key, "expected the intrinsics form [fx s cx; 0 fy cy; 0 0 1]");
@@ -174,8 +265,8 @@ class CalibrationReader {
     if (model != "plumb_bob" && model != "radtan" && model != "rational_polynomial") {
       Fail("distortion_model",
            "expected plumb_bob or rational_polynomial (OpenCV's k1, k2, p1, p2, k3[, k4, k5, "
-           "k6]), found '" +
-               model + "'");
+           "k6]), found " +
+               QuoteInput(model));
     }
   }
 
@@ -278,6 +369,16 @@ void CheckRotation(const CalibrationReader& reader, const std::string& key, cons
   }
 }
 
+// A stereo baseline: not zero, and not so long that triangulation means nothing.
+void CheckBaseline(const CalibrationReader& reader, const std::string& key, const cv::Vec3d& T,
+                   const std::string& expected) {
+  const double b = cv::norm(T);
+  if (!(b > 1e-6) || b > kMaxBaselineM) {
+    reader.Fail(key, "expected " + expected + " in (0, " + FormatNumber(kMaxBaselineM) +
+                         "] m, found " + FormatNumber(b) + " m");
+  }
+}
+
 std::string VectorText(const cv::Vec3d& v) {
   std::ostringstream out;
   out << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
@@ -375,10 +476,8 @@ StereoCameraModel LoadRosPair(const CalibrationSet& set, const CalibrationOption
   const RosCamera& b = cameras[1];
   const cv::Matx33d R = b.R_rect.t() * a.R_rect;
   const cv::Vec3d T = -(b.R_rect.t() * (b.t_rect - a.t_rect));
-  if (cv::norm(T) <= 1e-6) {
-    set.readers()[1].Fail("projection_matrix",
-                          "expected the right camera's Tx = -fx' * baseline, found no baseline");
-  }
+  CheckBaseline(set.readers()[1], "projection_matrix", T,
+                "the right camera's Tx = -fx' * baseline with a baseline");
   return OrderPair(a.model, b.model, R, T, options.order, notes);
 }
 
@@ -428,7 +527,7 @@ StereoCameraModel LoadStereoCameraModel(const std::vector<std::filesystem::path>
     const cv::Matx33d R = set.With("R").ReadMatx33("R");
     CheckRotation(set.With("R"), "R", R);
     const cv::Vec3d T = set.With("T").ReadVec3("T");
-    if (cv::norm(T) <= 1e-6) set.Fail("T", "expected a non-zero baseline");
+    CheckBaseline(set.With("T"), "T", T, "a baseline");
     model = OrderPair(camera1, camera2, R, T, options.order, said);
   }
   NoteMillimetres(model, said);

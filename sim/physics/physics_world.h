@@ -77,6 +77,7 @@ class PhysicsWorld {
   bool RobotTouchesADynamicBody() const;
   void UpdateWorldPoses();
   void DetectImpacts();
+  void StopCompoundBodiesAtSurfacesPassed();
 
   const Scene& scene_;
   PhysicsConfig config_;
