@@ -25,26 +25,16 @@ using testing_support::Transitions;
 
 const fs::path kScenarios = fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios";
 
-// trace.csv as columns of numbers (NaN where a cell is empty or not a number).
-std::map<std::string, std::vector<double>> ReadTrace(const fs::path& csv) {
-  std::istringstream in(ReadFile(csv));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (!std::getline(row, cell, ',')) cell.clear();
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      columns[names[i]].push_back(end != cell.c_str() ? v : std::nan(""));
+// Columns of trace.csv as numbers (NaN where a cell is empty).
+std::map<std::string, std::vector<double>> ReadTrace(const fs::path& csv,
+                                                     const std::vector<std::string>& wanted) {
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [name, cells] : testing_support::TraceColumns(csv, wanted)) {
+    for (const std::string& cell : cells) {
+      out[name].push_back(cell.empty() ? std::nan("") : std::stod(cell));
     }
   }
-  return columns;
+  return out;
 }
 
 bool Fired(const std::vector<std::string>& transitions, const std::string& name) {
@@ -69,7 +59,8 @@ Episode RunEpisode(const std::string& scenario) {
 // The fixture's top is at 0.96 m and the can is 0.122 m tall: standing on it, its centre is at
 // 1.021 m. The place point is the fixture's centre; the block leaves 2.7 cm to each side.
 void ExpectOnTheFixture(const fs::path& dir) {
-  auto trace = ReadTrace(dir / "trace.csv");
+  auto trace =
+      ReadTrace(dir / "trace.csv", {"target_true_x_m", "target_true_y_m", "target_true_z_m"});
   EXPECT_NEAR(trace.at("target_true_x_m").back(), 0.72, 0.015);
   EXPECT_NEAR(trace.at("target_true_y_m").back(), -0.25, 0.015);
   EXPECT_NEAR(trace.at("target_true_z_m").back(), 0.96 + 0.061, 0.005);
@@ -88,7 +79,9 @@ TEST(AssemblyTest, TheCellCamerasAndTheWristSuperviseTheInsert) {
   EXPECT_FALSE(Fired(e.transitions, "grasped_steady"));
   ExpectOnTheFixture(e.dir);
 
-  auto trace = ReadTrace(e.dir / "trace.csv");
+  auto trace = ReadTrace(e.dir / "trace.csv",
+                         {"insert_with_cell_cameras_E", "insert_with_cell_cameras_memory",
+                          "cell_camera_left_E", "cell_camera_right_E", "wrist_force_torque_E"});
   const auto& E = trace.at("insert_with_cell_cameras_E");
   const auto& m = trace.at("insert_with_cell_cameras_memory");
   const auto& left = trace.at("cell_camera_left_E");
@@ -115,7 +108,7 @@ TEST(AssemblyTest, OneCellCameraCarriesTheColumnAlone) {
   ASSERT_EQ(e.exit_code, 0) << e.out;
   EXPECT_TRUE(Fired(e.transitions, "inserted"));
   ExpectOnTheFixture(e.dir);
-  auto trace = ReadTrace(e.dir / "trace.csv");
+  auto trace = ReadTrace(e.dir / "trace.csv", {"cell_camera_left_E", "insert_with_cell_cameras_E"});
   const auto& left = trace.at("cell_camera_left_E");
   // down: 0 where it renders, empty where nothing reads it
   EXPECT_TRUE(std::all_of(left.begin(), left.end(), [](double q) { return !(q > 0.0); }));

@@ -54,30 +54,6 @@ double LastValue(const fs::path& trace_csv, const std::string& column) {
   return 0.0;
 }
 
-// Every row's cells of some columns of trace.csv, by column name.
-std::map<std::string, std::vector<std::string>> Columns(const fs::path& trace_csv,
-                                                        const std::vector<std::string>& wanted) {
-  std::istringstream in(ReadFile(trace_csv));
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream h(header);
-  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
-  std::map<std::string, std::vector<std::string>> out;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream l(line);
-    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
-    cells.resize(names.size());
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (std::find(wanted.begin(), wanted.end(), names[i]) != wanted.end()) {
-        out[names[i]].push_back(cells[i]);
-      }
-    }
-  }
-  return out;
-}
-
 // Render on demand: while no skill can read the palm camera (the arm carries the can to B: no
 // approach is active or an alternative) it renders nothing and its trace columns are empty, not
 // stale; while the palm approach runs they are filled. The task still reaches B.
@@ -89,8 +65,9 @@ TEST(ScenarioTest, ACameraNoSkillReadsRendersNothingAndLeavesItsColumnsEmpty) {
              &out),
       0)
       << out;
-  const auto c = Columns(dir / "trace.csv", {"active_skill", "palm_camera_av", "palm_camera_E",
-                                             "palm_camera_est_x_m", "palm_camera_occluded"});
+  const auto c = testing_support::TraceColumns(
+      dir / "trace.csv", {"active_skill", "palm_camera_av", "palm_camera_E", "palm_camera_est_x_m",
+                          "palm_camera_occluded"});
   ASSERT_EQ(c.size(), 5u);
   int palm_rows = 0, dark_rows = 0;
   for (std::size_t row = 0; row < c.at("active_skill").size(); ++row) {
