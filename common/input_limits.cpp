@@ -82,6 +82,14 @@ void CheckInputSize(std::string_view text, const std::string& file, std::size_t 
   if (text.size() > max_bytes) TooLarge(file, text.size(), max_bytes, what);
 }
 
+void CheckNoNulByte(std::string_view text, const std::string& file, std::string_view what) {
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string_view::npos) return;
+  const auto line = 1 + std::count(text.begin(), text.begin() + nul, '\n');
+  throw InputError(file, static_cast<int>(line), "",
+                   "a NUL byte: a " + std::string(what) + " file of this kind is text");
+}
+
 void CheckYamlNesting(std::string_view text, const std::string& file, int max_depth) {
   YamlScan s;
   int line_number = 0;

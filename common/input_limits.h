@@ -31,6 +31,11 @@ std::string ReadInputFile(const std::filesystem::path& path, std::size_t max_byt
 void CheckInputSize(std::string_view text, const std::string& file, std::size_t max_bytes,
                     std::string_view what);
 
+/// Text formats (YAML, XML, JSON, OBJ) never hold a NUL byte, and some parsers mis-measure a
+/// buffer that does (OpenCV's in-memory FileStorage, assimp's OBJ reader).
+/// @throws InputError `file:line: ...` at the first NUL byte, naming `what` ("calibration").
+void CheckNoNulByte(std::string_view text, const std::string& file, std::string_view what);
+
 /// The nesting depth of YAML text as yaml-cpp's recursive parser will meet it: block
 /// collections by indentation, compact "- - x" sequences, and flow [ ] { } brackets (outside
 /// quoted scalars and comments). An overestimate at worst, never an underestimate.

@@ -11,6 +11,7 @@
 #include "common/input_limits.h"
 #include "common/message_text.h"
 #include "common/xml_outline.h"
+#include "common/yaml_node.h"
 
 namespace kitchensim::perception {
 namespace {
@@ -27,13 +28,24 @@ constexpr int kMaxMatrixSide = 16;
 
 // OpenCV's FileStorage parsers recurse per level too, and say where they stopped only as
 // "(LINE)" inside their message: the nesting is checked first, and the line taken from there.
-void CheckNesting(const std::string& text, bool xml, bool json, const std::string& file) {
+// YAML goes through yaml-cpp first, which names the line of a syntax error and rejects a key
+// given twice; and only a map goes on to OpenCV, whose YAML reader loops for ever on some
+// documents whose root is not one (a scalar "----x" running on to a "-"; found by
+// fuzz_calibration). OpenCV's "%YAML:1.0" directive is not YAML 1.2's "%YAML 1.0": it is
+// dropped, keeping the line numbers.
+void CheckStructure(const std::string& text, bool xml, bool json, const std::string& file) {
   if (xml) {
     internal::XmlOutline::Scan(text, file);
   } else if (json) {
     CheckBracketNesting(text, file, "[{", "]}");
   } else {
-    CheckYamlNesting(text, file);
+    const bool directive = text.rfind("%YAML:", 0) == 0;
+    const std::size_t end = directive ? text.find('\n') : 0;
+    const YamlNode root =
+        YamlNode::LoadString(end == std::string::npos ? "" : text.substr(end), file);
+    if (!root.IsMap()) {
+      throw InputError(file, root.line(), "", "not an OpenCV FileStorage map of calibration keys");
+    }
   }
 }
 
@@ -59,7 +71,10 @@ class CalibrationReader {
     const std::size_t first = to_parse.find_first_not_of(" \t\r\n");
     const bool xml = first != std::string::npos && to_parse[first] == '<';
     const bool json = first != std::string::npos && to_parse[first] == '{';
-    CheckNesting(text_, xml, json, file_);
+    // OpenCV's in-memory reader measures its buffer up to a NUL byte and then reads past it
+    // (std::length_error inside FileStorage, found by fuzz_calibration)
+    CheckNoNulByte(text_, file_, "calibration");
+    CheckStructure(text_, xml, json, file_);
     // OpenCV's in-memory reader insists on the directive that its writer always emits
     int prepended = 0;
     if (!xml && !json && to_parse.rfind("%YAML", 0) != 0) {
@@ -73,6 +88,12 @@ class CalibrationReader {
       const std::string& where = e.func.find("): ") != std::string::npos ? e.func : e.err;
       throw InputError(file_, LineInOpenCvMessage(where, prepended), "",
                        "not a readable OpenCV FileStorage file: " + OpenCvReason(where));
+    } catch (const std::length_error&) {
+      // OpenCV's YAML reader sizes a key of zero characters (" :" at a line's start) as -3 bytes
+      // and asks std::string for that much (found by fuzz_calibration)
+      throw InputError(file_, 0, "",
+                       "not a readable OpenCV FileStorage file: OpenCV's parser failed on it "
+                       "(an empty key?)");
     }
     if (!storage_.isOpened() || !storage_.root().isMap()) {
       throw InputError(file_, 0, "", "not an OpenCV FileStorage map of calibration keys");

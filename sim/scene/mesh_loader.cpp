@@ -66,12 +66,7 @@ void CheckMeshFile(const std::filesystem::path& path, const std::string& ext) {
   const std::string bytes = ReadInputFile(path, limits::kMaxMeshBytes, "mesh");
   // OBJ, glTF and COLLADA are text: a NUL byte is never one of theirs, and assimp's OBJ reader
   // leaks the faces it has built when a line ends in one (found by fuzz_mesh)
-  if (const std::size_t nul = bytes.find('\0');
-      nul != std::string::npos && (ext == ".obj" || ext == ".gltf" || ext == ".dae")) {
-    const auto line = 1 + std::count(bytes.begin(), bytes.begin() + nul, '\n');
-    throw InputError(file, static_cast<int>(line), "",
-                     "a NUL byte in a text mesh file (" + ext.substr(1) + " is text)");
-  }
+  if (ext == ".obj" || ext == ".gltf" || ext == ".dae") CheckNoNulByte(bytes, file, "mesh");
   if (ext == ".gltf") {
     CheckBracketNesting(bytes, file, "[{", "]}");
   } else if (ext == ".dae") {
