@@ -15,6 +15,7 @@ struct Outcome {
   bool known = false;
   bool success = false;
   double time_s = 0.0;
+  double place_error_m = 0.0;  // of a completed episode
 };
 
 // Per episode index: the drawn parameter values and each policy's outcome.
@@ -86,6 +87,7 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
   };
   const std::size_t outcome_col = column(kOutcomeColumn);
   const std::size_t time_col = column(kTimeColumn);
+  const std::size_t place_error_col = column(kPlaceErrorColumn);
   const std::size_t first_param = 3;
 
   std::map<std::int64_t, EpisodeOutcomes> episodes;
@@ -99,7 +101,7 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
     const auto p = static_cast<std::size_t>(
         std::find(spec.policies.begin(), spec.policies.end(), r.policy) - spec.policies.begin());
     e.by_policy[p] = {true, r.fields[outcome_col] == kSuccessOutcome,
-                      NumberOrZero(r.fields[time_col])};
+                      NumberOrZero(r.fields[time_col]), NumberOrZero(r.fields[place_error_col])};
   }
 
   struct Scope {
@@ -116,14 +118,36 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
     }
   }
 
-  std::string out = CsvRow({"parameter", "bin", "bin_lo", "bin_hi", "policy", "episodes",
-                            "successes", "success_rate", "success_lo95", "success_hi95",
-                            "median_time_s", "median_time_lo95", "median_time_hi95", "baseline",
-                            "diff_vs_baseline", "baseline_only", "policy_only", "mcnemar_p"});
+  std::string out = CsvRow({"parameter",
+                            "bin",
+                            "bin_lo",
+                            "bin_hi",
+                            "policy",
+                            "episodes",
+                            "successes",
+                            "success_rate",
+                            "success_lo95",
+                            "success_hi95",
+                            "median_time_s",
+                            "median_time_lo95",
+                            "median_time_hi95",
+                            "baseline",
+                            "diff_vs_baseline",
+                            "baseline_only",
+                            "policy_only",
+                            "mcnemar_p",
+                            "median_place_error_m",
+                            "both_completed",
+                            "median_time_diff_s",
+                            "time_wilcoxon_p",
+                            "median_place_error_diff_m",
+                            "place_error_wilcoxon_p"});
   for (const Scope& scope : scopes) {
     for (std::size_t p = 0; p < spec.policies.size(); ++p) {
       long n = 0, successes = 0, n_base = 0, b = 0, c = 0;
-      std::vector<double> times;
+      std::vector<double> times, place_errors;
+      // paired, over the episodes both completed: (policy - baseline)
+      std::vector<double> time_diffs, place_error_diffs;
       for (const std::int64_t index : scope.bin.episodes) {
         const EpisodeOutcomes& e = episodes.at(index);
         const Outcome& o = e.by_policy[p];
@@ -133,11 +157,16 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
         if (o.success) {
           ++successes;
           times.push_back(o.time_s);
+          place_errors.push_back(o.place_error_m);
         }
         if (p > 0 && base.known) {
           ++n_base;
           b += (base.success && !o.success) ? 1 : 0;
           c += (!base.success && o.success) ? 1 : 0;
+          if (base.success && o.success) {
+            time_diffs.push_back(o.time_s - base.time_s);
+            place_error_diffs.push_back(o.place_error_m - base.place_error_m);
+          }
         }
       }
       std::vector<std::string> f = {
@@ -163,6 +192,16 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
         const double diff = static_cast<double>(c - b) / static_cast<double>(n_base);
         f.insert(f.end(), {spec.policies[0], FormatDouble(diff), std::to_string(b),
                            std::to_string(c), FormatDouble(McNemarP(b, c))});
+      }
+      f.push_back(place_errors.empty() ? "" : FormatDouble(Median(place_errors)));
+      if (p == 0 || n_base == 0) {
+        f.insert(f.end(), {"", "", "", "", ""});
+      } else {
+        f.push_back(std::to_string(time_diffs.size()));
+        for (const std::vector<double>* diffs : {&time_diffs, &place_error_diffs}) {
+          f.push_back(diffs->empty() ? "" : FormatDouble(Median(*diffs)));
+          f.push_back(diffs->empty() ? "" : FormatDouble(WilcoxonSignedRankP(*diffs)));
+        }
       }
       out += CsvRow(f);
     }

@@ -26,6 +26,12 @@ inline constexpr int kBootstrapResamples = 1000;
 ///                                         paired against the first policy of the spec:
 ///                                         success rate difference, discordant counts b and c,
 ///                                         McNemar's p (empty for the baseline itself)
+///   median_place_error_m                  over successful episodes
+///   both_completed, median_time_diff_s, time_wilcoxon_p, median_place_error_diff_m,
+///   place_error_wilcoxon_p                paired against the first policy over the episodes
+///                                         both completed: the median of (policy - baseline)
+///                                         and Wilcoxon's signed-rank p, for the time and the
+///                                         place error (empty for the baseline itself)
 /// Depends only on the rows and the spec, so a merged sweep gives the same bytes as one run.
 std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>& rows);
 

@@ -42,7 +42,7 @@ const std::vector<SummaryColumn>& EpisodeSummaryColumns() {
       {"switches", [](const EpisodeSummary& s) { return TaskCount(s, s.switches); }},
       {"corrections", [](const EpisodeSummary& s) { return TaskCount(s, s.corrections); }},
       {"collisions", [](const EpisodeSummary& s) { return TaskCount(s, s.collisions); }},
-      {"place_error_m", [](const EpisodeSummary& s) { return FormatOptional(s.place_error_m); }},
+      {kPlaceErrorColumn, [](const EpisodeSummary& s) { return FormatOptional(s.place_error_m); }},
       // the scenario's own random draws (name=value;...), one column whatever their number
       {"scenario_draws",
        [](const EpisodeSummary& s) {

@@ -26,6 +26,7 @@ const std::vector<SummaryColumn>& EpisodeSummaryColumns();
 inline constexpr const char* kOutcomeColumn = "outcome";
 inline constexpr const char* kSuccessOutcome = "completed";
 inline constexpr const char* kTimeColumn = "sim_time_s";
+inline constexpr const char* kPlaceErrorColumn = "place_error_m";
 
 /// The header fields of episodes.csv for a sweep.
 std::vector<std::string> EpisodeHeader(const SweepSpec& spec);

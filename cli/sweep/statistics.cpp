@@ -68,4 +68,46 @@ double McNemarP(long b, long c) {
   return std::erfc(std::sqrt(chi2 / 2.0));
 }
 
+double WilcoxonSignedRankP(const std::vector<double>& differences) {
+  std::vector<double> d;
+  for (const double x : differences) {
+    if (x != 0.0) d.push_back(x);
+  }
+  const auto n = static_cast<long>(d.size());
+  if (n == 0) return 1.0;
+  std::sort(d.begin(), d.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  // mean ranks over runs of equal |d|; W+ and the tie correction
+  double w_plus = 0.0;
+  double ties = 0.0;  // sum of t^3 - t
+  for (long i = 0; i < n;) {
+    long j = i;
+    while (j + 1 < n && std::abs(d[j + 1]) == std::abs(d[i])) ++j;
+    const double rank = 0.5 * static_cast<double>(i + j + 2);
+    for (long k = i; k <= j; ++k) w_plus += d[k] > 0.0 ? rank : 0.0;
+    const auto t = static_cast<double>(j - i + 1);
+    ties += t * t * t - t;
+    i = j + 1;
+  }
+  const double nd = static_cast<double>(n);
+  const double mean = nd * (nd + 1.0) / 4.0;
+  if (n <= kWilcoxonExactMaxPairs && ties == 0.0) {
+    // ways[s]: the sign patterns whose positive ranks sum to s
+    const long max_sum = n * (n + 1) / 2;
+    std::vector<double> ways(static_cast<std::size_t>(max_sum + 1), 0.0);
+    ways[0] = 1.0;
+    for (long r = 1; r <= n; ++r) {
+      for (long s = max_sum; s >= r; --s) ways[s] += ways[s - r];
+    }
+    // W+ is symmetric about its mean: the smaller tail is the one on the side of W+
+    const auto w = static_cast<long>(std::lround(std::min(w_plus, 2.0 * mean - w_plus)));
+    double tail = 0.0;
+    for (long s = 0; s <= w; ++s) tail += ways[s];
+    return std::min(1.0, 2.0 * tail * std::pow(0.5, nd));
+  }
+  const double variance = nd * (nd + 1.0) * (2.0 * nd + 1.0) / 24.0 - ties / 48.0;
+  if (variance <= 0.0) return 1.0;
+  const double z = std::max(0.0, std::abs(w_plus - mean) - 0.5) / std::sqrt(variance);
+  return std::erfc(z / std::sqrt(2.0));
+}
+
 }  // namespace kitchensim::cli

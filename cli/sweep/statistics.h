@@ -38,4 +38,17 @@ inline constexpr long kMcNemarExactMaxPairs = 25;
 /// continuity correction. b + c = 0 gives 1.
 double McNemarP(long b, long c);
 
+/// Difference count up to which WilcoxonSignedRankP counts the exact distribution.
+inline constexpr long kWilcoxonExactMaxPairs = 25;
+
+/// Two-sided p of Wilcoxon's signed-rank test (Wilcoxon 1945) on paired differences, e.g. one
+/// policy's task time minus the baseline's over the episodes both completed. Zero differences
+/// are dropped (Wilcoxon's convention) and tied |d| share their mean rank; the statistic is W+,
+/// the rank sum of the positive differences. Exact for at most kWilcoxonExactMaxPairs nonzero
+/// differences without ties (W+'s distribution counted over the 2^n equally likely sign
+/// patterns), else the normal approximation: mean n(n+1)/4, variance n(n+1)(2n+1)/24 less
+/// sum(t^3 - t)/48 over the groups of t tied |d|, continuity correction 0.5. No nonzero
+/// difference gives 1.
+double WilcoxonSignedRankP(const std::vector<double>& differences);
+
 }  // namespace kitchensim::cli

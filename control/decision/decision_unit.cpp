@@ -142,8 +142,8 @@ std::vector<char> DecisionUnit::ReadPlaces(const petri::Marking& marking) const 
 }
 
 // The alternatives of one group that the decision compares: the highest priority's, optional
-// switches only once their place has been held for their dwell time, and not the ones a policy
-// excludes while another remains.
+// switches only once their place has been held for their dwell time, never a switch into a place
+// a policy excludes, and no other way into one while another remains.
 std::vector<int> DecisionUnit::Alternatives(const std::vector<int>& group,
                                             const std::vector<PlaceScore>& scores,
                                             double time_s) const {
@@ -167,6 +167,12 @@ std::vector<int> DecisionUnit::Alternatives(const std::vector<int>& group,
     }
     return false;
   };
+  // a switch into an excluded place never competes (staying remains); a way on that the net
+  // demands drops out while another remains
+  choices.erase(
+      std::remove_if(choices.begin(), choices.end(),
+                     [&](int t) { return net.transitions()[t].optional_switch && excluded(t); }),
+      choices.end());
   if (std::any_of(choices.begin(), choices.end(), [&](int t) { return !excluded(t); })) {
     choices.erase(std::remove_if(choices.begin(), choices.end(), excluded), choices.end());
   }

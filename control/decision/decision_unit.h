@@ -55,7 +55,8 @@ std::vector<PlaceScore> ScorePlaces(const std::vector<int>& skill_of_place,
 /// other camera as an equal):
 /// - only the group's highest-priority transitions compete (a fixed priority the net states);
 /// - an optional switch competes once its place has been held for its min_dwell_s;
-/// - a policy's excluded alternatives drop out while another remains;
+/// - a policy's excluded places: a switch into one never competes, another way into one drops
+///   out while another remains (a fixed-sensor baseline never switches to the sensor it lacks);
 /// - when every alternative is an optional switch, staying in the current place is one more;
 ///   a guard that demands leaving (a goal, an occlusion, a sound) leaves staying out;
 /// - one alternative and no staying: it fires (there is nothing to decide);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace kitchensim::cli {
 namespace {
@@ -72,6 +74,50 @@ TEST(BootstrapTest, DeterministicAndAroundTheMedian) {
   const Interval constant = BootstrapMedianInterval({2.5, 2.5, 2.5}, c);
   EXPECT_EQ(constant.lo, 2.5);
   EXPECT_EQ(constant.hi, 2.5);
+}
+
+// Hollander and Wolfe (1973, p. 29), the depression scores before and after treatment that R's
+// wilcox.test documents: V = 40 for n = 9, one-sided p = 10/512 = 0.01953 (R prints 0.01953).
+TEST(WilcoxonTest, ExactOnTheHollanderWolfeDepressionData) {
+  const std::vector<double> x = {1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
+  const std::vector<double> y = {0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
+  std::vector<double> d, reversed;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    d.push_back(x[i] - y[i]);
+    reversed.push_back(y[i] - x[i]);
+  }
+  EXPECT_DOUBLE_EQ(WilcoxonSignedRankP(d), 20.0 / 512.0);
+  EXPECT_DOUBLE_EQ(WilcoxonSignedRankP(reversed), 20.0 / 512.0);
+}
+
+// The exact branch against a count over every one of the 2^n sign patterns.
+TEST(WilcoxonTest, ExactMatchesEnumeratingEverySignPattern) {
+  for (int n = 1; n <= 14; ++n) {
+    std::vector<double> d;
+    for (int i = 0; i < n; ++i) d.push_back((i % 3 == 0 ? -1.0 : 1.0) * (0.1 + 0.37 * i));
+    double w_plus = 0.0;  // |d| grows with i: the rank of d[i] is i + 1
+    for (int i = 0; i < n; ++i) w_plus += d[i] > 0 ? i + 1 : 0;
+    const double mean = n * (n + 1) / 4.0;
+    long extreme = 0;
+    for (std::uint32_t signs = 0; signs < (1u << n); ++signs) {
+      double w = 0.0;
+      for (int i = 0; i < n; ++i) w += (signs >> i) & 1u ? i + 1 : 0;
+      extreme += std::abs(w - mean) >= std::abs(w_plus - mean) ? 1 : 0;
+    }
+    EXPECT_NEAR(WilcoxonSignedRankP(d), std::ldexp(static_cast<double>(extreme), -n), 1e-12)
+        << "n = " << n;
+  }
+}
+
+TEST(WilcoxonTest, ZerosDroppedTiesByTheNormalApproximation) {
+  EXPECT_EQ(WilcoxonSignedRankP({}), 1.0);
+  EXPECT_EQ(WilcoxonSignedRankP({0.0, 0.0}), 1.0);
+  EXPECT_EQ(WilcoxonSignedRankP({0.0, 2.0, -1.0, 0.0}), WilcoxonSignedRankP({2.0, -1.0}));
+  // ten equal differences: W+ = 55, mean 27.5, variance 10*11*21/24 - (1000 - 10)/48 = 75.625,
+  // z = (55 - 27.5 - 0.5) / sqrt(75.625) = 3.1048, p = erfc(z / sqrt 2) = 0.001904
+  EXPECT_NEAR(WilcoxonSignedRankP(std::vector<double>(10, 1.0)), 0.001904, 5e-6);
+  // a sample symmetric about 0 is no evidence at all
+  EXPECT_NEAR(WilcoxonSignedRankP({-3.0, -2.0, -1.0, 1.0, 2.0, 3.0}), 1.0, 1e-12);
 }
 
 }  // namespace

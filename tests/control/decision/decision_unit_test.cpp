@@ -173,6 +173,21 @@ TEST(SwitchDecisionTest, LocalSwitchesOnlyWhenTheAlternativeHasHigherUtility) {
   EXPECT_TRUE(step.fire.empty());
 }
 
+// A fixed-sensor baseline (the task file's head-only) excludes the palm camera's place: its
+// switch never fires, however much better the palm camera looks, and staying remains.
+TEST(SwitchDecisionTest, ASwitchIntoAnExcludedPlaceNeverFires) {
+  const PetriNet net = petri::LoadNetString(kApproach, "approach.yaml");
+  DecisionUnit unit(net, {});
+  const Marking m = net.InitialMarking();
+  std::vector<PlaceScore> scores = ApproachScores(0.2, 1.0);
+  EXPECT_EQ(unit.Decide(m, {}, scores, 0.1).fire,
+            std::vector<int>{net.TransitionIndex("head_to_hand")});
+  scores[net.PlaceIndex("hand")].excluded = true;
+  const DecisionStep step = unit.Decide(m, {}, scores, 0.2);
+  EXPECT_TRUE(step.fire.empty());
+  for (const DecisionRecord& r : step.records) EXPECT_FALSE(r.fires());
+}
+
 // The approach with a corrective move: an occlusion of the stereo camera enables the lateral
 // move (a = 0.5), which competes with switching to the palm camera by E*a like any alternative.
 const char* kCorrection = R"(net: correction
