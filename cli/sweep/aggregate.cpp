@@ -78,9 +78,14 @@ std::vector<Bin> BinsOf(std::size_t parameter, bool numeric,
   return bins;
 }
 
-}  // namespace
+struct Scope {
+  std::string parameter;
+  Bin bin;
+};
 
-std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>& rows) {
+// Per episode index, every policy's outcome, from the rows of episodes.csv.
+std::map<std::int64_t, EpisodeOutcomes> ReadOutcomes(const SweepSpec& spec,
+                                                     const std::vector<EpisodeRecord>& rows) {
   const std::vector<std::string> header = EpisodeHeader(spec);
   const auto column = [&header](const char* name) {
     return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
@@ -89,7 +94,6 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
   const std::size_t time_col = column(kTimeColumn);
   const std::size_t place_error_col = column(kPlaceErrorColumn);
   const std::size_t first_param = 3;
-
   std::map<std::int64_t, EpisodeOutcomes> episodes;
   for (const EpisodeRecord& r : rows) {
     EpisodeOutcomes& e = episodes[r.index];
@@ -103,11 +107,12 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
     e.by_policy[p] = {true, r.fields[outcome_col] == kSuccessOutcome,
                       NumberOrZero(r.fields[time_col]), NumberOrZero(r.fields[place_error_col])};
   }
+  return episodes;
+}
 
-  struct Scope {
-    std::string parameter;
-    Bin bin;
-  };
+// All episodes, then each bin of each parameter.
+std::vector<Scope> Scopes(const SweepSpec& spec,
+                          const std::map<std::int64_t, EpisodeOutcomes>& episodes) {
   std::vector<Scope> scopes;
   Bin all{"all", "", "", {}};
   for (const auto& [index, e] : episodes) all.episodes.push_back(index);
@@ -117,7 +122,95 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
       scopes.push_back({spec.parameters[i].path, std::move(b)});
     }
   }
+  return scopes;
+}
 
+// One policy over one scope, and paired against the first policy.
+struct PolicyFigures {
+  long n = 0, successes = 0;
+  std::vector<double> times, place_errors;            // of its completed episodes
+  long n_base = 0, b = 0, c = 0;                      // both ran; discordant: only base, only this
+  std::vector<double> time_diffs, place_error_diffs;  // both completed: this - base
+};
+
+PolicyFigures Figures(const Scope& scope, std::size_t p,
+                      const std::map<std::int64_t, EpisodeOutcomes>& episodes) {
+  PolicyFigures f;
+  for (const std::int64_t index : scope.bin.episodes) {
+    const EpisodeOutcomes& e = episodes.at(index);
+    const Outcome& o = e.by_policy[p];
+    const Outcome& base = e.by_policy[0];
+    if (!o.known) continue;
+    ++f.n;
+    if (o.success) {
+      ++f.successes;
+      f.times.push_back(o.time_s);
+      f.place_errors.push_back(o.place_error_m);
+    }
+    if (p == 0 || !base.known) continue;
+    ++f.n_base;
+    f.b += (base.success && !o.success) ? 1 : 0;
+    f.c += (!base.success && o.success) ? 1 : 0;
+    if (base.success && o.success) {
+      f.time_diffs.push_back(o.time_s - base.time_s);
+      f.place_error_diffs.push_back(o.place_error_m - base.place_error_m);
+    }
+  }
+  return f;
+}
+
+std::string MedianOrEmpty(const std::vector<double>& values) {
+  return values.empty() ? "" : FormatDouble(Median(values));
+}
+
+std::vector<std::string> Row(const SweepSpec& spec, const Scope& scope, std::size_t p,
+                             const PolicyFigures& x) {
+  std::vector<std::string> f = {scope.parameter,
+                                scope.bin.name,
+                                scope.bin.lo,
+                                scope.bin.hi,
+                                spec.policies[p],
+                                std::to_string(x.n),
+                                std::to_string(x.successes)};
+  const Interval w = WilsonInterval(x.successes, x.n);
+  f.push_back(x.n > 0 ? FormatDouble(static_cast<double>(x.successes) / static_cast<double>(x.n))
+                      : "");
+  f.push_back(FormatDouble(w.lo));
+  f.push_back(FormatDouble(w.hi));
+  if (x.times.empty()) {
+    f.insert(f.end(), {"", "", ""});
+  } else {
+    RandomStream random(DeriveSeed(
+        spec.seed, "bootstrap/" + scope.parameter + "/" + scope.bin.name + "/" + spec.policies[p]));
+    const Interval m = BootstrapMedianInterval(x.times, random, kBootstrapResamples);
+    f.insert(f.end(), {FormatDouble(Median(x.times)), FormatDouble(m.lo), FormatDouble(m.hi)});
+  }
+  const bool paired = p > 0 && x.n_base > 0;
+  if (!paired) {
+    f.insert(f.end(), {p == 0 ? "" : spec.policies[0], "", "", "", ""});
+  } else {
+    // over the episodes both ran, (policy - baseline) success rate
+    const double diff = static_cast<double>(x.c - x.b) / static_cast<double>(x.n_base);
+    f.insert(f.end(), {spec.policies[0], FormatDouble(diff), std::to_string(x.b),
+                       std::to_string(x.c), FormatDouble(McNemarP(x.b, x.c))});
+  }
+  f.push_back(MedianOrEmpty(x.place_errors));
+  if (!paired) {
+    f.insert(f.end(), {"", "", "", "", ""});
+  } else {
+    f.push_back(std::to_string(x.time_diffs.size()));
+    for (const std::vector<double>* diffs : {&x.time_diffs, &x.place_error_diffs}) {
+      f.push_back(MedianOrEmpty(*diffs));
+      f.push_back(diffs->empty() ? "" : FormatDouble(WilcoxonSignedRankP(*diffs)));
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>& rows) {
+  const std::map<std::int64_t, EpisodeOutcomes> episodes = ReadOutcomes(spec, rows);
   std::string out = CsvRow({"parameter",
                             "bin",
                             "bin_lo",
@@ -142,68 +235,9 @@ std::string AggregateCsv(const SweepSpec& spec, const std::vector<EpisodeRecord>
                             "time_wilcoxon_p",
                             "median_place_error_diff_m",
                             "place_error_wilcoxon_p"});
-  for (const Scope& scope : scopes) {
+  for (const Scope& scope : Scopes(spec, episodes)) {
     for (std::size_t p = 0; p < spec.policies.size(); ++p) {
-      long n = 0, successes = 0, n_base = 0, b = 0, c = 0;
-      std::vector<double> times, place_errors;
-      // paired, over the episodes both completed: (policy - baseline)
-      std::vector<double> time_diffs, place_error_diffs;
-      for (const std::int64_t index : scope.bin.episodes) {
-        const EpisodeOutcomes& e = episodes.at(index);
-        const Outcome& o = e.by_policy[p];
-        const Outcome& base = e.by_policy[0];
-        if (!o.known) continue;
-        ++n;
-        if (o.success) {
-          ++successes;
-          times.push_back(o.time_s);
-          place_errors.push_back(o.place_error_m);
-        }
-        if (p > 0 && base.known) {
-          ++n_base;
-          b += (base.success && !o.success) ? 1 : 0;
-          c += (!base.success && o.success) ? 1 : 0;
-          if (base.success && o.success) {
-            time_diffs.push_back(o.time_s - base.time_s);
-            place_error_diffs.push_back(o.place_error_m - base.place_error_m);
-          }
-        }
-      }
-      std::vector<std::string> f = {
-          scope.parameter,   scope.bin.name,           scope.bin.lo, scope.bin.hi, spec.policies[p],
-          std::to_string(n), std::to_string(successes)};
-      const Interval w = WilsonInterval(successes, n);
-      f.push_back(n > 0 ? FormatDouble(static_cast<double>(successes) / static_cast<double>(n))
-                        : "");
-      f.push_back(FormatDouble(w.lo));
-      f.push_back(FormatDouble(w.hi));
-      if (times.empty()) {
-        f.insert(f.end(), {"", "", ""});
-      } else {
-        RandomStream random(DeriveSeed(spec.seed, "bootstrap/" + scope.parameter + "/" +
-                                                      scope.bin.name + "/" + spec.policies[p]));
-        const Interval m = BootstrapMedianInterval(times, random, kBootstrapResamples);
-        f.insert(f.end(), {FormatDouble(Median(times)), FormatDouble(m.lo), FormatDouble(m.hi)});
-      }
-      if (p == 0 || n_base == 0) {
-        f.insert(f.end(), {p == 0 ? "" : spec.policies[0], "", "", "", ""});
-      } else {
-        // paired: over the episodes both ran, (policy - baseline) success rate
-        const double diff = static_cast<double>(c - b) / static_cast<double>(n_base);
-        f.insert(f.end(), {spec.policies[0], FormatDouble(diff), std::to_string(b),
-                           std::to_string(c), FormatDouble(McNemarP(b, c))});
-      }
-      f.push_back(place_errors.empty() ? "" : FormatDouble(Median(place_errors)));
-      if (p == 0 || n_base == 0) {
-        f.insert(f.end(), {"", "", "", "", ""});
-      } else {
-        f.push_back(std::to_string(time_diffs.size()));
-        for (const std::vector<double>* diffs : {&time_diffs, &place_error_diffs}) {
-          f.push_back(diffs->empty() ? "" : FormatDouble(Median(*diffs)));
-          f.push_back(diffs->empty() ? "" : FormatDouble(WilcoxonSignedRankP(*diffs)));
-        }
-      }
-      out += CsvRow(f);
+      out += CsvRow(Row(spec, scope, p, Figures(scope, p, episodes)));
     }
   }
   return out;
