@@ -75,7 +75,7 @@ Eigen::Isometry3d ParsePose(const std::string& text) {
   return X_WB * X_BC;
 }
 
-void Run(const RenderOptions& o, CommandContext& context) {
+void CheckOutputExtensions(const RenderOptions& o) {
   CheckOutputExtension(o.out, "--out", {".png"}, "PNG");
   if (!o.depth.empty()) CheckOutputExtension(o.depth, "--depth", {".png"}, "16-bit PNG");
   if (!o.ids.empty()) CheckOutputExtension(o.ids, "--ids", {".png"}, "16-bit PNG");
@@ -84,20 +84,20 @@ void Run(const RenderOptions& o, CommandContext& context) {
   if (!o.stereo_calib.empty()) {
     CheckOutputExtension(o.stereo_calib, "--stereo-calib", yaml, "OpenCV FileStorage YAML");
   }
-  sim::MeshCache meshes;
-  const std::unique_ptr<EpisodeView> view = EpisodeView::Open(o.file, o.time_s, o.seed, meshes);
-  PrintUrdfWarnings(view->scene(), context.err);
-  const sim::Scene& scene = view->scene();
-  const std::vector<sim::CameraSpec> cameras =
-      view->scenario() ? view->scenario()->cameras : sim::ReadCameraSpecs(nullptr, scene);
-  auto find_camera = [&](const std::string& name) -> std::optional<sim::CameraSpec> {
-    for (const sim::CameraSpec& c : cameras) {
-      if (c.name == name) return c;
-    }
-    return std::nullopt;
-  };
-  std::optional<sim::CameraSpec> spec = find_camera(o.camera);
-  if (!spec && o.pose.empty()) {
+}
+
+std::optional<sim::CameraSpec> FindCamera(const std::vector<sim::CameraSpec>& cameras,
+                                          const std::string& name) {
+  for (const sim::CameraSpec& c : cameras) {
+    if (c.name == name) return c;
+  }
+  return std::nullopt;
+}
+
+// --camera's spec; a camera the file does not have is an error unless --pose places one
+sim::CameraSpec ChooseCamera(const RenderOptions& o, const std::vector<sim::CameraSpec>& cameras) {
+  if (std::optional<sim::CameraSpec> spec = FindCamera(cameras, o.camera)) return *spec;
+  if (o.pose.empty()) {
     std::string names;
     for (const sim::CameraSpec& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
     throw InputError(kCommandLine, 0, "--camera",
@@ -105,13 +105,52 @@ void Run(const RenderOptions& o, CommandContext& context) {
                          " (cameras: " + (names.empty() ? "none" : names) +
                          "); give --pose x,y,z,roll,pitch,yaw to render from anywhere");
   }
-  if (!spec) spec = sim::DefaultCameraSpec(o.camera);
+  return sim::DefaultCameraSpec(o.camera);
+}
+
+// A camera of a stereo pair also gets the pair's calibration, R and T from the mounts' poses.
+void WriteStereoCalibration(const RenderOptions& o, const EpisodeView& view,
+                            const std::vector<sim::CameraSpec>& cameras,
+                            const sim::CameraSpec& spec, const WorldState& state,
+                            CommandContext& context) {
+  const sim::Scene& scene = view.scene();
+  const std::vector<sim::StereoPair> pairs = view.scenario()
+                                                 ? view.scenario()->stereo_pairs
+                                                 : sim::ReadStereoPairs(nullptr, scene, cameras);
+  const auto pair = sim::StereoPartner(pairs, spec.name);
+  if (!pair) return;
+  const std::optional<sim::CameraSpec> partner = FindCamera(cameras, pair->partner);
+  if (!partner) return;
+  auto mount_pose = [&](const sim::CameraSpec& c) {
+    return state.X_WN[static_cast<std::size_t>(*scene.Find(c.mount))];
+  };
+  const sim::CameraSpec& l = pair->left ? spec : *partner;
+  const sim::CameraSpec& r = pair->left ? *partner : spec;
+  const std::filesystem::path stereo =
+      o.stereo_calib.empty()
+          ? std::filesystem::path(o.out).replace_extension("").concat("_stereo.yml")
+          : std::filesystem::path(o.stereo_calib);
+  perception::SaveStereoCameraModel(
+      stereo, sim::MakeStereoModel(l.model, r.model, mount_pose(l), mount_pose(r)));
+  context.out << "wrote " << stereo.string() << " (stereo pair " << l.name << ", " << r.name
+              << ")\n";
+}
+
+void Run(const RenderOptions& o, CommandContext& context) {
+  CheckOutputExtensions(o);
+  sim::MeshCache meshes;
+  const std::unique_ptr<EpisodeView> view = EpisodeView::Open(o.file, o.time_s, o.seed, meshes);
+  PrintUrdfWarnings(view->scene(), context.err);
+  const sim::Scene& scene = view->scene();
+  const std::vector<sim::CameraSpec> cameras =
+      view->scenario() ? view->scenario()->cameras : sim::ReadCameraSpecs(nullptr, scene);
+  const sim::CameraSpec spec = ChooseCamera(o, cameras);
 
   // the episode's state at the time asked for
   const WorldState state = view->At(o.time_s);
-  if (view->states() && view->states()->faults().IsDown(spec->name, state.time_s)) {
+  if (view->states() && view->states()->faults().IsDown(spec.name, state.time_s)) {
     std::ostringstream m;
-    m << "camera " << spec->name << " is switched off at t = " << state.time_s
+    m << "camera " << spec.name << " is switched off at t = " << state.time_s
       << " s in this episode (a sensor_off disturbance): it took no frame";
     throw InputError(kCommandLine, 0, "--time", m.str());
   }
@@ -123,18 +162,16 @@ void Run(const RenderOptions& o, CommandContext& context) {
     renderer.SetVisible(i, state.visible[static_cast<std::size_t>(i)]);
   }
   renderer.SetPoses(state.X_WN);
-  auto mount_pose = [&](const sim::CameraSpec& c) {
-    return state.X_WN[static_cast<std::size_t>(*scene.Find(c.mount))];
-  };
   const bool posed = !o.pose.empty();
-  const Eigen::Isometry3d X_WC = posed ? ParsePose(o.pose) : mount_pose(*spec);
-  const sim::CameraRays rays(spec->model);
+  const Eigen::Isometry3d X_WC =
+      posed ? ParsePose(o.pose) : state.X_WN[static_cast<std::size_t>(*scene.Find(spec.mount))];
+  const sim::CameraRays rays(spec.model);
   sim::RenderedView rendered;
   renderer.Render(rays, X_WC, state.light_level, &rendered);
   // the noise of the camera's frame at that time, as the episode's camera drew it
-  const auto index = static_cast<std::uint64_t>(std::llround(state.time_s * spec->rate_hz));
-  const cv::Mat bgr = sim::ExposeImage(rendered.radiance_rgb, *spec,
-                                       sim::CameraFrameSeed(view->seed(), spec->name, index));
+  const auto index = static_cast<std::uint64_t>(std::llround(state.time_s * spec.rate_hz));
+  const cv::Mat bgr = sim::ExposeImage(rendered.radiance_rgb, spec,
+                                       sim::CameraFrameSeed(view->seed(), spec.name, index));
 
   // outputs, each written atomically
   WritePng(o.out, bgr);
@@ -150,30 +187,13 @@ void Run(const RenderOptions& o, CommandContext& context) {
                                       : beside
                                           ? std::filesystem::path(o.out).replace_extension(".yml")
                                           : std::filesystem::path();
-  if (!calib.empty()) perception::SaveCameraModel(calib, spec->model);
-  context.out << "wrote " << o.out << " (" << spec->name << ", " << spec->model.width_px << "x"
-              << spec->model.height_px << ", t = " << FormatDouble(state.time_s) << " s of the "
+  if (!calib.empty()) perception::SaveCameraModel(calib, spec.model);
+  context.out << "wrote " << o.out << " (" << spec.name << ", " << spec.model.width_px << "x"
+              << spec.model.height_px << ", t = " << FormatDouble(state.time_s) << " s of the "
               << view->description() << ", light " << FormatDouble(state.light_level) << ")"
               << (calib.empty() ? "" : " and " + calib.string()) << "\n";
-  // a camera of a stereo pair also gets the pair's calibration, R and T from the mounts' poses
-  const std::vector<sim::StereoPair> pairs = view->scenario()
-                                                 ? view->scenario()->stereo_pairs
-                                                 : sim::ReadStereoPairs(nullptr, scene, cameras);
-  if (const auto pair = sim::StereoPartner(pairs, spec->name);
-      pair && !posed && (beside || !o.stereo_calib.empty())) {
-    if (const auto partner = find_camera(pair->partner)) {
-      const bool left = pair->left;
-      const sim::CameraSpec& l = left ? *spec : *partner;
-      const sim::CameraSpec& r = left ? *partner : *spec;
-      const std::filesystem::path stereo =
-          o.stereo_calib.empty()
-              ? std::filesystem::path(o.out).replace_extension("").concat("_stereo.yml")
-              : std::filesystem::path(o.stereo_calib);
-      perception::SaveStereoCameraModel(
-          stereo, sim::MakeStereoModel(l.model, r.model, mount_pose(l), mount_pose(r)));
-      context.out << "wrote " << stereo.string() << " (stereo pair " << l.name << ", " << r.name
-                  << ")\n";
-    }
+  if (!posed && (beside || !o.stereo_calib.empty())) {
+    WriteStereoCalibration(o, *view, cameras, spec, state, context);
   }
 }
 

@@ -87,6 +87,52 @@ void WriteResults(const SweepSpec& spec, const std::filesystem::path& out,
   WriteFileAtomically(out / "aggregate.csv", AggregateCsv(spec, rows));
 }
 
+// sweep.json: written once; a resumed run must be the same sweep
+void WriteOrCheckManifest(const SweepSpec& spec, const std::filesystem::path& out) {
+  const std::string manifest = SweepManifest(spec);
+  const std::filesystem::path manifest_file = out / "sweep.json";
+  if (std::filesystem::exists(manifest_file)) {
+    if (ReadFile(manifest_file) != manifest) {
+      throw InputError(manifest_file.string(), 0, "",
+                       "this folder holds another sweep (or one from another version): use "
+                       "another --out folder or remove it");
+    }
+  } else {
+    WriteFileAtomically(manifest_file, manifest);
+  }
+}
+
+// The rows of this shard that the journal already holds, counted into the report.
+std::vector<EpisodeRecord> ResumedRows(const SweepSpec& spec, const SweepOptions& options,
+                                       const EpisodeJournal& journal, SweepReport& report) {
+  std::vector<EpisodeRecord> rows;
+  // the journal's line 1 is its header
+  for (EpisodeRecord& r :
+       ParseEpisodeRows(spec, journal.recovered_lines(), journal.path().string(), 2)) {
+    if (InShard(r.index, options)) rows.push_back(std::move(r));
+  }
+  const std::size_t outcome = EpisodeHeader(spec).size() - EpisodeSummaryColumns().size();
+  for (const EpisodeRecord& r : rows) report.successes += r.fields[outcome] == kSuccessOutcome;
+  report.rows_resumed = rows.size();
+  return rows;
+}
+
+// The episodes of this shard with a policy still to run; counts the shard's rows.
+std::vector<std::int64_t> PendingEpisodes(const SweepSpec& spec, const SweepOptions& options,
+                                          const std::set<RowKey>& done, SweepReport& report) {
+  std::vector<std::int64_t> pending;
+  for (std::int64_t k = options.shard_index; k < spec.episodes; k += options.shard_count) {
+    report.rows_total += spec.policies.size();
+    for (const std::string& p : spec.policies) {
+      if (!done.count({k, p})) {
+        pending.push_back(k);
+        break;
+      }
+    }
+  }
+  return pending;
+}
+
 }  // namespace
 
 SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
@@ -108,48 +154,14 @@ SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
     *options.progress << "kitchensim sweep: took over the lock of " << *lock.taken_over_from()
                       << ", which ended without releasing it\n";
   }
-
-  // sweep.json: written once; a resumed run must be the same sweep
-  const std::string manifest = SweepManifest(spec);
-  const std::filesystem::path manifest_file = options.out / "sweep.json";
-  if (std::filesystem::exists(manifest_file)) {
-    if (ReadFile(manifest_file) != manifest) {
-      throw InputError(manifest_file.string(), 0, "",
-                       "this folder holds another sweep (or one from another version): use "
-                       "another --out folder or remove it");
-    }
-  } else {
-    WriteFileAtomically(manifest_file, manifest);
-  }
+  WriteOrCheckManifest(spec, options.out);
 
   EpisodeJournal journal(options.out / "journal.csv", CsvRow(EpisodeHeader(spec)));
-  std::vector<EpisodeRecord> rows;
-  // the journal's line 1 is its header
-  for (EpisodeRecord& r :
-       ParseEpisodeRows(spec, journal.recovered_lines(), journal.path().string(), 2)) {
-    if (InShard(r.index, options)) rows.push_back(std::move(r));
-  }
-  std::set<RowKey> done;
   SweepReport report;
-  for (const EpisodeRecord& r : rows) {
-    done.insert({r.index, r.policy});
-    if (r.fields[EpisodeHeader(spec).size() - EpisodeSummaryColumns().size()] == kSuccessOutcome) {
-      ++report.successes;
-    }
-  }
-  report.rows_resumed = rows.size();
-
-  // the episodes of this shard with a policy still to run
-  std::vector<std::int64_t> pending;
-  for (std::int64_t k = options.shard_index; k < spec.episodes; k += options.shard_count) {
-    report.rows_total += spec.policies.size();
-    for (const std::string& p : spec.policies) {
-      if (!done.count({k, p})) {
-        pending.push_back(k);
-        break;
-      }
-    }
-  }
+  std::vector<EpisodeRecord> rows = ResumedRows(spec, options, journal, report);
+  std::set<RowKey> done;
+  for (const EpisodeRecord& r : rows) done.insert({r.index, r.policy});
+  const std::vector<std::int64_t> pending = PendingEpisodes(spec, options, done, report);
 
   SweepProgress progress(options.progress, options.progress_terminal, report.rows_total,
                          report.rows_resumed);
