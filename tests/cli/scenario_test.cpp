@@ -158,6 +158,27 @@ TEST(ScenarioTest, ApproachSwitchesStereoPalmStereo) {
   EXPECT_EQ(approach.back(), "reached_head");
 }
 
+// The fixed-sensor baselines of the ranking are fixed: where the global decision switches
+// stereo -> palm -> stereo (scenario 02), head-only never takes the palm camera and hand-only
+// never takes the stereo camera for the approach, and both still grasp.
+TEST(ScenarioTest, AFixedSensorBaselineNeverApproachesWithTheSensorItIgnores) {
+  const std::map<std::string, std::vector<std::string>> never = {
+      {"head-only", {"located_hand", "head_to_hand", "reached_hand"}},
+      {"hand-only", {"located_head", "hand_to_head", "reached_head"}}};
+  for (const auto& [policy, forbidden] : never) {
+    const fs::path dir = TestDir() / policy;
+    std::string out;
+    RunCli({"run", (kScenarios / "02_approach_switching.yaml").string(), "--policy", policy,
+            "--out", dir.string()},
+           &out);
+    const std::vector<std::string> fired = Transitions(dir / "events.csv");
+    for (const std::string& t : forbidden) {
+      EXPECT_EQ(std::count(fired.begin(), fired.end(), t), 0) << policy << " fired " << t;
+    }
+    EXPECT_NE(std::find(fired.begin(), fired.end(), "grasped"), fired.end()) << policy << out;
+  }
+}
+
 // Runs a numbered scenario; its transitions in firing order.
 std::vector<std::string> RunScenario(const std::string& file, std::string* out) {
   const fs::path dir = TestDir();
