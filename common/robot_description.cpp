@@ -464,6 +464,16 @@ UrdfdomMessages ParseWithUrdfdom(const std::string& text, urdf::ModelInterfaceSh
   return messages;
 }
 
+// urdfdom's XML reader decodes a name otherwise than the text says (an '&' that starts no
+// entity, bytes that are not UTF-8): its model has no element of the name kitchensim read
+// (found by fuzz_urdf, as a null link dereferenced).
+[[noreturn]] void NameReadDifferently(const UrdfOutline& u, int line, const std::string& what,
+                                      const std::string& name) {
+  u.Fail(line, what + ".name",
+         "urdfdom reads the name " + QuoteInput(name) +
+             " otherwise (write '&' as &amp; and use UTF-8 text)");
+}
+
 }  // namespace
 
 RobotDescription LoadRobotDescription(const fs::path& urdf_file,
@@ -499,6 +509,7 @@ RobotDescription LoadRobotDescription(const fs::path& urdf_file,
     LinkDescription out;
     out.name = name;
     out.line = u.Element(index).line;
+    if (!link) NameReadDifferently(u, out.line, "link", name);
     if (link->inertial) {
       const urdf::Inertial& i = *link->inertial;
       const Eigen::Isometry3d X_LI = ToIsometry(i.origin);
@@ -545,6 +556,7 @@ RobotDescription LoadRobotDescription(const fs::path& urdf_file,
     JointDescription out;
     out.name = name;
     out.line = u.Element(index).line;
+    if (!joint) NameReadDifferently(u, out.line, "joint", name);
     out.parent_link = joint->parent_link_name;
     out.child_link = joint->child_link_name;
     out.X_PJ = ToIsometry(joint->parent_to_joint_origin_transform);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 
 #include "common/input_error.h"
 #include "common/input_limits.h"
@@ -15,6 +16,48 @@ bool IsNameChar(char c) {
          c == ':';
 }
 
+void AppendUtf8(std::uint32_t code, std::string& out) {
+  if (code < 0x80) {
+    out.push_back(static_cast<char>(code));
+  } else if (code < 0x800) {
+    out.push_back(static_cast<char>(0xC0 | (code >> 6)));
+    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
+  } else if (code < 0x10000) {
+    out.push_back(static_cast<char>(0xE0 | (code >> 12)));
+    out.push_back(static_cast<char>(0x80 | ((code >> 6) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
+  } else {
+    out.push_back(static_cast<char>(0xF0 | (code >> 18)));
+    out.push_back(static_cast<char>(0x80 | ((code >> 12) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | ((code >> 6) & 0x3F)));
+    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
+  }
+}
+
+// A character reference "&#65;" or "&#x41;" at the start of `raw`: its length, and the code
+// point in *code (0 when `raw` does not start with one, or names no Unicode character).
+std::size_t CharacterReference(std::string_view raw, std::uint32_t* code) {
+  if (raw.size() < 4 || raw.substr(0, 2) != "&#") return 0;
+  const bool hex = raw[2] == 'x';
+  std::uint32_t value = 0;
+  std::size_t i = hex ? 3 : 2;
+  const std::size_t first = i;
+  for (; i < raw.size() && raw[i] != ';'; ++i) {
+    const char c = raw[i];
+    int digit = -1;
+    if (c >= '0' && c <= '9') digit = c - '0';
+    if (hex && c >= 'a' && c <= 'f') digit = c - 'a' + 10;
+    if (hex && c >= 'A' && c <= 'F') digit = c - 'A' + 10;
+    if (digit < 0 || value > 0x10FFFF) return 0;
+    value = value * (hex ? 16 : 10) + static_cast<std::uint32_t>(digit);
+  }
+  if (i == first || i == raw.size() || value == 0 || value > 0x10FFFF) return 0;
+  *code = value;
+  return i + 1;
+}
+
+// The entities XML predefines and character references, decoded as XML parsers (urdfdom's
+// TinyXML among them) decode them; anything else is left as it is.
 std::string DecodeEntities(std::string_view raw) {
   static constexpr std::pair<std::string_view, char> kEntities[] = {
       {"&lt;", '<'}, {"&gt;", '>'}, {"&amp;", '&'}, {"&quot;", '"'}, {"&apos;", '\''}};
@@ -23,6 +66,12 @@ std::string DecodeEntities(std::string_view raw) {
   for (std::size_t i = 0; i < raw.size();) {
     bool replaced = false;
     if (raw[i] == '&') {
+      std::uint32_t code = 0;
+      if (const std::size_t length = CharacterReference(raw.substr(i), &code)) {
+        AppendUtf8(code, out);
+        i += length;
+        continue;
+      }
       for (const auto& [entity, c] : kEntities) {
         if (raw.substr(i, entity.size()) == entity) {
           out.push_back(c);

@@ -258,6 +258,35 @@ TEST(RobotDescriptionTest, UrdfdomsWarningsAreKeptOnceWithoutItsSourceLines) {
   EXPECT_EQ(message.find("urdf_parser/src"), std::string::npos) << message;
 }
 
+// Names are read as urdfdom's XML reader reads them: the predefined entities and character
+// references decoded; an '&' that starts neither is an error at its line (it crashed: urdfdom
+// had no link of the name kitchensim read).
+TEST(RobotDescriptionTest, EntitiesInNamesAreDecodedAsUrdfdomDecodesThem) {
+  const fs::path file = fs::path(::testing::TempDir()) / "kitchensim_entities.urdf";
+  std::ofstream(file) << R"(<robot name="r">
+  <link name="R&amp;D"/>
+  <link name="arm&#95;link&#x31;"/>
+  <joint name="j&lt;1&gt;" type="fixed"><parent link="R&amp;D"/><child link="arm_link1"/></joint>
+</robot>
+)";
+  const RobotDescription robot = LoadRobotDescription(file);
+  ASSERT_EQ(robot.links.size(), 2u);
+  EXPECT_EQ(robot.links[0].name, "R&D");
+  EXPECT_EQ(robot.links[1].name, "arm_link1");
+  ASSERT_EQ(robot.joints.size(), 1u);
+  EXPECT_EQ(robot.joints[0].name, "j<1>");
+
+  const fs::path bare = fs::path(::testing::TempDir()) / "kitchensim_bare_ampersand.urdf";
+  std::ofstream(bare) << "<robot name=\"r\">\n  <link name=\"R&D\"/>\n</robot>\n";
+  try {
+    LoadRobotDescription(bare);
+    ADD_FAILURE() << "a bare '&' in a name was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("&amp;"), std::string::npos) << e.what();
+  }
+}
+
 class BadUrdfTest : public ::testing::TestWithParam<testing_support::BadUrdf> {};
 
 TEST_P(BadUrdfTest, IsAnInputErrorNamingTheFileLineAndKey) {

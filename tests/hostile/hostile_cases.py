@@ -428,6 +428,10 @@ def inertial(attrs, mass="1"):
 
 urdf("deep_nesting", '<robot name="r">\n' + LINK % "a" + "<x>" * 50000 + "</x>" * 50000 +
      "\n</robot>\n", 3, "nesting")
+# an '&' that starts no entity: urdfdom's TinyXML reads the name otherwise (found by fuzz_urdf,
+# a crash); a character reference is decoded as TinyXML decodes it
+urdf("link_name_bare_ampersand", '<robot name="r">\n' + LINK % "R&D" + "</robot>\n", 2, "link.name",
+     "&amp;")
 urdf("inertia_negative", inertial('ixx="-0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"'), 3,
      "link[a].inertial.inertia", "positive definite")
 urdf("inertia_indefinite", inertial('ixx="0.01" ixy="0.5" ixz="0" iyy="0.01" iyz="0" izz="0.01"'),
