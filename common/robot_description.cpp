@@ -247,7 +247,8 @@ void CheckStructure(const UrdfOutline& u) {
 
   static const std::set<std::string> kSupported = {"fixed", "revolute", "continuous", "prismatic"};
   std::set<std::string> joint_names;
-  std::map<std::string, std::string> parent_joint_of;  // child link -> joint
+  std::map<std::string, std::string> parent_joint_of;                 // child link -> joint
+  std::map<std::string, std::pair<std::string, int>> parent_link_of;  // child -> parent, line
   for (int index : xml.ChildrenNamed(xml.root(), "joint")) {
     const std::string name = u.Require(index, "name", "joint.name");
     const std::string key = "joint[" + name + "]";
@@ -258,6 +259,7 @@ void CheckStructure(const UrdfOutline& u) {
       u.Fail(line, key + ".type",
              "expected fixed, revolute, continuous or prismatic, found " + QuoteInput(type));
     }
+    std::string parent_link;
     for (const char* role : {"parent", "child"}) {
       const int element = xml.FirstChildNamed(index, role);
       if (element < 0) u.Fail(line, key + "." + role, "joint '" + name + "' has no <" + role + ">");
@@ -267,7 +269,9 @@ void CheckStructure(const UrdfOutline& u) {
                std::string(role) + " link '" + link + "' of joint '" + name +
                    "' is not a link of this robot");
       }
+      if (std::string(role) == "parent") parent_link = link;
       if (std::string(role) == "child") {
+        parent_link_of[link] = {parent_link, u.Element(element).line};
         auto [it, inserted] = parent_joint_of.emplace(link, name);
         if (!inserted) {
           u.Fail(u.Element(element).line, key + ".child",
@@ -287,6 +291,19 @@ void CheckStructure(const UrdfOutline& u) {
     }
   }
 
+  // a loop anywhere (a joint from a link to itself, or links that are each other's parents
+  // beside a root): urdfdom builds it of shared pointers that never free each other
+  for (const auto& [start, index] : links) {
+    std::string link = start;
+    for (std::size_t steps = 0; parent_link_of.count(link); ++steps) {
+      const auto& [parent, line] = parent_link_of.at(link);
+      if (steps >= links.size()) {
+        u.Fail(line, "joint[" + parent_joint_of.at(link) + "]",
+               "the joints form a loop through link '" + link + "'");
+      }
+      link = parent;
+    }
+  }
   std::vector<std::string> roots;
   for (const auto& [name, index] : links) {
     if (!parent_joint_of.count(name)) roots.push_back(name);

@@ -41,6 +41,19 @@ inline std::vector<BadUrdf> BadUrdfs() {
        6, "", "does not match <inertial> opened on line 4"},
       {"TruncatedXml", "<robot name=\"cut\">\n" + MassiveLink("a") + "  <joint name=\"j\" type=", 3,
        "", "not quoted"},
+      // urdfdom builds a loop of shared pointers that never free each other (fuzz_urdf: a leak)
+      {"AJointFromALinkToItself",
+       "<robot name=\"r\">\n" + MassiveLink("base") + MassiveLink("arm") +
+           "  <joint name=\"spin\" type=\"fixed\"><parent link=\"arm\"/><child "
+           "link=\"arm\"/></joint>\n"
+           "</robot>\n",
+       4, "joint[spin]", "the joints form a loop through link 'arm'"},
+      {"TwoLinksParentsOfEachOtherBesideTheRoot",
+       "<robot name=\"r\">\n" + MassiveLink("base") + MassiveLink("a") + MassiveLink("b") +
+           "  <joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+           "  <joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n"
+           "</robot>\n",
+       5, "joint[ab]", "the joints form a loop through link 'b'"},
       {"UnknownParentLink",
        "<robot name=\"r\">\n" + MassiveLink("base") + MassiveLink("arm") +
            "  <joint name=\"shoulder\" type=\"revolute\">\n"
