@@ -163,6 +163,8 @@ class Episode {
     trace_.Set(time_column_, t_s);
   }
   long rays_cast() const { return task_ ? task_->sensors().rays_cast() : 0; }
+  long window_frames() const { return task_ ? task_->perception().window_frames() : 0; }
+  long window_fallbacks() const { return task_ ? task_->perception().window_fallbacks() : 0; }
 
   /// Physics substeps up to t: disturbances fire, contacts become impacts (and sounds), the
   /// robot's collisions are watched. False when the physics monitor found a fault (the episode
@@ -309,7 +311,9 @@ void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord
     command = task.executive().Tick(observation, dt);
   }
   // the next tick's frames: only what a skill may read is rendered
-  if (!overrides_.render_every_frame) task.RequestFrames();
+  if (!overrides_.render_every_frame) {
+    task.RequestFrames(!overrides_.full_frames && frames_ == nullptr);
+  }
   // 4. act: the commands to the joint motors and the gripper's drive
   task.drive().Apply(task.DriveCommandOf(command), disturbances_.faults(), t_s, dt);
   task.recorder().Record(t_s, task.executive(), observation, world_, trace_, events_);
@@ -440,7 +444,11 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     if (episode.TaskFinished(t)) break;
   }
   episode.Finish(duration, outputs);
-  if (profile) profile->camera_rays += episode.rays_cast();
+  if (profile) {
+    profile->camera_rays += episode.rays_cast();
+    profile->window_frames += episode.window_frames();
+    profile->window_fallbacks += episode.window_fallbacks();
+  }
   return episode.summary();
 }
 

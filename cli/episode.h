@@ -53,6 +53,9 @@ struct EpisodeOverrides {
   const std::atomic<bool>* cancel = nullptr;
   /// Render every due frame in full, read or not (render on demand off): for comparisons.
   bool render_every_frame = false;
+  /// Render every frame that is rendered whole (windows off): for the comparison that windows
+  /// change no measurement. Exported frames (--frames) are always whole.
+  bool full_frames = false;
   /// When set, the stages' wall times are added to it (the episode benchmark).
   EpisodeProfile* profile = nullptr;
 };

@@ -23,7 +23,9 @@ struct EpisodeProfile {
   double setup_s = 0.0;       ///< the episode's construction: world, robot, start posture, task
   double total_s = 0.0;       ///< the whole episode, recorders and setup included
   long physics_steps = 0;
-  long camera_rays = 0;  ///< primary rays of every frame rendered (one per pixel)
+  long camera_rays = 0;       ///< primary rays of every frame rendered (one per pixel)
+  long window_frames = 0;     ///< frames perceived through their windows alone
+  long window_fallbacks = 0;  ///< frames whose window needed the rest of the image
 };
 
 /// Adds the CPU time of its scope to `*seconds`; does nothing when `seconds` is null.

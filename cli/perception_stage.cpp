@@ -1,6 +1,8 @@
 #include "cli/perception_stage.h"
 
+#include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "common/input_error.h"
 #include "sim/render/camera_config.h"
@@ -9,6 +11,8 @@ namespace kitchensim::cli {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// after a region crossed the epipolar band: the frames that render all its columns' rows first
+constexpr int kTallBandFrames = 10;
 
 int SuiteCamera(const sim::SensorSuite& sensors, const control::TaskResource& resource,
                 const std::string& name) {
@@ -60,12 +64,21 @@ struct PerceptionStage::CameraResource {
   std::unique_ptr<perception::PalmCameraLocalizer> mono;
   perception::VisualQualityMonitor quality;
   int occlusion_frames = 2;
+  // a stereo pair's requested window: rectified left pixels, and the raw left window it reads
+  cv::Rect rectified_window;
+  cv::Rect raw_window;
+  // frames to come whose right image renders every row of the band's columns at once
+  int tall_band_frames = 0;
 };
 
-PerceptionStage::PerceptionStage(const control::TaskModel& model, const sim::SensorSuite& sensors,
+PerceptionStage::PerceptionStage(const control::TaskModel& model, sim::SensorSuite& sensors,
                                  const perception::ObjectAppearance& object,
                                  const sim::RobotDrive& drive)
-    : model_(model), object_(object), drive_(drive), sightings_(model.resources().size()) {
+    : model_(model),
+      sensors_(sensors),
+      object_(object),
+      drive_(drive),
+      sightings_(model.resources().size()) {
   const auto& specs = sensors.spec().cameras;
   for (int r = 0; r < model.resources().size(); ++r) {
     const control::TaskResource& resource = model.resources()[r];
@@ -82,6 +95,8 @@ PerceptionStage::PerceptionStage(const control::TaskModel& model, const sim::Sen
       const sim::CameraSpec& second = specs[c->cameras.back()];
       perception::StereoLocalizerOptions options;
       options.good_range = {first.good_range_near_m, first.good_range_far_m};
+      // half the near end of the working range: nearer, the pair cannot hold the object anyway
+      options.min_range_m = 0.5 * first.good_range_near_m;
       c->stereo = std::make_unique<perception::StereoLocalizer>(
           sim::MakeStereoModel(first.model, second.model, sensors.CameraPose(c->cameras.front()),
                                sensors.CameraPose(c->cameras.back())),
@@ -127,8 +142,24 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
   if (pair_ready) {
     s.rendering = true;
     const Eigen::Vector3d p_C_expected = first->X_WC.inverse() * expected.p_W;
+    const int left = r.cameras.front(), right = r.cameras.back();
+    const bool parts = first->window.size() != sensors_.spec().cameras[left].model.size() ||
+                       first->deferred || second->deferred;
+    std::optional<perception::VisualEstimate> windowed;
+    if (parts) {
+      windowed = LocateInWindows(r, *first, *second, p_C_expected);
+      if (windowed) {
+        ++window_frames_;
+      } else {
+        // the fallback: the rest of the frame, through the same path, perceived whole
+        ++window_fallbacks_;
+        RenderWhole(left, *first);
+        if (right != left) RenderWhole(right, *second);
+      }
+    }
     perception::VisualEstimate e =
-        r.stereo
+        windowed ? *windowed
+        : r.stereo
             ? r.stereo->Locate(first->bgr, second->bgr, object_.colour, first->time_s, p_C_expected)
             : r.mono->Locate(first->bgr, object_.colour, object_.size_m, first->time_s,
                              p_C_expected);
@@ -148,13 +179,128 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
   s.occluded = control::OcclusionEvidence(s, r.occlusion_frames);
 }
 
+void PerceptionStage::RenderWhole(int camera, sim::CameraFrame& frame) {
+  const cv::Rect image({0, 0}, sensors_.spec().cameras[camera].model.size());
+  if (frame.rendered && frame.window == image) return;
+  // a window is only requested of cameras without latency, so its frame is this tick's
+  if (!sensors_.RenderAgain(camera, &frame, image)) {
+    throw std::logic_error("PerceptionStage: the frame of " + frame.camera +
+                           " to render whole is not of the latest sample");
+  }
+}
+
+std::optional<perception::VisualEstimate> PerceptionStage::LocateInWindows(
+    CameraResource& r, sim::CameraFrame& first, sim::CameraFrame& second,
+    const Eigen::Vector3d& p_C_expected) {
+  const int left = r.cameras.front();
+  const cv::Size size = sensors_.spec().cameras[left].model.size();
+  if (!first.rendered) return std::nullopt;
+  const perception::ImagePart left_raw{first.bgr, first.window.tl(), size};
+  if (r.mono) {
+    return r.mono->LocateInPart(left_raw, object_.colour, object_.size_m, first.time_s,
+                                p_C_expected);
+  }
+  // the window the left camera was asked for; another (a clipped one) is perceived whole
+  if (r.rectified_window.empty() || first.window != r.raw_window) return std::nullopt;
+  const perception::ImagePart left_rect = r.stereo->RectifyPart(left_raw, r.rectified_window, 0);
+  const auto sighting = r.stereo->LocateLeftInPart(left_rect, object_.colour, p_C_expected);
+  if (!sighting) return std::nullopt;
+  // the epipolar band, or every row of its columns when a region crossed the band lately
+  std::vector<cv::Rect> bands = {sighting->right_band, sighting->right_columns};
+  if (r.tall_band_frames > 0) {
+    --r.tall_band_frames;
+    bands.erase(bands.begin());
+  }
+  for (const cv::Rect& band : bands) {
+    const cv::Rect raw = r.stereo->RawWindowFor(band, 1);
+    if (raw.empty() || !sensors_.RenderAgain(r.cameras.back(), &second, raw)) return std::nullopt;
+    const perception::ImagePart right_raw{second.bgr, second.window.tl(), size};
+    const perception::ImagePart right_rect = r.stereo->RectifyPart(right_raw, band, 1);
+    if (auto e = r.stereo->LocateRightInPart(*sighting, right_rect, object_.colour, first.time_s)) {
+      return e;
+    }
+    if (band == sighting->right_band) r.tall_band_frames = kTallBandFrames;
+  }
+  return std::nullopt;
+}
+
+void PerceptionStage::RequestWindows(const std::vector<char>& read,
+                                     const control::ExpectedObject& expected) {
+  // the camera's motion over a tick and the detector's edge band [px]
+  constexpr double kMarginPx = 8.0;
+  const auto& specs = sensors_.spec().cameras;
+  // a camera that two read resources share renders in full (each would want its own window)
+  std::vector<int> readers(specs.size(), 0);
+  for (const auto& c : cameras_) {
+    if (!read[c->resource]) continue;
+    for (const int k : c->cameras) ++readers[k];
+    if (c->cameras.size() == 2 && c->cameras.front() == c->cameras.back()) --readers[c->cameras[0]];
+  }
+  for (auto& c : cameras_) {
+    c->rectified_window = c->raw_window = cv::Rect();
+    if (!read[c->resource]) continue;
+    bool alone = true;
+    for (const int k : c->cameras) alone = alone && readers[k] == 1;
+    if (!alone) continue;
+    const control::ObjectSighting& s = sightings_[c->resource];
+    bool timely = true;
+    for (const int k : c->cameras) timely = timely && specs[k].latency_s == 0.0;
+    if (!timely || !s.rendering || !s.estimate.detected || !std::isfinite(s.p_WO.x())) continue;
+    const int left = c->cameras.front();
+    const sim::CameraSpec& spec = specs[left];
+    const cv::Rect image({0, 0}, spec.model.size());
+    const Eigen::Isometry3d X_CW = sensors_.CameraPose(left).inverse();
+    const Eigen::Vector3d p_C_object = X_CW * s.p_WO;
+    const Eigen::Vector3d p_C_expected = X_CW * expected.p_W;
+    if (!(p_C_object.z() > 0.05) || !(p_C_expected.z() > 0.05)) continue;
+    // pixels of the stereo pair's rectified left image, or the raw image of one camera
+    const auto pixel = [&](const Eigen::Vector3d& p_C) -> std::optional<cv::Point2d> {
+      if (c->stereo) return c->stereo->RectifiedPixel(p_C);
+      return spec.model.Project(cv::Vec3d(p_C.x(), p_C.y(), p_C.z()));
+    };
+    const std::optional<cv::Point2d> object_px = pixel(p_C_object);
+    const std::optional<cv::Point2d> expected_px = pixel(p_C_expected);
+    if (!object_px || !expected_px) continue;
+    // centred on the expected pixel (the detection must be nearer it than any inner edge), out
+    // to the last detection's box with its illumination window (twice the box), 3 sigma of its
+    // noise, the camera's motion over a tick and the detector's edge band
+    const cv::Rect& box = s.estimate.box_px;
+    const double noise_m =
+        std::isfinite(s.estimate.features.noise_m) ? s.estimate.features.noise_m : 0.0;
+    const double margin = 3.0 * spec.model.fx() * noise_m / p_C_object.z() + kMarginPx;
+    const double half_x = std::abs(object_px->x - expected_px->x) + box.width + margin;
+    const double half_y = std::abs(object_px->y - expected_px->y) + box.height + margin;
+    if (!std::isfinite(half_x) || !std::isfinite(half_y) || box.empty()) continue;
+    const auto at = [](double v) { return static_cast<int>(std::floor(std::clamp(v, -1e5, 1e5))); };
+    const cv::Rect window =
+        cv::Rect(cv::Point(at(expected_px->x - half_x), at(expected_px->y - half_y)),
+                 cv::Point(at(expected_px->x + half_x) + 2, at(expected_px->y + half_y) + 2)) &
+        image;
+    cv::Rect raw = window;
+    if (c->stereo && !window.empty()) {
+      c->rectified_window = window;
+      raw = c->stereo->RawWindowFor(window, 0);
+    }
+    // a window the size of the image is a full frame; an empty one finds nothing
+    if (raw.empty() || raw == image) {
+      c->rectified_window = cv::Rect();
+      continue;
+    }
+    c->raw_window = raw;
+    sensors_.RequestFrame(left, sim::FrameRequest::Window(raw));
+    if (c->cameras.back() != left) {
+      sensors_.RequestFrame(c->cameras.back(), sim::FrameRequest::Deferred());
+    }
+  }
+}
+
 control::TaskObservation PerceptionStage::Perceive(const sim::SensorSample& sample,
                                                    std::vector<control::HeardSound> sounds,
                                                    const control::ExpectedObject& expected) {
   for (std::size_t c = 0; c < sample.cameras.size(); ++c) {
     skipped_[c] = false;
     for (const sim::CameraFrame& f : sample.cameras[c].delivered) {
-      if (f.rendered) {
+      if (f.rendered || f.deferred) {
         latest_[c] = f;
       } else {
         latest_[c].reset();

@@ -24,9 +24,10 @@ namespace kitchensim::cli {
 /// occlusion evidence is judged. Joints go to the kinematic model's order. Per-episode state.
 class PerceptionStage {
  public:
-  /// @param sensors the sense stage, for its cameras (specs and mounts) and their order.
   /// @throws InputError when a camera resource names a camera the sensors lack.
-  PerceptionStage(const control::TaskModel& model, const sim::SensorSuite& sensors,
+  /// @param sensors the sense stage, for its cameras (specs and mounts) and their order, and to
+  ///        render the rest of a window's frame (its fallback) in the tick it was taken.
+  PerceptionStage(const control::TaskModel& model, sim::SensorSuite& sensors,
                   const perception::ObjectAppearance& object, const sim::RobotDrive& drive);
   ~PerceptionStage();
 
@@ -46,12 +47,39 @@ class PerceptionStage {
   /// The sense stage's camera indices of camera resource `resource` (empty for another kind).
   std::vector<int> CamerasOf(int resource) const;
 
+  /// Render a window, perceive a window: for each camera resource that is read and tracking
+  /// (its newest frame detected the object), asks its cameras for the next frame's window
+  /// centred on the expected object's projection, out to the last detection's box with its
+  /// illumination window, a margin of 3 sigma of its noise and the camera's motion over a tick; a
+  /// stereo pair's right camera defers its frame until the left window has found the object, then
+  /// renders only the epipolar band (StereoLocalizer::LocateLeftInPart). A camera with latency
+  /// renders in full: its fallback could not be rendered in the tick it was taken. Whenever a
+  /// window cannot tell what the whole frame would (searching, nothing found, a region or the
+  /// illumination window touching an inner edge), the rest of the frame is rendered through the
+  /// same path in the same tick and perceived whole: every measurement equals a full frame's,
+  /// except features.illumination_image, which a window does not measure (NaN; control reads
+  /// illumination, the detection's surroundings, not it).
+  /// @param read per resource of the task: its measurement may be read next tick.
+  /// @param expected where the executive expects the object at its next tick.
+  void RequestWindows(const std::vector<char>& read, const control::ExpectedObject& expected);
+
+  /// Frames perceived through windows alone, and frames whose window needed the rest of the
+  /// image (fallbacks), over all camera resources.
+  long window_frames() const { return window_frames_; }
+  long window_fallbacks() const { return window_fallbacks_; }
+
  private:
   struct CameraResource;
   void Localise(CameraResource& r, const sim::SensorSample& sample,
                 const control::ExpectedObject& expected);
+  std::optional<perception::VisualEstimate> LocateInWindows(CameraResource& r,
+                                                            sim::CameraFrame& first,
+                                                            sim::CameraFrame& second,
+                                                            const Eigen::Vector3d& p_C_expected);
+  void RenderWhole(int camera, sim::CameraFrame& frame);
 
   const control::TaskModel& model_;
+  sim::SensorSuite& sensors_;
   const perception::ObjectAppearance& object_;
   const sim::RobotDrive& drive_;
   std::vector<std::unique_ptr<CameraResource>> cameras_;
@@ -60,6 +88,8 @@ class PerceptionStage {
   std::vector<std::optional<sim::CameraFrame>> latest_;
   /// per suite camera: this tick delivered a skipped (unrendered) frame
   std::vector<bool> skipped_;
+  long window_frames_ = 0;
+  long window_fallbacks_ = 0;
 };
 
 }  // namespace kitchensim::cli

@@ -95,7 +95,7 @@ void TaskEpisode::Begin() {
   }
 }
 
-void TaskEpisode::RequestFrames() {
+void TaskEpisode::RequestFrames(bool windows) {
   const std::vector<char> read = executive_.ReadResources();
   std::vector<char> wanted(sensors_.spec().cameras.size(), 0);
   for (int r = 0; r < model_.resources().size(); ++r) {
@@ -105,6 +105,7 @@ void TaskEpisode::RequestFrames() {
   for (std::size_t c = 0; c < wanted.size(); ++c) {
     if (!wanted[c]) sensors_.RequestFrame(static_cast<int>(c), sim::FrameRequest::Skip());
   }
+  if (windows) perception_.RequestWindows(read, executive_.expected_object());
 }
 
 sim::DriveCommand TaskEpisode::DriveCommandOf(const control::TaskCommand& command) const {

@@ -48,8 +48,9 @@ class TaskEpisode {
   /// Render on demand: the cameras of the task's camera resources that the executive's next tick
   /// cannot read (TaskExecutive::ReadResources) skip their next frames; their frame slots,
   /// drops, latency and link faults go on unchanged. A camera shared by two resources renders
-  /// when either is read.
-  void RequestFrames();
+  /// when either is read. With `windows`, a camera that tracks the object renders only the
+  /// window perception needs (PerceptionStage::RequestWindows).
+  void RequestFrames(bool windows);
   /// The drive's command from the executive's (the model's joint effort limits).
   sim::DriveCommand DriveCommandOf(const control::TaskCommand& command) const;
 

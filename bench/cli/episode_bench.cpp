@@ -64,11 +64,12 @@ double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets,
 
 // The stage times of one run of the episode, as benchmark counters.
 cli::EpisodeSummary RunProfiled(const cli::Scenario& scenario, cli::EpisodeProfile* p,
-                                bool every_frame = false) {
+                                bool every_frame = false, bool full_frames = false) {
   *p = cli::EpisodeProfile{};
   cli::EpisodeOverrides overrides;
   overrides.profile = p;
   overrides.render_every_frame = every_frame;
+  overrides.full_frames = full_frames;
   return cli::RunEpisode(scenario, overrides, cli::EpisodeOutputs{});
 }
 
@@ -83,6 +84,8 @@ void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::Sta
   state.counters["setup_s"] = p.setup_s;
   state.counters["steps"] = static_cast<double>(p.physics_steps);
   state.counters["rays"] = static_cast<double>(p.camera_rays);
+  state.counters["window_frames"] = static_cast<double>(p.window_frames);
+  state.counters["window_fallbacks"] = static_cast<double>(p.window_fallbacks);
 }
 
 void BM_DefaultEpisode(benchmark::State& state) {
@@ -124,6 +127,20 @@ void BM_DefaultEpisodeEveryFrame(benchmark::State& state) {
   SetStageCounters(p, sim_s, state);
 }
 
+// The default episode with render on demand but whole frames: no windows while tracking.
+void BM_DefaultEpisodeFullFrames(benchmark::State& state) {
+  static sim::MeshCache meshes;
+  static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
+  cli::EpisodeProfile p;
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const cli::EpisodeSummary s = RunProfiled(scenario, &p, false, true);
+    sim_s = s.sim_time_s;
+    benchmark::DoNotOptimize(s.impacts);
+  }
+  SetStageCounters(p, sim_s, state);
+}
+
 // The default scenario with every camera at 160x120, each keeping its rate, field of view and
 // distortion.
 void BM_QuarterRaysEpisode(benchmark::State& state) {
@@ -148,6 +165,7 @@ void BM_QuarterRaysEpisode(benchmark::State& state) {
 }
 BENCHMARK(BM_DefaultEpisode)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_DefaultEpisodeEveryFrame)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_DefaultEpisodeFullFrames)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_QuarterRaysEpisode)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
@@ -175,6 +193,9 @@ int main(int argc, char** argv) {
           std::printf("  %-13s %7.2f s  %5.1f %%\n", "other", t - staged, 100.0 * (t - staged) / t);
           std::printf("  (of which setup %.3f s; %.2f M camera rays)\n", k("setup_s"),
                       1e-6 * k("rays"));
+          std::printf(
+              "  %.0f frames perceived in windows, %.0f window fallbacks to the whole frame\n",
+              k("window_frames"), k("window_fallbacks"));
         };
         std::printf(
             "\ndefault scenario, full sensing, one core, CPU time (medians of the "
@@ -193,6 +214,10 @@ int main(int argc, char** argv) {
         if (r.Counter("BM_DefaultEpisodeEveryFrame", "total_s") > 0) {
           std::printf("\nthe same episode rendering every due frame (render on demand off):\n");
           stages("BM_DefaultEpisodeEveryFrame");
+        }
+        if (r.Counter("BM_DefaultEpisodeFullFrames", "total_s") > 0) {
+          std::printf("\nthe same episode rendering whole frames while tracking (windows off):\n");
+          stages("BM_DefaultEpisodeFullFrames");
         }
         const double quarter = r.Counter("BM_QuarterRaysEpisode", "total_s");
         if (quarter <= 0) return;

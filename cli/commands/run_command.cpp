@@ -28,6 +28,7 @@ struct RunOptions {
   FrameOptions frames;
   std::string memory_in, memory_out;
   bool render_every_frame = false;
+  bool full_frames = false;
 };
 
 void PrintSummary(const Scenario& scenario, const EpisodeSummary& s, double wall_s,
@@ -88,6 +89,9 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--render-every-frame", options->render_every_frame,
                 "Render every due camera frame in full, whether a skill can read it or not "
                 "(render on demand off), to compare against");
+  cmd->add_flag("--full-frames", options->full_frames,
+                "Render whole frames while a camera tracks the object, not the window perception "
+                "reads (windows off): the same measurements, to compare against");
   cmd->callback([options, &context] {
     const std::filesystem::path path = options->scenario.empty()
                                            ? DefaultScenarioPath()
@@ -109,6 +113,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
     overrides.duration_s = options->duration_s;
     overrides.policy = options->policy;
     overrides.render_every_frame = options->render_every_frame;
+    overrides.full_frames = options->full_frames;
     if (!options->memory_in.empty() || !options->memory_out.empty()) {
       if (!scenario.task) {
         throw InputError("<command line>", 0, "--memory-in",

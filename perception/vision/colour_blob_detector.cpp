@@ -30,6 +30,13 @@ double ValuePercentile(const cv::Mat& bgr, double fraction) {
 }  // namespace
 
 cv::Mat ColourBlobDetector::Mask(const cv::Mat& bgr, const ColourRange& range) const {
+  cv::Mat mask = RangeMask(bgr, range);
+  Open(mask);
+  return mask;
+}
+
+// the in-range pixels, before the opening
+cv::Mat ColourBlobDetector::RangeMask(const cv::Mat& bgr, const ColourRange& range) const {
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     throw std::invalid_argument("ColourBlobDetector: expected an 8-bit 3-channel image");
   }
@@ -81,19 +88,51 @@ cv::Mat ColourBlobDetector::Mask(const cv::Mat& bgr, const ColourRange& range) c
       out[c] = keep ? 255 : 0;
     }
   }
+  return mask;
+}
+
+void ColourBlobDetector::Open(cv::Mat& mask) const {
   if (options_.open_radius_px > 0) {
     const int size = 2 * options_.open_radius_px + 1;
     const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size));
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
   }
-  return mask;
 }
 
 std::vector<Blob> ColourBlobDetector::Detect(const cv::Mat& bgr, const ColourRange& range) const {
-  const cv::Mat mask = Mask(bgr, range);
+  return Regions(bgr, Mask(bgr, range), {0, 0}, bgr.size());
+}
+
+std::optional<std::vector<Blob>> ColourBlobDetector::DetectInPart(const cv::Mat& part,
+                                                                  cv::Point origin,
+                                                                  cv::Size image_size,
+                                                                  const ColourRange& range) const {
+  if (range.value_relative) return std::nullopt;
+  cv::Mat mask = RangeMask(part, range);
+  // an opened pixel depends on the in-range pixels within 2 r of it; a region within 2 r + 1 of
+  // an inner edge may reach beyond the part. With none there, every region of the part is a
+  // whole region of the image, and the opening inside equals the whole image's.
+  const int band = 2 * std::max(0, options_.open_radius_px) + 1;
+  const cv::Rect inside(0, 0, mask.cols, mask.rows);
+  const auto any_in = [&](cv::Rect r) { return cv::countNonZero(mask(r & inside)) > 0; };
+  if (origin.x > 0 && any_in({0, 0, band, mask.rows})) return std::nullopt;
+  if (origin.y > 0 && any_in({0, 0, mask.cols, band})) return std::nullopt;
+  if (origin.x + mask.cols < image_size.width && any_in({mask.cols - band, 0, band, mask.rows})) {
+    return std::nullopt;
+  }
+  if (origin.y + mask.rows < image_size.height && any_in({0, mask.rows - band, mask.cols, band})) {
+    return std::nullopt;
+  }
+  Open(mask);
+  return Regions(part, mask, origin, image_size);
+}
+
+// the regions of an opened mask of the part of an image from `origin` on, in image pixels
+std::vector<Blob> ColourBlobDetector::Regions(const cv::Mat& bgr, const cv::Mat& mask,
+                                              cv::Point origin, cv::Size image_size) const {
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  const double max_area = options_.max_area_fraction * static_cast<double>(mask.total());
+  const double max_area = options_.max_area_fraction * static_cast<double>(image_size.area());
 
   std::vector<Blob> blobs;
   for (int label = 1; label < count; ++label) {
@@ -103,9 +142,10 @@ std::vector<Blob> ColourBlobDetector::Detect(const cv::Mat& bgr, const ColourRan
         stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
         stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
     const cv::Mat region = (labels(bbox) == label);
+    const cv::Rect bbox_image = bbox + origin;
 
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(region, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, bbox.tl());
+    cv::findContours(region, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, bbox_image.tl());
     if (contours.empty()) continue;
     const auto& contour =
         *std::max_element(contours.begin(), contours.end(),
@@ -121,16 +161,18 @@ std::vector<Blob> ColourBlobDetector::Detect(const cv::Mat& bgr, const ColourRan
 
     Blob blob;
     const cv::Moments moments = cv::moments(region, true);
-    blob.centroid_px = {bbox.x + moments.m10 / moments.m00, bbox.y + moments.m01 / moments.m00};
+    blob.centroid_px = {bbox_image.x + moments.m10 / moments.m00,
+                        bbox_image.y + moments.m01 / moments.m00};
     // a pixel is a unit square, not a point: its own variance 1/12 is not the region's spread
     blob.half_extent_px = {2.0 * std::sqrt(std::max(0.0, moments.mu20 / moments.m00 - 1.0 / 12.0)),
                            2.0 * std::sqrt(std::max(0.0, moments.mu02 / moments.m00 - 1.0 / 12.0))};
-    blob.bbox = bbox;
+    blob.bbox = bbox_image;
     blob.area_px = area;
     blob.solidity = std::min(1.0, area / hull_area);
     blob.aspect = long_side / short_side;
-    blob.touches_border =
-        bbox.x == 0 || bbox.y == 0 || bbox.br().x == mask.cols || bbox.br().y == mask.rows;
+    blob.touches_border = bbox_image.x == 0 || bbox_image.y == 0 ||
+                          bbox_image.br().x == image_size.width ||
+                          bbox_image.br().y == image_size.height;
     if (blob.solidity < options_.min_solidity || blob.aspect > options_.max_aspect) continue;
     cv::Mat hsv_value;
     {
@@ -143,8 +185,9 @@ std::vector<Blob> ColourBlobDetector::Detect(const cv::Mat& bgr, const ColourRan
     blob.contour = contour;
     blobs.push_back(std::move(blob));
   }
-  std::sort(blobs.begin(), blobs.end(),
-            [](const Blob& a, const Blob& b) { return a.area_px > b.area_px; });
+  // stable: equal areas keep the labels' raster order, which a part shares with the whole image
+  std::stable_sort(blobs.begin(), blobs.end(),
+                   [](const Blob& a, const Blob& b) { return a.area_px > b.area_px; });
   return blobs;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "perception/vision/object_appearance.h"
@@ -40,6 +41,16 @@ class ColourBlobDetector {
   /// @param bgr 8-bit, 3-channel image (OpenCV's BGR order), any size.
   /// @return regions that pass the shape checks, largest first.
   std::vector<Blob> Detect(const cv::Mat& bgr, const ColourRange& range) const;
+  /// Detect on a part of an image: `part` holds the image's pixels from `origin` on, in an image
+  /// of `image_size`; the regions are in the image's pixels. It returns exactly what Detect on
+  /// the whole image returns for the regions inside the part, or nothing (nullopt) when the part
+  /// cannot tell: an in-range pixel lies within 2 open_radius_px + 1 pixels of an edge of the
+  /// part that is not the image's edge (a region may continue beyond it, and the opening there
+  /// depends on pixels outside), or the range's value is relative (ColourRange::value_relative:
+  /// its reference is the whole image's). Regions of the image outside the part are not found.
+  std::optional<std::vector<Blob>> DetectInPart(const cv::Mat& part, cv::Point origin,
+                                                cv::Size image_size,
+                                                const ColourRange& range) const;
   /// The binary mask (CV_8U, 255 = in range) before the shape checks.
   cv::Mat Mask(const cv::Mat& bgr, const ColourRange& range) const;
 
@@ -47,6 +58,11 @@ class ColourBlobDetector {
 
  private:
   DetectorOptions options_;
+
+  cv::Mat RangeMask(const cv::Mat& bgr, const ColourRange& range) const;
+  void Open(cv::Mat& mask) const;
+  std::vector<Blob> Regions(const cv::Mat& bgr, const cv::Mat& mask, cv::Point origin,
+                            cv::Size image_size) const;
 };
 
 /// Mean brightness of a region of an 8-bit BGR image in [0, 1] (mean of the grey image / 255);

@@ -46,27 +46,58 @@ PalmCameraLocalizer::PalmCameraLocalizer(CameraModel model, PalmCameraLocalizerO
 VisualEstimate PalmCameraLocalizer::Locate(
     const cv::Mat& image, const ColourRange& colour, double size_m, double time_s,
     const std::optional<Eigen::Vector3d>& p_C_expected) const {
-  if (image.type() != CV_8UC3 || image.size() != model_.size()) {
+  return *LocateIn(ImagePart::Whole(image), colour, size_m, time_s, p_C_expected);
+}
+
+std::optional<VisualEstimate> PalmCameraLocalizer::LocateInPart(
+    const ImagePart& part, const ColourRange& colour, double size_m, double time_s,
+    const Eigen::Vector3d& p_C_expected) const {
+  return LocateIn(part, colour, size_m, time_s, p_C_expected);
+}
+
+// Locate on a part; nothing when the part is not the whole image and cannot tell (see
+// LocateInPart), always an estimate on the whole image
+std::optional<VisualEstimate> PalmCameraLocalizer::LocateIn(
+    const ImagePart& part, const ColourRange& colour, double size_m, double time_s,
+    const std::optional<Eigen::Vector3d>& p_C_expected) const {
+  const cv::Mat& image = part.bgr;
+  if (image.type() != CV_8UC3 || part.image_size != model_.size() ||
+      (part.rect() & cv::Rect({0, 0}, part.image_size)) != part.rect()) {
     throw std::invalid_argument(
         "PalmCameraLocalizer: expected an 8-bit BGR image of the calibrated size");
   }
   if (!(size_m > 0.0)) throw std::invalid_argument("PalmCameraLocalizer: size_m must be positive");
+  const bool whole = part.whole();
   VisualEstimate estimate;
   estimate.time_s = time_s;
   estimate.camera = "monocular";  // the caller names the camera
-  estimate.features.illumination_image = MeanBrightness(image);
+  estimate.features.illumination_image = whole ? MeanBrightness(image) : VisualEstimate::kNaN;
   estimate.features.illumination = estimate.features.illumination_image;
 
-  std::vector<Blob> blobs = detector_.Detect(image, colour);
+  std::optional<std::vector<Blob>> found =
+      whole ? detector_.Detect(image, colour)
+            : detector_.DetectInPart(image, part.origin, part.image_size, colour);
+  if (!found) return std::nullopt;
+  std::vector<Blob>& blobs = *found;
+  std::optional<cv::Point2d> expected_px;
   if (p_C_expected && p_C_expected->z() > 0.0) {
-    OrderByDistanceTo(
-        blobs, model_.Project(cv::Vec3d(p_C_expected->x(), p_C_expected->y(), p_C_expected->z())));
+    expected_px =
+        model_.Project(cv::Vec3d(p_C_expected->x(), p_C_expected->y(), p_C_expected->z()));
+    OrderByDistanceTo(blobs, *expected_px);
   }
   const Blob* blob = nullptr;
   for (const Blob& candidate : blobs) {
     if (!candidate.touches_border) {
       blob = &candidate;
       break;
+    }
+  }
+  if (!whole) {
+    // every region the whole image orders before the chosen one is in the part: nearer the
+    // expected pixel than any inner edge
+    if (!blob || !expected_px) return std::nullopt;
+    if (cv::norm(blob->centroid_px - *expected_px) >= part.InnerEdgeDistance(*expected_px)) {
+      return std::nullopt;
     }
   }
   if (blob == nullptr) return estimate;
@@ -79,7 +110,10 @@ VisualEstimate PalmCameraLocalizer::Locate(
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 1e-9));
   const cv::Moments moments_n = cv::moments(contour_n);
   const double contour_area_px = cv::contourArea(blob->contour);
-  if (moments_n.m00 <= 0.0 || contour_area_px <= 0.0) return estimate;
+  if (moments_n.m00 <= 0.0 || contour_area_px <= 0.0) {
+    if (!whole) return std::nullopt;
+    return estimate;
+  }
   // the contour runs through the rim pixels' centres and so encloses less than the pixel count;
   // scale the undistorted area by the same ratio
   const double area_n = moments_n.m00 * blob->area_px / contour_area_px;
@@ -117,11 +151,14 @@ VisualEstimate PalmCameraLocalizer::Locate(
   estimate.covariance = covariance;
   estimate.pixel_px = model_.Project(cv::Vec3d(p_CO.x(), p_CO.y(), p_CO.z()));
   estimate.apparent_diameter_px = diameter_px;
+  estimate.box_px = blob->bbox;
 
   QualityFeatures& q = estimate.features;
   const cv::Rect& box = blob->bbox;
-  q.illumination = MeanBrightness(image, cv::Rect(box.x - box.width / 2, box.y - box.height / 2,
-                                                  2 * box.width, 2 * box.height));
+  const std::optional<double> around = part.MeanBrightness(
+      cv::Rect(box.x - box.width / 2, box.y - box.height / 2, 2 * box.width, 2 * box.height));
+  if (!around) return std::nullopt;
+  q.illumination = *around;
   q.range_m = p_CO.norm();
   q.range_normalized = options_.good_range.Normalized(q.range_m);
   q.noise_m = std::sqrt(covariance.trace());

@@ -5,6 +5,7 @@
 
 #include "perception/vision/camera_model.h"
 #include "perception/vision/colour_blob_detector.h"
+#include "perception/vision/image_part.h"
 #include "perception/vision/visual_estimate.h"
 
 namespace kitchensim::perception {
@@ -53,9 +54,25 @@ class PalmCameraLocalizer {
                         double time_s = 0.0,
                         const std::optional<Eigen::Vector3d>& p_C_expected = std::nullopt) const;
 
+  /// Locate on a part of the image (a camera's window): the same estimate Locate gives on the
+  /// whole image, or nothing when the part cannot tell and the whole image is needed: the part
+  /// cannot tell which regions are whole (ColourBlobDetector::DetectInPart), no expected
+  /// position is given or its pixel is outside the part, nothing is detected, a region nearer
+  /// the expected pixel could lie beyond an inner edge of the part, or the illumination window
+  /// around the detection reaches beyond the part. A part's estimate has no whole-image
+  /// brightness (features.illumination_image is NaN); every other field equals Locate's.
+  /// @throws std::invalid_argument as Locate, for a part whose image is not the calibrated size.
+  std::optional<VisualEstimate> LocateInPart(const ImagePart& part, const ColourRange& colour,
+                                             double size_m, double time_s,
+                                             const Eigen::Vector3d& p_C_expected) const;
+
   const CameraModel& model() const { return model_; }
 
  private:
+  std::optional<VisualEstimate> LocateIn(const ImagePart& part, const ColourRange& colour,
+                                         double size_m, double time_s,
+                                         const std::optional<Eigen::Vector3d>& p_C_expected) const;
+
   CameraModel model_;
   PalmCameraLocalizerOptions options_;
   ColourBlobDetector detector_;

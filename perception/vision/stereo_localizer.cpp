@@ -1,6 +1,7 @@
 #include "perception/vision/stereo_localizer.h"
 
 #include <cmath>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -59,6 +60,45 @@ cv::Mat StereoLocalizer::Rectify(const cv::Mat& image, int camera) const {
   return rectified;
 }
 
+std::optional<cv::Point2d> StereoLocalizer::RectifiedPixel(const Eigen::Vector3d& p_C) const {
+  const cv::Vec3d p_R = R1_ * cv::Vec3d(p_C.x(), p_C.y(), p_C.z());
+  if (!(p_R[2] > 0.0)) return std::nullopt;
+  return cv::Point2d(P1_(0, 0) * p_R[0] / p_R[2] + P1_(0, 2),
+                     P1_(1, 1) * p_R[1] / p_R[2] + P1_(1, 2));
+}
+
+// the right blob that pairs with `left`: on its row, of similar area, at positive disparity;
+// among those the one closest in row and area (null: none)
+const Blob* StereoLocalizer::Partner(const Blob& l, const std::vector<Blob>& right_blobs) const {
+  const double max_disparity = max_disparity_px();
+  const Blob* best_right = nullptr;
+  double best_score = 1e300;
+  for (const Blob& r : right_blobs) {
+    const double row = std::abs(l.centroid_px.y - r.centroid_px.y);
+    const double disparity = l.centroid_px.x - r.centroid_px.x;
+    const double area_ratio = std::max(l.area_px, r.area_px) / std::min(l.area_px, r.area_px);
+    if (row > options_.max_row_difference_px || disparity < options_.min_disparity_px ||
+        disparity > max_disparity || area_ratio > options_.max_area_ratio) {
+      continue;
+    }
+    const double score = row / options_.max_row_difference_px + std::log(area_ratio);
+    if (score < best_score) {
+      best_score = score;
+      best_right = &r;
+    }
+  }
+  return best_right;
+}
+
+namespace {
+
+// the illumination window of a detection: twice its bounding box, about its centre
+cv::Rect AroundBox(const cv::Rect& box) {
+  return {box.x - box.width / 2, box.y - box.height / 2, 2 * box.width, 2 * box.height};
+}
+
+}  // namespace
+
 VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right,
                                        const ColourRange& colour, double time_s,
                                        const std::optional<Eigen::Vector3d>& p_C_expected) const {
@@ -78,41 +118,29 @@ VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right
   const cv::Mat right_rect = Rectify(right, 1);
   std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
   if (p_C_expected) {
-    const cv::Vec3d p_R = R1_ * cv::Vec3d(p_C_expected->x(), p_C_expected->y(), p_C_expected->z());
-    if (p_R[2] > 0.0) {
-      OrderByDistanceTo(left_blobs, {P1_(0, 0) * p_R[0] / p_R[2] + P1_(0, 2),
-                                     P1_(1, 1) * p_R[1] / p_R[2] + P1_(1, 2)});
-    }
+    if (const auto px = RectifiedPixel(*p_C_expected)) OrderByDistanceTo(left_blobs, *px);
   }
   const std::vector<Blob> right_blobs = detector_.Detect(right_rect, colour);
 
-  // match: the first left blob (the largest, or the nearest the expected) with a partner on its
-  // row, of similar area, at positive disparity; among partners the one closest in row and area
-  const Blob* best_left = nullptr;
-  const Blob* best_right = nullptr;
+  // match: the first left blob (the largest, or the nearest the expected) with a partner
   for (const Blob& l : left_blobs) {
-    double best_score = 1e300;
-    for (const Blob& r : right_blobs) {
-      const double row = std::abs(l.centroid_px.y - r.centroid_px.y);
-      const double disparity = l.centroid_px.x - r.centroid_px.x;
-      const double area_ratio = std::max(l.area_px, r.area_px) / std::min(l.area_px, r.area_px);
-      if (row > options_.max_row_difference_px || disparity < options_.min_disparity_px ||
-          area_ratio > options_.max_area_ratio) {
-        continue;
-      }
-      const double score = row / options_.max_row_difference_px + std::log(area_ratio);
-      if (score < best_score) {
-        best_score = score;
-        best_right = &r;
-      }
-    }
-    if (best_right != nullptr) {
-      best_left = &l;
-      break;
+    if (const Blob* r = Partner(l, right_blobs)) {
+      VisualEstimate e = Triangulate(l, *r, MeanBrightness(left_rect, AroundBox(l.bbox)), time_s);
+      e.features.illumination_image = estimate.features.illumination_image;
+      return e;
     }
   }
-  if (best_left == nullptr) return estimate;
+  return estimate;
+}
 
+VisualEstimate StereoLocalizer::Triangulate(const Blob& left, const Blob& right,
+                                            double illumination, double time_s) const {
+  VisualEstimate estimate;
+  estimate.time_s = time_s;
+  estimate.camera = "stereo";
+  estimate.features.illumination_image = VisualEstimate::kNaN;
+  const Blob* best_left = &left;
+  const Blob* best_right = &right;
   // triangulate in the rectified left frame: z = f b / d
   const double f = P1_(0, 0), cx = P1_(0, 2), cy = P1_(1, 2), b = baseline_m_;
   const cv::Point2d centre_l = internal::SilhouetteCentrePixel(*best_left, f, cx, cy);
@@ -143,13 +171,11 @@ VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right
   // the raw-image pixel of the object: project back through the left camera
   estimate.pixel_px = model_.left.Project(p_C);
   estimate.disparity_px = d;
+  estimate.box_px = best_left->bbox;
   estimate.row_residual_px = best_left->centroid_px.y - best_right->centroid_px.y;
 
   QualityFeatures& q = estimate.features;
-  const cv::Rect& box = best_left->bbox;
-  const cv::Rect around(box.x - box.width / 2, box.y - box.height / 2, 2 * box.width,
-                        2 * box.height);
-  q.illumination = MeanBrightness(left_rect, around);
+  q.illumination = illumination;
   q.range_m = cv::norm(p_C);
   q.range_normalized = options_.good_range.Normalized(q.range_m);
   // a row residual beyond the centroid noise is evidence of a mismatch or a drifted calibration
@@ -158,6 +184,90 @@ VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right
   q.fresh = true;
   q.availability = 1.0;
   return estimate;
+}
+
+double StereoLocalizer::max_disparity_px() const {
+  return options_.min_range_m > 0.0 ? P1_(0, 0) * baseline_m_ / options_.min_range_m
+                                    : std::numeric_limits<double>::infinity();
+}
+
+cv::Rect StereoLocalizer::RawWindowFor(const cv::Rect& rectified, int camera) const {
+  const cv::Mat& mx = camera == 0 ? map_left_x_ : map_right_x_;
+  const cv::Mat& my = camera == 0 ? map_left_y_ : map_right_y_;
+  const cv::Rect image({0, 0}, model_.left.size());
+  const cv::Rect r = rectified & image;
+  if (r.empty()) return {};
+  double x_lo, x_hi, y_lo, y_hi;
+  cv::minMaxLoc(mx(r), &x_lo, &x_hi);
+  cv::minMaxLoc(my(r), &y_lo, &y_hi);
+  // bilinear reads floor(x) and floor(x) + 1 after rounding x to 1/32 px: one more to spare
+  const auto lo = [](double v) { return static_cast<int>(std::floor(std::max(v, -4.0))) - 1; };
+  const auto hi = [](double v, int n) {
+    return static_cast<int>(std::floor(std::min(v, n + 4.0))) + 3;
+  };
+  return cv::Rect(cv::Point(lo(x_lo), lo(y_lo)),
+                  cv::Point(hi(x_hi, image.width), hi(y_hi, image.height))) &
+         image;
+}
+
+ImagePart StereoLocalizer::RectifyPart(const ImagePart& raw, const cv::Rect& rectified,
+                                       int camera) const {
+  const cv::Mat& mx = camera == 0 ? map_left_x_ : map_right_x_;
+  const cv::Mat& my = camera == 0 ? map_left_y_ : map_right_y_;
+  // the maps shifted to the part's pixels: x - origin is exact in float (the difference of a
+  // float and an integer of no greater magnitude), so bilinear weights are the whole image's
+  const cv::Mat part_x = mx(rectified) - static_cast<float>(raw.origin.x);
+  const cv::Mat part_y = my(rectified) - static_cast<float>(raw.origin.y);
+  ImagePart out;
+  cv::remap(raw.bgr, out.bgr, part_x, part_y, cv::INTER_LINEAR);
+  out.origin = rectified.tl();
+  out.image_size = model_.left.size();
+  return out;
+}
+
+std::optional<StereoLocalizer::LeftSighting> StereoLocalizer::LocateLeftInPart(
+    const ImagePart& left_rect, const ColourRange& colour,
+    const Eigen::Vector3d& p_C_expected) const {
+  std::optional<std::vector<Blob>> blobs =
+      detector_.DetectInPart(left_rect.bgr, left_rect.origin, left_rect.image_size, colour);
+  const auto px = RectifiedPixel(p_C_expected);
+  if (!blobs || blobs->empty() || !px) return std::nullopt;
+  OrderByDistanceTo(*blobs, *px);
+  const Blob& l = blobs->front();
+  // every left region the whole image orders before this one is in the part
+  if (cv::norm(l.centroid_px - *px) >= left_rect.InnerEdgeDistance(*px)) return std::nullopt;
+  const std::optional<double> illumination = left_rect.MeanBrightness(AroundBox(l.bbox));
+  if (!illumination) return std::nullopt;
+  LeftSighting out;
+  out.blob = l;
+  out.illumination = *illumination;
+  // a partner's centroid is within max_row_difference_px of the blob's row and left of its
+  // centroid; a region beyond the band's rows or right edge has its centroid beyond them too
+  const int spare = static_cast<int>(std::ceil(options_.max_row_difference_px)) +
+                    l.bbox.height / 2 + 2 * std::max(0, options_.detector.open_radius_px) + 2;
+  const double max_disparity = max_disparity_px();
+  const int x0 = std::isfinite(max_disparity)
+                     ? static_cast<int>(std::floor(l.centroid_px.x - max_disparity)) - 1
+                     : 0;
+  const cv::Rect image({0, 0}, left_rect.image_size);
+  const cv::Point tl(std::max(0, x0), l.bbox.y - spare);
+  const cv::Point br(l.bbox.br().x + l.bbox.width / 2 + spare, l.bbox.br().y + spare);
+  out.right_band = cv::Rect(tl, br) & image;
+  out.right_columns = cv::Rect(cv::Point(tl.x, 0), cv::Point(br.x, image.height)) & image;
+  return out;
+}
+
+std::optional<VisualEstimate> StereoLocalizer::LocateRightInPart(const LeftSighting& left,
+                                                                 const ImagePart& right_rect,
+                                                                 const ColourRange& colour,
+                                                                 double time_s) const {
+  if ((right_rect.rect() & left.right_band) != left.right_band) return std::nullopt;
+  const std::optional<std::vector<Blob>> right_blobs =
+      detector_.DetectInPart(right_rect.bgr, right_rect.origin, right_rect.image_size, colour);
+  if (!right_blobs) return std::nullopt;
+  const Blob* r = Partner(left.blob, *right_blobs);
+  if (!r) return std::nullopt;
+  return Triangulate(left.blob, *r, left.illumination, time_s);
 }
 
 }  // namespace kitchensim::perception

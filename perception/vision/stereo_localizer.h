@@ -5,6 +5,7 @@
 
 #include "perception/vision/camera_model.h"
 #include "perception/vision/colour_blob_detector.h"
+#include "perception/vision/image_part.h"
 #include "perception/vision/visual_estimate.h"
 
 namespace kitchensim::perception {
@@ -17,7 +18,10 @@ struct StereoLocalizerOptions {
   double max_row_difference_px = 4.0;  ///< epipolar constraint after rectification
   double max_area_ratio = 2.0;         ///< matched blobs have similar areas (larger / smaller)
   double min_disparity_px = 1.0;       ///< farther than f b / 1 px is no measurement
-  WorkingRange good_range{0.4, 1.5};   ///< head stereo: the table from the head
+  /// Nearer than this is no measurement [m] (a partner's disparity is at most f b / min_range_m):
+  /// it bounds the columns of the right image a partner can be in. 0: no bound.
+  double min_range_m = 0.0;
+  WorkingRange good_range{0.4, 1.5};  ///< head stereo: the table from the head
   DetectorOptions detector;
 };
 
@@ -48,10 +52,49 @@ class StereoLocalizer {
   /// The rectified image of the left (0) or right (1) camera.
   cv::Mat Rectify(const cv::Mat& image, int camera) const;
 
+  // --- windows: the same estimate from parts of the images (a camera's windows) -------------
+
+  /// The rectified left pixel of a point p_C in the left camera's frame C; nothing when it is
+  /// not in front of the camera.
+  std::optional<cv::Point2d> RectifiedPixel(const Eigen::Vector3d& p_C) const;
+  /// The raw pixels of camera 0 (left) or 1 (right) that rectifying the rectified pixels
+  /// `rectified` reads (bilinear neighbours with a pixel to spare), clipped to the image.
+  cv::Rect RawWindowFor(const cv::Rect& rectified, int camera) const;
+  /// Rectifies part of a raw image: the rectified pixels `rectified`, bit for bit as Rectify on
+  /// the whole image. @pre raw.rect() contains RawWindowFor(rectified, camera).
+  ImagePart RectifyPart(const ImagePart& raw, const cv::Rect& rectified, int camera) const;
+
+  /// The left image's half of a located object, found in a part of the left image.
+  struct LeftSighting {
+    Blob blob;                ///< in rectified left pixels
+    cv::Rect right_band;      ///< rectified right pixels where its partner must lie
+    cv::Rect right_columns;   ///< the band's columns, every row: when a region crosses the band
+    double illumination = 0;  ///< mean brightness around it (QualityFeatures::illumination)
+  };
+  /// The first step of Locate on parts: the left detection that Locate on whole images pairs
+  /// first, found in `left_rect` (a part of the rectified left image), and the band of the right
+  /// image its partner must be in: its epipolar rows with max_row_difference_px and the blob's
+  /// height to spare, the columns of positive disparity up to f b / min_range_m. Nothing when the
+  /// part cannot tell (as PalmCameraLocalizer::LocateInPart: regions cut by inner edges, the
+  /// expected pixel outside, nothing detected, a nearer region possible beyond an edge, the
+  /// illumination window outside the part).
+  std::optional<LeftSighting> LocateLeftInPart(const ImagePart& left_rect,
+                                               const ColourRange& colour,
+                                               const Eigen::Vector3d& p_C_expected) const;
+  /// The second step: the partner of `left` in `right_rect` (a part of the rectified right
+  /// image that holds left.right_band, or left.right_columns when a region crossed the band) and
+  /// the estimate Locate gives on whole images, with features.illumination_image NaN. Nothing when
+  /// the part cannot tell or has no partner.
+  std::optional<VisualEstimate> LocateRightInPart(const LeftSighting& left,
+                                                  const ImagePart& right_rect,
+                                                  const ColourRange& colour, double time_s) const;
+
   const StereoCameraModel& model() const { return model_; }
   /// Rectified focal length [px] and baseline [m].
   double rectified_focal_px() const { return P1_(0, 0); }
   double baseline_m() const { return baseline_m_; }
+  /// The largest disparity a partner may have, f b / min_range_m [px] (infinite: no bound).
+  double max_disparity_px() const;
 
  private:
   StereoCameraModel model_;
@@ -61,6 +104,10 @@ class StereoLocalizer {
   cv::Matx34d P1_, P2_;
   double baseline_m_ = 0.0;
   cv::Mat map_left_x_, map_left_y_, map_right_x_, map_right_y_;
+
+  const Blob* Partner(const Blob& left, const std::vector<Blob>& right_blobs) const;
+  VisualEstimate Triangulate(const Blob& left, const Blob& right, double illumination,
+                             double time_s) const;
 };
 
 namespace internal {

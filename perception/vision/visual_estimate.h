@@ -51,6 +51,9 @@ struct VisualEstimate {
   double disparity_px = kNaN;          ///< stereo: rectified disparity u_L - u_R [px]
   double row_residual_px = kNaN;       ///< stereo: rectified v_L - v_R, 0 for a perfect match [px]
   double apparent_diameter_px = kNaN;  ///< monocular: equal-area diameter, undistorted [px]
+  /// The detection's bounding box [px], in the raw image (monocular) or the rectified left image
+  /// (stereo); empty when nothing is detected. What a window around the object must hold.
+  cv::Rect box_px;
   QualityFeatures features;
 };
 

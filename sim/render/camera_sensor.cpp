@@ -49,25 +49,42 @@ bool CameraSensor::Capture(const Renderer& renderer, const Eigen::Isometry3d& X_
   frame.time_s = t;
   frame.delivery_time_s = t + spec_.latency_s;
   frame.X_WC = X_WC;
-  if (request.kind == FrameRequest::Kind::kSkip) {
+  frame.light_level = light_level;
+  if (request.kind == FrameRequest::Kind::kSkip || request.kind == FrameRequest::Kind::kDeferred) {
     frame.rendered = false;
-    ++skipped_;
+    frame.deferred = request.kind == FrameRequest::Kind::kDeferred;
+    if (!frame.deferred) ++skipped_;
     in_flight_.push_back(std::move(frame));
     return true;
   }
   const cv::Rect image(0, 0, rays_.width_px(), rays_.height_px());
-  frame.window = request.kind == FrameRequest::Kind::kWindow ? request.window & image : image;
-  if (frame.window.empty()) {
-    throw std::invalid_argument("CameraSensor::Capture: window outside the image of " + spec_.name);
-  }
-  rays_cast_ += renderer.Render(rays_, X_WC, light_level, &view_, frame.window);
-  frame.bgr = ExposeWindow(view_.radiance_rgb, spec_, CameraFrameSeed(episode_seed_, spec_.name, k),
-                           frame.window.tl(), image.width);
-  // the frame takes the rendered buffers; the next Render allocates new ones
-  frame.depth_C = std::move(view_.depth_C);
-  frame.ids = std::move(view_.ids);
+  RenderInto(renderer, &frame,
+             request.kind == FrameRequest::Kind::kWindow ? request.window & image : image);
   in_flight_.push_back(std::move(frame));
   return true;
+}
+
+void CameraSensor::RenderAgain(const Renderer& renderer, CameraFrame* frame,
+                               const cv::Rect& window) {
+  ++rendered_again_;
+  RenderInto(renderer, frame, window & cv::Rect(0, 0, rays_.width_px(), rays_.height_px()));
+}
+
+void CameraSensor::RenderInto(const Renderer& renderer, CameraFrame* frame,
+                              const cv::Rect& window) {
+  if (window.empty()) {
+    throw std::invalid_argument("CameraSensor: window outside the image of " + spec_.name);
+  }
+  frame->window = window;
+  frame->rendered = true;
+  frame->deferred = false;
+  rays_cast_ += renderer.Render(rays_, frame->X_WC, frame->light_level, &view_, window);
+  frame->bgr = ExposeWindow(view_.radiance_rgb, spec_,
+                            CameraFrameSeed(episode_seed_, spec_.name, frame->index), window.tl(),
+                            rays_.width_px());
+  // the frame takes the rendered buffers; the next Render allocates new ones
+  frame->depth_C = std::move(view_.depth_C);
+  frame->ids = std::move(view_.ids);
 }
 
 std::vector<CameraFrame> CameraSensor::Deliver(double t_s, const SensorFaults& faults) {

@@ -42,6 +42,11 @@ struct CameraFrame {
   /// and it was not dropped), X_WC and the times are set, and bgr, depth_C, ids and window are
   /// empty. A consumer must not read it as an image.
   bool rendered = true;
+  /// A deferred frame (FrameRequest::Deferred): not rendered yet, like a skipped one, but the
+  /// consumer may render the part it needs in the tick it was delivered
+  /// (SensorSuite::RenderAgain), with this frame's pose, light and noise.
+  bool deferred = false;
+  double light_level = 1.0;  ///< the light level the frame was (or is to be) rendered with
   /// The rectangle of the image that bgr, depth_C and ids cover [px]: the whole image unless a
   /// window was requested. Their pixel (u, v) is the image's pixel (window.x + u, window.y + v),
   /// bit for bit what the full frame has there (noise and distortion included).
@@ -55,9 +60,10 @@ struct CameraFrame {
 /// drops, link down, latency) is the same for every kind; only what is rendered differs.
 struct FrameRequest {
   enum class Kind {
-    kFull,    ///< the whole image (the default)
-    kWindow,  ///< only `window`, clipped to the image
-    kSkip,    ///< nothing rendered: the frame is delivered with rendered = false
+    kFull,      ///< the whole image (the default)
+    kWindow,    ///< only `window`, clipped to the image
+    kSkip,      ///< nothing rendered: the frame is delivered with rendered = false
+    kDeferred,  ///< nothing rendered yet: delivered with rendered = false and deferred = true
   };
   Kind kind = Kind::kFull;
   cv::Rect window;  ///< kWindow: pixel rectangle (x, y, width, height) of the image [px]
@@ -65,6 +71,7 @@ struct FrameRequest {
   static FrameRequest Full() { return {}; }
   static FrameRequest Window(const cv::Rect& window) { return {Kind::kWindow, window}; }
   static FrameRequest Skip() { return {Kind::kSkip, {}}; }
+  static FrameRequest Deferred() { return {Kind::kDeferred, {}}; }
 };
 
 /// The noise seed of frame `index` of a camera: a function of the episode seed, the camera's
@@ -95,6 +102,12 @@ class CameraSensor {
   /// @throws std::invalid_argument for a window that does not overlap the image.
   bool Capture(const Renderer& renderer, const Eigen::Isometry3d& X_WC, double light_level,
                const SensorFaults& faults, const FrameRequest& request = FrameRequest::Full());
+  /// Renders the rectangle `window` of `frame`, a frame this camera captured, through the same
+  /// path as Capture with the frame's pose, light level and noise seed: the pixels equal a full
+  /// frame's there. The renderer must still hold the poses of the frame's capture (the world
+  /// has not stepped since). The frame's images, window and `rendered` are replaced.
+  /// @throws std::invalid_argument for a window that does not overlap the image.
+  void RenderAgain(const Renderer& renderer, CameraFrame* frame, const cv::Rect& window);
   /// Frames whose delivery time is at or before t_s, oldest first (frames whose link is down
   /// at delivery are discarded).
   std::vector<CameraFrame> Deliver(double t_s, const SensorFaults& faults);
@@ -104,6 +117,8 @@ class CameraSensor {
   std::uint64_t frames_dropped() const { return dropped_; }
   /// Frames queued without rendering (FrameRequest::Skip).
   std::uint64_t frames_skipped() const { return skipped_; }
+  /// Frames rendered again or rendered late (RenderAgain).
+  std::uint64_t frames_rendered_again() const { return rendered_again_; }
   /// Primary rays cast for this camera's frames so far (Renderer::Render's counts).
   long rays_cast() const { return rays_cast_; }
 
@@ -112,10 +127,12 @@ class CameraSensor {
   CameraRays rays_;
   std::uint64_t episode_seed_;
   std::uint64_t next_index_ = 0;
-  std::uint64_t lost_link_ = 0, dropped_ = 0, skipped_ = 0;
+  std::uint64_t lost_link_ = 0, dropped_ = 0, skipped_ = 0, rendered_again_ = 0;
   long rays_cast_ = 0;
   std::deque<CameraFrame> in_flight_;
   RenderedView view_;  // reused between frames
+
+  void RenderInto(const Renderer& renderer, CameraFrame* frame, const cv::Rect& window);
 };
 
 }  // namespace kitchensim::sim

@@ -23,6 +23,7 @@ SensorSuite::SensorSuite(SensorSuiteSpec spec, const PhysicsWorld& world,
     mounts_.push_back(*mount);
   }
   requests_.assign(cameras_.size(), FrameRequest::Full());
+  taken_now_.assign(cameras_.size(), -1);
 }
 
 SensorSuite::~SensorSuite() = default;
@@ -41,12 +42,14 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
     CameraSensor& camera = cameras_[i];
     SensorSample::Camera out;
     const std::uint64_t attempted_before = camera.frames_attempted();
+    taken_now_[i] = -1;
     while (camera.IsDue(t_s)) {
       if (!posed) {
         renderer_.SetPoses(world_.world_poses());
         posed = true;
       }
       const long rays_before = camera.rays_cast();
+      taken_now_[i] = static_cast<long long>(camera.frames_attempted());
       camera.Capture(renderer_, world_.world_pose(mounts_[i]), disturbances.LightLevel(t_s), faults,
                      requests_[i]);
       rays_cast_ += camera.rays_cast() - rays_before;
@@ -77,6 +80,24 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
   s.f_W = R_WS * (wrench.force_S + noise);
   s.microphones_up = spec_.microphones.empty() || !faults.IsDown(spec_.microphones, t_s);
   return s;
+}
+
+bool SensorSuite::RenderAgain(int index, CameraFrame* frame, const cv::Rect& window) {
+  CameraSensor& camera = cameras_.at(index);
+  if (taken_now_[index] < 0 || frame->index != static_cast<std::uint64_t>(taken_now_[index]) ||
+      frame->camera != camera.spec().name) {
+    return false;
+  }
+  const long rays_before = camera.rays_cast();
+  camera.RenderAgain(renderer_, frame, window);
+  rays_cast_ += camera.rays_cast() - rays_before;
+  return true;
+}
+
+std::uint64_t SensorSuite::frames_rendered_again() const {
+  std::uint64_t n = 0;
+  for (const CameraSensor& c : cameras_) n += c.frames_rendered_again();
+  return n;
 }
 
 }  // namespace kitchensim::sim

@@ -71,6 +71,16 @@ class SensorSuite {
   /// request every frame is full.
   void RequestFrame(int index, const FrameRequest& request) { requests_.at(index) = request; }
 
+  /// Renders `window` of `frame` again (a window's fallback to the full frame) or for the first
+  /// time (a deferred frame), through the camera's own path with the frame's pose, light and
+  /// noise: the pixels equal those a full frame would have had. Only a frame that camera `index`
+  /// took at the latest Sample() can be rendered, and only before the world steps again (the
+  /// renderer still holds the poses of its time).
+  /// @return false, leaving the frame as it is, for any other frame.
+  bool RenderAgain(int index, CameraFrame* frame, const cv::Rect& window);
+  /// Frames rendered by RenderAgain so far, over all cameras.
+  std::uint64_t frames_rendered_again() const;
+
  private:
   SensorSuiteSpec spec_;
   const PhysicsWorld& world_;
@@ -80,6 +90,8 @@ class SensorSuite {
   std::vector<CameraSensor> cameras_;
   std::vector<int> mounts_;
   std::vector<FrameRequest> requests_;  // per camera, for the next Sample()
+  // per camera: the index of the newest frame taken at the latest Sample(), -1 for none
+  std::vector<long long> taken_now_;
   RandomStream force_noise_;
   long rays_cast_ = 0;
 };

@@ -8,3 +8,12 @@ kitchensim_add_test(cli_scenario_test
   LIBS kitchensim_experiment
   LABELS scenario)
 add_subdirectory(sweep)
+# windows on and off decide alike: two seeds by default, 20 seeds of two scenarios as acceptance
+kitchensim_add_test(cli_window_test
+  SOURCES window_equivalence_test.cpp
+  LIBS kitchensim_experiment
+  LABELS scenario)
+kitchensim_add_test(cli_window_acceptance
+  SOURCES window_equivalence_test.cpp
+  LIBS kitchensim_experiment
+  LABELS acceptance)
