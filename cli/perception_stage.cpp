@@ -268,8 +268,10 @@ void PerceptionStage::RequestWindows(const std::vector<char>& read,
     const double noise_m =
         std::isfinite(s.estimate.features.noise_m) ? s.estimate.features.noise_m : 0.0;
     const double margin = 3.0 * spec.model.fx() * noise_m / p_C_object.z() + kMarginPx;
-    const double half_x = std::abs(object_px->x - expected_px->x) + box.width + margin;
-    const double half_y = std::abs(object_px->y - expected_px->y) + box.height + margin;
+    // the detection must be nearer the expected pixel than any inner edge
+    const double offset = cv::norm(*object_px - *expected_px);
+    const double half_x = offset + box.width + margin;
+    const double half_y = offset + box.height + margin;
     if (!std::isfinite(half_x) || !std::isfinite(half_y) || box.empty()) continue;
     const auto at = [](double v) { return static_cast<int>(std::floor(std::clamp(v, -1e5, 1e5))); };
     const cv::Rect window =

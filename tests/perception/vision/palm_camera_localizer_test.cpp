@@ -164,3 +164,49 @@ TEST_F(PalmCameraLocalizerTest, SphereModelRangesABall) {
 
 }  // namespace
 }  // namespace kitchensim::perception
+
+namespace kitchensim::perception {
+namespace {
+
+// A window of the palm image gives the whole image's estimate exactly where it holds the disc
+// with its illumination window, and nothing where it cuts them; a window without the disc finds
+// nothing, which is no answer (the whole frame decides).
+TEST_F(PalmCameraLocalizerTest, WindowsGiveTheWholeImagesEstimateOrNothing) {
+  RandomStream rng(91);
+  int same = 0;
+  for (int i = 0; i < 40; ++i) {
+    const cv::Vec3d p = Placement(rng.Uniform(0.15, 0.35), rng);
+    const cv::Mat image = Capture(p, rng);
+    const Eigen::Vector3d p_C(p[0], p[1], p[2]);
+    const VisualEstimate whole = localizer_.Locate(image, red_, kCupDiameter, 0.0, p_C);
+    ASSERT_TRUE(whole.detected);
+    const cv::Rect& box = whole.box_px;
+    const cv::Rect image_rect({0, 0}, image.size());
+    const cv::Point c(box.x + box.width / 2, box.y + box.height / 2);
+    const int half = 2 * std::max(box.width, box.height) + 6;
+    const cv::Rect around =
+        cv::Rect(c - cv::Point(half, half), c + cv::Point(half, half)) & image_rect;
+    const auto e = localizer_.LocateInPart({image(around), around.tl(), image.size()}, red_,
+                                           kCupDiameter, 0.0, p_C);
+    ASSERT_TRUE(e) << "placement " << i;
+    EXPECT_EQ(e->p_CO, whole.p_CO);
+    EXPECT_EQ(e->covariance, whole.covariance);
+    EXPECT_EQ(e->features.illumination, whole.features.illumination);
+    EXPECT_EQ(e->features.range_normalized, whole.features.range_normalized);
+    EXPECT_TRUE(std::isnan(e->features.illumination_image));
+    ++same;
+    // the disc's own box: its opening and its illumination window reach beyond
+    const cv::Rect tight = box & image_rect;
+    EXPECT_FALSE(localizer_.LocateInPart({image(tight), tight.tl(), image.size()}, red_,
+                                         kCupDiameter, 0.0, p_C));
+  }
+  EXPECT_EQ(same, 40);
+  // a corner away from the disc: nothing found is no answer
+  const cv::Vec3d p(0.0, 0.0, 0.25);
+  const cv::Mat image = Capture(p, rng);
+  EXPECT_FALSE(localizer_.LocateInPart({image(cv::Rect(0, 0, 40, 40)), {0, 0}, image.size()}, red_,
+                                       kCupDiameter, 0.0, Eigen::Vector3d(p[0], p[1], p[2])));
+}
+
+}  // namespace
+}  // namespace kitchensim::perception

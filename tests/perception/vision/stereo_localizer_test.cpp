@@ -232,3 +232,71 @@ TEST_F(StereoLocalizerTest, AnotherColourInViewIsIgnored) {
 
 }  // namespace
 }  // namespace kitchensim::perception
+
+namespace kitchensim::perception {
+namespace {
+
+// Two estimates alike in every field perception hands to control (illumination_image aside,
+// which a window does not measure).
+void ExpectSameEstimate(const VisualEstimate& part, const VisualEstimate& whole) {
+  ASSERT_EQ(part.detected, whole.detected);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(part.p_CO[i], whole.p_CO[i]);
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(part.covariance(i, j), whole.covariance(i, j));
+  }
+  EXPECT_EQ(part.disparity_px, whole.disparity_px);
+  EXPECT_EQ(part.row_residual_px, whole.row_residual_px);
+  EXPECT_EQ(part.box_px, whole.box_px);
+  EXPECT_EQ(part.features.illumination, whole.features.illumination);
+  EXPECT_EQ(part.features.noise_m, whole.features.noise_m);
+  EXPECT_EQ(part.features.range_normalized, whole.features.range_normalized);
+  EXPECT_TRUE(std::isnan(part.features.illumination_image));
+}
+
+// Render a window, perceive a window: rectifying a raw window gives the whole rectified image's
+// pixels bit for bit, and the two-step windowed localisation (left window, right epipolar band)
+// gives the whole pair's estimate exactly, or nothing when its window cuts the ball.
+TEST_F(StereoLocalizerTest, WindowsGiveTheWholePairsEstimateOrNothing) {
+  RandomStream rng(77);
+  const cv::Size size = model_.left.size();
+  int windowed = 0, cut = 0;
+  for (int i = 0; i < 30; ++i) {
+    const cv::Vec3d p_LO = RandomPlacement(model_, rng, 0.5, 1.4);
+    const auto [left, right] = scene_.Capture(p_LO, rng);
+    const Eigen::Vector3d p_C(p_LO[0], p_LO[1], p_LO[2]);
+    const VisualEstimate whole = localizer_.Locate(left, right, red_, 0.0, p_C);
+    ASSERT_TRUE(whole.detected);
+    // a window about the ball twice its box: enough; one of its box alone cuts the ball's
+    // illumination window
+    for (const double scale : {2.2, 0.6}) {
+      const cv::Point2d px = *localizer_.RectifiedPixel(p_C);
+      const double half = scale * std::max(whole.box_px.width, whole.box_px.height);
+      const cv::Rect rect =
+          cv::Rect(cv::Point(px.x - half, px.y - half), cv::Point(px.x + half, px.y + half)) &
+          cv::Rect({0, 0}, size);
+      const cv::Rect raw = localizer_.RawWindowFor(rect, 0);
+      const ImagePart left_rect =
+          localizer_.RectifyPart({left(raw).clone(), raw.tl(), size}, rect, 0);
+      const cv::Mat expected = localizer_.Rectify(left, 0)(rect);
+      ASSERT_EQ(cv::norm(left_rect.bgr, expected, cv::NORM_INF), 0.0) << "placement " << i;
+      const auto sighting = localizer_.LocateLeftInPart(left_rect, red_, p_C);
+      if (!sighting) {
+        ++cut;
+        EXPECT_EQ(scale, 0.6) << "placement " << i;
+        continue;
+      }
+      const cv::Rect band = localizer_.RawWindowFor(sighting->right_band, 1);
+      const ImagePart right_rect =
+          localizer_.RectifyPart({right(band).clone(), band.tl(), size}, sighting->right_band, 1);
+      const auto e = localizer_.LocateRightInPart(*sighting, right_rect, red_, 0.0);
+      ASSERT_TRUE(e) << "placement " << i;
+      ExpectSameEstimate(*e, whole);
+      ++windowed;
+    }
+  }
+  EXPECT_EQ(windowed, 30);
+  EXPECT_EQ(cut, 30);
+}
+
+}  // namespace
+}  // namespace kitchensim::perception

@@ -176,6 +176,36 @@ TEST(CameraSensorTest, WindowPixelsEqualTheFullFramesBitForBit) {
   }
 }
 
+TEST(CameraSensorTest, RenderedAgainOrDeferredFramesEqualTheFullFrameBitForBit) {
+  // a window's fallback (the whole frame rendered again) and a deferred frame rendered later in
+  // the same tick carry the full frame's pixels: the same pose, light and noise seed
+  const auto renderer = PosedRenderer(Kitchen());
+  const CameraSpec spec = DefaultCameraSpec("head_left");
+  const cv::Rect image(0, 0, spec.model.width_px, spec.model.height_px);
+  const SensorFaults faults(3);
+  CameraSensor full_camera(spec, 3), window_camera(spec, 3), deferred_camera(spec, 3);
+  full_camera.Capture(*renderer, HeadView(), 0.7, faults);
+  window_camera.Capture(*renderer, HeadView(), 0.7, faults,
+                        FrameRequest::Window(cv::Rect(40, 30, 50, 20)));
+  deferred_camera.Capture(*renderer, HeadView(), 0.7, faults, FrameRequest::Deferred());
+  const CameraFrame full = full_camera.Deliver(1.0, faults).at(0);
+  CameraFrame again = window_camera.Deliver(1.0, faults).at(0);
+  CameraFrame deferred = deferred_camera.Deliver(1.0, faults).at(0);
+  EXPECT_FALSE(deferred.rendered);
+  EXPECT_TRUE(deferred.deferred);
+  EXPECT_TRUE(deferred.bgr.empty());
+  EXPECT_EQ(deferred_camera.frames_skipped(), 0u);
+  window_camera.RenderAgain(*renderer, &again, image);
+  const cv::Rect band(0, 100, image.width, 17);
+  deferred_camera.RenderAgain(*renderer, &deferred, band);
+  EXPECT_TRUE(BitIdentical(again.bgr, full.bgr));
+  EXPECT_TRUE(BitIdentical(again.ids, full.ids));
+  ASSERT_TRUE(deferred.rendered);
+  EXPECT_EQ(deferred.window, band);
+  EXPECT_TRUE(BitIdentical(deferred.bgr, full.bgr(band)));
+  EXPECT_EQ(window_camera.frames_rendered_again(), 1u);
+}
+
 TEST(CameraSensorTest, AWindowOutsideTheImageIsABug) {
   const auto renderer = PosedRenderer(LoadInline(kWall));
   CameraSensor camera(TinyCamera("palm"), 1);
