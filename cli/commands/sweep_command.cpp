@@ -25,6 +25,7 @@ struct SweepCommandOptions {
   std::string out = "out/sweep";
   std::string shard;
   bool traces = false;
+  bool full_frames = false;
   std::optional<double> wall_limit_s;
 };
 
@@ -76,6 +77,9 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
                   "K/N: run the episodes with index mod N == K (K from 0); default from "
                   "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set");
   cmd->add_flag("--traces", options->traces, "Keep every row's trace.csv/events.csv/run.json");
+  cmd->add_flag("--full-frames", options->full_frames,
+                "Render whole frames while a camera tracks the object, not the window perception "
+                "reads (windows off): the same rows, to compare against");
   cmd->add_option("--wall-limit", options->wall_limit_s,
                   "Wall-time limit per episode in seconds: past it the row fails")
       ->check(NumberIn("--wall-limit", 1e-6, 1e7, "s"));
@@ -86,6 +90,7 @@ void AddSweepCommand(CLI::App& app, CommandContext& context) {
     run.out = options->out;
     std::tie(run.shard_index, run.shard_count) = ResolveShard(options->shard);
     run.traces = options->traces;
+    run.full_frames = options->full_frames;
     run.wall_limit_s = options->wall_limit_s;
     run.progress = &context.err;
     // a bar only when the progress goes to the process's own stderr and that is a terminal

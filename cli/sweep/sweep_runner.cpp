@@ -39,6 +39,7 @@ EpisodeSummary RunOne(const Scenario& scenario, const EpisodeDraw& draw, const s
   overrides.seed = draw.seed;
   overrides.policy = policy;
   overrides.cancel = &cancel;
+  overrides.full_frames = options.full_frames;
   if (options.wall_limit_s) {
     overrides.deadline = std::chrono::steady_clock::now() +
                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -15,7 +15,8 @@ struct SweepOptions {
   std::filesystem::path out;
   int shard_index = 0;  ///< 0-based: this run takes the episodes with index mod count == index
   int shard_count = 1;
-  bool traces = false;  ///< keep trace.csv, events.csv, run.json per row in out/traces/
+  bool traces = false;       ///< keep trace.csv, events.csv, run.json per row in out/traces/
+  bool full_frames = false;  ///< EpisodeOverrides::full_frames (windows off)
   std::optional<double> wall_limit_s;  ///< per episode (and policy)
   std::ostream* progress = nullptr;    ///< where the progress goes (nullptr: silent)
   bool progress_terminal = false;      ///< redraw a bar in place
