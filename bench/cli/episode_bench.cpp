@@ -112,33 +112,29 @@ void BM_DefaultEpisode(benchmark::State& state) {
   SetStageCounters(p, sim_s, state);
 }
 
-// The default episode as it ran before render on demand: every due frame of every camera
-// rendered in full, read or not.
-void BM_DefaultEpisodeEveryFrame(benchmark::State& state) {
+// The default episode under other render settings, stage by stage.
+void RunDefaultEpisodeWith(benchmark::State& state, bool every_frame, bool full_frames) {
   static sim::MeshCache meshes;
   static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
   cli::EpisodeProfile p;
   double sim_s = 0.0;
   for (auto _ : state) {
-    const cli::EpisodeSummary s = RunProfiled(scenario, &p, true);
+    const cli::EpisodeSummary s = RunProfiled(scenario, &p, every_frame, full_frames);
     sim_s = s.sim_time_s;
     benchmark::DoNotOptimize(s.impacts);
   }
   SetStageCounters(p, sim_s, state);
 }
 
+// The default episode as it ran before render on demand: every due frame of every camera
+// rendered in full, read or not.
+void BM_DefaultEpisodeEveryFrame(benchmark::State& state) {
+  RunDefaultEpisodeWith(state, true, false);
+}
+
 // The default episode with render on demand but whole frames: no windows while tracking.
 void BM_DefaultEpisodeFullFrames(benchmark::State& state) {
-  static sim::MeshCache meshes;
-  static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
-  cli::EpisodeProfile p;
-  double sim_s = 0.0;
-  for (auto _ : state) {
-    const cli::EpisodeSummary s = RunProfiled(scenario, &p, false, true);
-    sim_s = s.sim_time_s;
-    benchmark::DoNotOptimize(s.impacts);
-  }
-  SetStageCounters(p, sim_s, state);
+  RunDefaultEpisodeWith(state, false, true);
 }
 
 // The default scenario with every camera at 160x120, each keeping its rate, field of view and
