@@ -33,12 +33,35 @@ constexpr int kMaxMatrixSide = 16;
 // documents whose root is not one (a scalar "----x" running on to a "-"; found by
 // fuzz_calibration). OpenCV's "%YAML:1.0" directive is not YAML 1.2's "%YAML 1.0": it is
 // dropped, keeping the line numbers.
+// OpenCV takes every line that begins with "---" for the start of a document, and loops for ever
+// on some that YAML reads as text ("---x: 1" then a second "---"; found by fuzz_calibration): a
+// calibration file is one document, with at most one "---" line and nothing after its dashes.
+void CheckOneOpenCvDocument(const std::string& text, const std::string& file) {
+  std::istringstream lines(text);
+  std::string line;
+  int number = 0, markers = 0;
+  while (std::getline(lines, line)) {
+    ++number;
+    if (line.rfind("---", 0) != 0) continue;
+    const std::size_t rest = line.find_first_not_of(" \t\r", 3);
+    if (rest != std::string::npos && line[rest] != '#') {
+      throw InputError(file, number, "",
+                       "a line that begins with \"---\" must be the document start alone "
+                       "(OpenCV reads it as one)");
+    }
+    if (++markers > 1) {
+      throw InputError(file, number, "", "a second YAML document: a calibration file holds one");
+    }
+  }
+}
+
 void CheckStructure(const std::string& text, bool xml, bool json, const std::string& file) {
   if (xml) {
     internal::XmlOutline::Scan(text, file);
   } else if (json) {
     CheckBracketNesting(text, file, "[{", "]}");
   } else {
+    CheckOneOpenCvDocument(text, file);
     const bool directive = text.rfind("%YAML:", 0) == 0;
     const std::size_t end = directive ? text.find('\n') : 0;
     const YamlNode root =
