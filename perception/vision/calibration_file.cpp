@@ -34,14 +34,21 @@ constexpr int kMaxMatrixSide = 16;
 // fuzz_calibration). OpenCV's "%YAML:1.0" directive is not YAML 1.2's "%YAML 1.0": it is
 // dropped, keeping the line numbers.
 // OpenCV takes every line that begins with "---" for the start of a document, and loops for ever
-// on some that YAML reads as text ("---x: 1" then a second "---"; found by fuzz_calibration): a
-// calibration file is one document, with at most one "---" line and nothing after its dashes.
+// on some that YAML reads as text ("---x: 1" then a second "---"), and on a directive other than
+// its own (found by fuzz_calibration): a calibration file is one document, with at most one "---"
+// line and nothing after its dashes, and no directive but a first line "%YAML...".
 void CheckOneOpenCvDocument(const std::string& text, const std::string& file) {
   std::istringstream lines(text);
   std::string line;
   int number = 0, markers = 0;
   while (std::getline(lines, line)) {
     ++number;
+    // a directive: OpenCV's own on the first line only (OpenCV loops on others)
+    if (!line.empty() && line[0] == '%' && (number > 1 || line.rfind("%YAML", 0) != 0)) {
+      throw InputError(file, number, "",
+                       "a YAML directive: a calibration file may begin with OpenCV's %YAML:1.0 "
+                       "and hold no other");
+    }
     if (line.rfind("---", 0) != 0) continue;
     const std::size_t rest = line.find_first_not_of(" \t\r", 3);
     if (rest != std::string::npos && line[rest] != '#') {
