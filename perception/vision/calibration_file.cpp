@@ -26,13 +26,6 @@ constexpr double kMaxDistortion = 1e3;
 constexpr double kMaxBaselineM = 1e4;
 constexpr int kMaxMatrixSide = 16;
 
-// OpenCV's FileStorage parsers recurse per level too, and say where they stopped only as
-// "(LINE)" inside their message: the nesting is checked first, and the line taken from there.
-// YAML goes through yaml-cpp first, which names the line of a syntax error and rejects a key
-// given twice; and only a map goes on to OpenCV, whose YAML reader loops for ever on some
-// documents whose root is not one (a scalar "----x" running on to a "-"; found by
-// fuzz_calibration). OpenCV's "%YAML:1.0" directive is not YAML 1.2's "%YAML 1.0": it is
-// dropped, keeping the line numbers.
 // OpenCV takes every line that begins with "---" for the start of a document, and loops for ever
 // on some that YAML reads as text ("---x: 1" then a second "---"), and on a directive other than
 // its own (found by fuzz_calibration): a calibration file is one document, with at most one "---"
@@ -62,6 +55,13 @@ void CheckOneOpenCvDocument(const std::string& text, const std::string& file) {
   }
 }
 
+// OpenCV's FileStorage parsers recurse per level too, and say where they stopped only as
+// "(LINE)" inside their message: the nesting is checked first, and the line taken from there.
+// YAML goes through yaml-cpp first, which names the line of a syntax error and rejects a key
+// given twice; and only a map goes on to OpenCV, whose YAML reader loops for ever on some
+// documents whose root is not one (a scalar "----x" running on to a "-"; found by
+// fuzz_calibration). OpenCV's "%YAML:1.0" directive is not YAML 1.2's "%YAML 1.0": it is
+// dropped, keeping the line numbers.
 void CheckStructure(const std::string& text, bool xml, bool json, const std::string& file) {
   if (xml) {
     internal::XmlOutline::Scan(text, file);
