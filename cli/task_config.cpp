@@ -1,5 +1,6 @@
 #include "cli/task_config.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cli/scenario.h"
@@ -28,6 +29,13 @@ control::TaskSpec ReadSpec(const YamlNode& node, const sim::Scene& scene,
   control::TaskSpec spec;
   spec.object = look.name;
   spec.object_width_m = look.size_m;
+  // the object's height from its shape in the scene; the pads hold it 3.5 cm below its top (half
+  // way up, if it is shorter than 7 cm), where the palm stays clear of its rim
+  const sim::SceneNode& n = scene.node(object);
+  if (n.shape && n.shape->Height() > 0.0) {
+    spec.object_height_m = n.shape->Height();
+    spec.grasp_height_m = std::max(spec.object_height_m - 0.035, 0.5 * spec.object_height_m);
+  }
   if (const auto z = node.Find("surface_z_m")) spec.surface_z_m = z->AsDoubleIn(0.0, 3.0);
   if (const auto search = node.Find("search")) {
     spec.p_W_search = sim::ReadPosition(*search);

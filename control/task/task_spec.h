@@ -14,11 +14,12 @@ struct TaskSpec {
   /// B: the point on its support to put the object on (z the support's top: the surface, or a
   /// fixture standing on it)
   Eigen::Vector3d p_W_place{0.6, -0.25, 0.9};
-  double object_height_m = 0.122;  ///< the object stands this tall on its support
-  double object_width_m = 0.066;   ///< its width between the pads (a touch search's check)
+  /// the object stands this tall on its support (a scenario takes it from the object's shape)
+  double object_height_m = 0.122;
+  double object_width_m = 0.066;  ///< its width between the pads (a touch search's check)
   double surface_z_m = 0.9;  ///< height of the support surface at A (and B unless it has its own)
-  /// tcp above the surface while grasping: 3.5 cm below the object's top, where the pads hold
-  /// it and the palm stays clear of its rim
+  /// tcp above the surface while grasping: 3.5 cm below the object's top (half way up an object
+  /// shorter than 7 cm), where the pads hold it and the palm stays clear of its rim
   double grasp_height_m = 0.087;
   double carry_height_m = 0.2;  ///< tcp above the surface while transporting
   /// Optional switches must beat staying by this margin in E*a (decision::DecisionOptions::

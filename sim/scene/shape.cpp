@@ -1,6 +1,7 @@
 #include "sim/scene/shape.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -50,6 +51,30 @@ double Shape::Volume() const {
       return M_PI * radius * radius * length + 4.0 / 3.0 * M_PI * std::pow(radius, 3);
     case Kind::kMesh:
       return mesh ? ComputeMeshMassProperties(*mesh).volume : 0.0;
+  }
+  return 0.0;
+}
+
+double Shape::Height() const {
+  switch (kind) {
+    case Kind::kBox:
+      return size.z();
+    case Kind::kSphere:
+      return 2.0 * radius;
+    case Kind::kCylinder:
+      return length;
+    case Kind::kCapsule:
+      return length + 2.0 * radius;
+    case Kind::kMesh: {
+      if (!mesh || mesh->vertices.empty()) return 0.0;
+      double lo = mesh->vertices.front().z();
+      double hi = lo;
+      for (const Eigen::Vector3d& v : mesh->vertices) {
+        lo = std::min(lo, v.z());
+        hi = std::max(hi, v.z());
+      }
+      return hi - lo;
+    }
   }
   return 0.0;
 }

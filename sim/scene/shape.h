@@ -26,6 +26,9 @@ struct Shape {
 
   /// Volume [m^3] (meshes: of the closed triangle surface).
   double Volume() const;
+  /// Extent along the node's z axis [m]: how tall the shape stands when the node is upright
+  /// (meshes: the span of their vertices' z).
+  double Height() const;
   /// Centre of volume in the node frame [m].
   Eigen::Vector3d Centroid() const;
   /// Rotational inertia about the centroid, axes of the node frame, for a uniform density and

@@ -1,5 +1,5 @@
 kitchensim_add_test(cli_test
-  SOURCES app_test.cpp case_study_test.cpp collision_monitor_test.cpp episode_audio_test.cpp episode_view_test.cpp event_log_test.cpp frame_export_test.cpp listen_command_test.cpp option_checks_test.cpp run_command_test.cpp
+  SOURCES app_test.cpp case_study_test.cpp collision_monitor_test.cpp episode_audio_test.cpp episode_view_test.cpp event_log_test.cpp frame_export_test.cpp listen_command_test.cpp option_checks_test.cpp run_command_test.cpp task_config_test.cpp
   LIBS kitchensim_experiment assimp::assimp)
 add_dependencies(cli_test kitchensim)
 # whole episodes of the numbered scenarios: in the default suite, not in the sanitizer one

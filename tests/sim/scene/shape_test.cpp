@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 namespace kitchensim::sim {
 namespace {
@@ -42,6 +43,35 @@ TEST(ShapeTest, CapsuleInertiaMatchesItsMesh) {
   const auto p = ComputeMeshMassProperties(MakeCapsuleMesh(cap.radius, cap.length, 128));
   EXPECT_NEAR(p.volume, cap.Volume(), 5e-3 * cap.Volume());
   EXPECT_TRUE(p.inertia_per_kg.isApprox(cap.InertiaAboutCentroid(1.0), 1e-2));
+}
+
+// How tall a shape stands along its node's z: the grasp height of a task's object comes from it
+// (cli/task_config.cpp). A mesh's height is its vertices' span, here a closed cylinder's.
+TEST(ShapeTest, HeightIsTheExtentAlongZ) {
+  Shape box;
+  box.kind = Shape::Kind::kBox;
+  box.size = Eigen::Vector3d(0.3, 0.2, 0.1);
+  EXPECT_DOUBLE_EQ(box.Height(), 0.1);
+  Shape cyl;
+  cyl.kind = Shape::Kind::kCylinder;
+  cyl.radius = 0.033;
+  cyl.length = 0.122;
+  EXPECT_DOUBLE_EQ(cyl.Height(), 0.122);
+  Shape cap;
+  cap.kind = Shape::Kind::kCapsule;
+  cap.radius = 0.02;
+  cap.length = 0.1;
+  EXPECT_DOUBLE_EQ(cap.Height(), 0.14);
+  Shape sphere;
+  sphere.kind = Shape::Kind::kSphere;
+  sphere.radius = 0.05;
+  EXPECT_DOUBLE_EQ(sphere.Height(), 0.1);
+  Shape mesh;
+  mesh.kind = Shape::Kind::kMesh;
+  mesh.mesh = std::make_shared<const TriangleMesh>(MakeCylinderMesh(0.04, 0.095, 32));
+  EXPECT_NEAR(mesh.Height(), 0.095, 1e-12);
+  mesh.mesh = std::make_shared<const TriangleMesh>();
+  EXPECT_EQ(mesh.Height(), 0.0);
 }
 
 }  // namespace
