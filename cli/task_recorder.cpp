@@ -47,6 +47,11 @@ void TaskRecorder::DeclareColumns(TraceRecorder& trace) {
       trace.AddColumn(model_.resources()[r].id + suffix);
     }
   }
+  // the task's fused estimate of its target (control::TargetEstimate) and its 1-sigma per axis
+  c_target_ = trace.AddColumn("target_x_m");
+  trace.AddColumn("target_y_m");
+  trace.AddColumn("target_z_m");
+  trace.AddColumn("target_sigma_m");
   c_truth_ = trace.AddColumn("target_true_x_m");
   trace.AddColumn("target_true_y_m");
   trace.AddColumn("target_true_z_m");
@@ -151,6 +156,12 @@ void TaskRecorder::Record(double t_s, const control::TaskExecutive& executive,
       if (std::isfinite(s.p_WO[i]))
         trace.Set(c_estimates_ + 3 * static_cast<int>(k) + i, s.p_WO[i]);
     }
+  }
+  const control::TargetEstimate& target = executive.belief().target;
+  if (target.p_W().allFinite()) {
+    for (int i = 0; i < 3; ++i) trace.Set(c_target_ + i, target.p_W()[i]);
+    if (std::isfinite(target.variance_m2()))
+      trace.Set(c_target_ + 3, std::sqrt(target.variance_m2()));
   }
   for (int i = 0; i < 3; ++i) {
     trace.Set(c_truth_ + i, world.world_pose(object_node_).translation()[i]);

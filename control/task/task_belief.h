@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/task/target_estimate.h"
 #include "control/task/task_observation.h"
 
 namespace kitchensim::control {
@@ -38,8 +39,8 @@ struct SearchEvidence {
 struct TaskBelief {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-  /// the object being approached: the newest localisation (NaN while unknown)
-  Eigen::Vector3d p_W_target = Eigen::Vector3d::Constant(kNaN);
+  /// the object being approached: its localisations fused (NaN while unknown)
+  TargetEstimate target;
   Eigen::Vector3d p_W_search = Eigen::Vector3d::Zero();  ///< where the task's object is expected
   Eigen::Vector3d p_W_place = Eigen::Vector3d::Zero();   ///< B: where it goes, on the support
   /// The place of every object taken on: B, then one per queued object picked after it.

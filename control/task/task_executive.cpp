@@ -87,7 +87,7 @@ ExpectedObject TaskExecutive::expected_object() const {
   if (belief_.carrying && gripper_.holding() && !hand_history_.empty()) {
     return {hand_history_.back().p_WE, a.hand_radius_m};
   }
-  if (belief_.p_W_target.allFinite()) return {belief_.p_W_target, a.target_radius_m};
+  if (belief_.target.p_W().allFinite()) return {belief_.target.p_W(), a.target_radius_m};
   return {belief_.p_W_search, a.search_radius_m};
 }
 

@@ -29,6 +29,8 @@ struct ServoParameters {
   double hover_m = 0.25;
   double funnel_start_m = 0.005;
   double funnel_width_m = 0.03;
+  double target_drift_mps = TargetFusion{}.drift_mps;
+  double target_gate_sigma = TargetFusion{}.gate_sigma;
 };
 
 Schema<ServoParameters> ServoSchema() {
@@ -53,6 +55,7 @@ Schema<ServoParameters> ServoSchema() {
               "... and is at the full hover height this much farther out (a funnel: the fingers "
               "never sweep into the object from the side)",
               &ServoParameters::funnel_width_m);
+  internal::AddTargetFusionKeys(s);
   return s;
 }
 
@@ -65,10 +68,10 @@ class ServoRun : public MotionRun {
     c.X_WD = b.X_WE_hold;
     c.position_gain = p_.position_gain;
     c.orientation_gain = p_.orientation_gain;
-    const ObjectSighting* s = SkillSighting(tick, place);
-    if (s && s->estimate.features.fresh && IsFinite(s->p_WO)) b.p_W_target = s->p_WO;
-    if (IsFinite(b.p_W_target)) {
-      const Eigen::Isometry3d X_WG = tick.model.GraspPose(b.p_W_target);
+    internal::FuseSkillSighting(tick, place, {p_.target_drift_mps, p_.target_gate_sigma});
+    const Eigen::Vector3d& p_W_target = b.target.p_W();
+    if (IsFinite(p_W_target)) {
+      const Eigen::Isometry3d X_WG = tick.model.GraspPose(p_W_target);
       const double e_xy = (tick.p_WE() - X_WG.translation()).head<2>().norm();
       c.X_WD = X_WG;
       c.X_WD.translation().z() +=
@@ -77,7 +80,7 @@ class ServoRun : public MotionRun {
       if (tick.gripper.state() != GripperState::kOpen) {
         c.X_WD.translation().z() = X_WG.translation().z() + p_.hover_m;
       }
-      c.look_at = b.p_W_target;
+      c.look_at = p_W_target;
     }
     const double E = SkillEfficiency(tick, place);
     c.speed_fraction = std::max(E, p_.min_speed_fraction) * p_.max_speed_mps /
@@ -145,7 +148,7 @@ class CorrectionRun : public MotionRun {
     if (lateral_ && tick.p_WE().z() < spec.surface_z_m + spec.grasp_height_m + p_.fingers_clear_m) {
       c.X_WD.translation().head<2>() = place.p_WE_entry.head<2>();
     }
-    if (IsFinite(b.p_W_target)) c.look_at = b.p_W_target;
+    if (IsFinite(b.target.p_W())) c.look_at = b.target.p_W();
     return c;
   }
 
@@ -166,7 +169,7 @@ class Correction : public MotionController {
       // sideways, perpendicular to the head's line of sight to the object (to the tcp while no
       // object is known), away from the body
       const TaskSpec& spec = tick.model.spec();
-      const Eigen::Vector3d base = IsFinite(b.p_W_target) ? b.p_W_target : p_WE;
+      const Eigen::Vector3d base = IsFinite(b.target.p_W()) ? b.target.p_W() : p_WE;
       Eigen::Vector3d sight = base - tick.p_WH;
       sight.z() = 0;
       Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(sight).normalized();
@@ -304,8 +307,8 @@ class Retreat : public MotionController {
 void RegisterArmControllers(Vocabulary& v) {
   v.Register<Servo, MotionController>(
       "cartesian_servo",
-      "approach the target (the skill's camera's newest estimate) from above to the grasp "
-      "pose; speed max(E, min_speed_fraction) * max_speed_mps",
+      "approach the target (the skill's camera's fresh estimates fused with the earlier ones) "
+      "from above to the grasp pose; speed max(E, min_speed_fraction) * max_speed_mps",
       ServoSchema(), "W");
   v.Register<VerticalCorrection, MotionController>(
       "vertical_correction", "rise straight up (Fig. 13a: the palm camera's view is blocked)",

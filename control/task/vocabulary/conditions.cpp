@@ -109,8 +109,8 @@ void RegisterApproachConditions(Vocabulary& v) {
   Add(v, "target_reached", "the tcp is at the grasp pose of the target", reached,
       [](const Parameters& p, const TickContext& tick, const PlaceContext&) {
         const TaskBelief& b = tick.belief;
-        if (!IsFinite(b.p_W_target)) return false;
-        return (tick.p_WE() - tick.model.GraspPose(b.p_W_target).translation()).norm() <
+        if (!IsFinite(b.target.p_W())) return false;
+        return (tick.p_WE() - tick.model.GraspPose(b.target.p_W()).translation()).norm() <
                p.tolerance_m;
       });
   Schema<Parameters> cleared(Parameters{.min_held_s = 0.3, .tolerance_m = 0.01, .timeout_s = 3.0});

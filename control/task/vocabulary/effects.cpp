@@ -59,7 +59,7 @@ void RegisterEffects(Vocabulary& v) {
   Add(v, "target_fallen_object",
       "the fallen object the search found is now the target (T1: approach it where it lies)", {},
       [](const Parameters&, TickContext& tick) {
-        tick.belief.p_W_target = tick.belief.p_W_fallen;
+        tick.belief.target.Reset(tick.belief.p_W_fallen);
       });
   Add(v, "queue_fallen_object",
       "the fallen object the search found is picked after the current one (T2)", {},
@@ -76,7 +76,7 @@ void RegisterEffects(Vocabulary& v) {
         b.pending.erase(b.pending.begin());
         b.p_W_place.head<2>() += tick.model.spec().place_step_W;
         b.places.push_back(b.p_W_place);
-        b.p_W_target = Eigen::Vector3d::Constant(TaskBelief::kNaN);
+        b.target.Reset(Eigen::Vector3d::Constant(TaskBelief::kNaN));
         b.p_W_look = b.p_W_search;
       });
   Add(v, "give_up_queued_object",
@@ -93,8 +93,9 @@ void RegisterEffects(Vocabulary& v) {
       {}, [](const Parameters&, TickContext& tick) {
         TaskBelief& b = tick.belief;
         if (!b.p_W_touched) return;
-        b.p_W_target = *b.p_W_touched;
-        b.p_W_target.z() = tick.model.spec().surface_z_m + 0.5 * tick.model.spec().object_height_m;
+        Eigen::Vector3d p_W = *b.p_W_touched;
+        p_W.z() = tick.model.spec().surface_z_m + 0.5 * tick.model.spec().object_height_m;
+        b.target.Reset(p_W);
       });
 }
 

@@ -29,18 +29,6 @@ class HoldRun : public MotionRun {
 
 struct NoParameters {};
 
-// The head's look-at gain of a controller that points the head.
-struct HeadParameters {
-  double head_gain = 5.0;
-};
-Schema<HeadParameters> HeadSchema() {
-  Schema<HeadParameters> s;
-  s.Number("head_gain", "gains", "1/s", 0.01, 100.0,
-           "the head's pan-tilt rate gain (its joint error's time constant is its inverse)",
-           &HeadParameters::head_gain);
-  return s;
-}
-
 class Hold : public MotionController {
  public:
   explicit Hold(const NoParameters&) {}
@@ -52,32 +40,44 @@ class Hold : public MotionController {
 
 // The head looks where the task expects the object; each fresh sighting of the skill's camera
 // becomes the target.
+struct LookForObjectParameters {
+  double head_gain = 5.0;
+  double target_drift_mps = TargetFusion{}.drift_mps;
+  double target_gate_sigma = TargetFusion{}.gate_sigma;
+};
+Schema<LookForObjectParameters> LookForObjectSchema() {
+  Schema<LookForObjectParameters> s;
+  s.Number("head_gain", "gains", "1/s", 0.01, 100.0,
+           "the head's pan-tilt rate gain (its joint error's time constant is its inverse)",
+           &LookForObjectParameters::head_gain);
+  internal::AddTargetFusionKeys(s);
+  return s;
+}
+
 class LookForObjectRun : public MotionRun {
  public:
-  explicit LookForObjectRun(double head_gain) : head_gain_(head_gain) {}
+  explicit LookForObjectRun(const LookForObjectParameters& p) : p_(p) {}
   MotionCommand Step(TickContext& tick, const PlaceContext& place) override {
     MotionCommand c = HoldCommand(tick);
-    c.head_gain = head_gain_;
+    c.head_gain = p_.head_gain;
     c.look_at = tick.belief.p_W_search;
-    if (const ObjectSighting* s = SkillSighting(tick, place); s && s->estimate.features.fresh) {
-      tick.belief.p_W_target = s->p_WO;
-    }
+    internal::FuseSkillSighting(tick, place, {p_.target_drift_mps, p_.target_gate_sigma});
     return c;
   }
 
  private:
-  double head_gain_;
+  LookForObjectParameters p_;
 };
 
 class LookForObject : public MotionController {
  public:
-  explicit LookForObject(const HeadParameters& p) : p_(p) {}
+  explicit LookForObject(const LookForObjectParameters& p) : p_(p) {}
   std::unique_ptr<MotionRun> Start(TickContext&, const PlaceContext&) const override {
-    return std::make_unique<LookForObjectRun>(p_.head_gain);
+    return std::make_unique<LookForObjectRun>(p_);
   }
 
  private:
-  HeadParameters p_;
+  LookForObjectParameters p_;
 };
 
 // Looking along the newest sound's direction: a search, a sweep or a report.
@@ -213,7 +213,8 @@ class LookAtSoundRun : public MotionRun {
     const auto near = [&](const Eigen::Vector3d& p) {
       return (s.p_WO - p).head<2>().norm() < p_.known_object_radius_m;
     };
-    if (sighted && !b.carrying && IsFinite(b.p_W_target) && near(b.p_W_target)) consistent = false;
+    if (sighted && !b.carrying && IsFinite(b.target.p_W()) && near(b.target.p_W()))
+      consistent = false;
     for (int k = 0; k < b.objects_placed && k < static_cast<int>(b.places.size()); ++k) {
       if (sighted && near(b.places[k])) consistent = false;
     }
@@ -285,8 +286,8 @@ void RegisterLookControllers(Vocabulary& v) {
   v.Register<LookForObject, MotionController>(
       "look_for_object",
       "point the head where the task expects its object; every fresh sighting of the skill's "
-      "camera becomes the target",
-      HeadSchema(), "H");
+      "camera is fused into the target",
+      LookForObjectSchema(), "H");
   v.Register<LookAtSoundAs<SoundLook::kSearch>, MotionController>(
       "head_look_at",
       "point the head along the newest sound's direction, where it meets the support, and "

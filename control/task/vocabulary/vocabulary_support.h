@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "control/task/parameters.h"
+#include "control/task/target_estimate.h"
 #include "control/task/task_model.h"
 #include "control/task/tick_context.h"
 
@@ -28,6 +30,36 @@ inline const ObjectSighting& Sighting(const TickContext& tick, int index) {
   return index < static_cast<int>(tick.observation.sightings.size())
              ? tick.observation.sightings[index]
              : kNone;
+}
+
+/// Fuse the skill's camera's fresh detection into the task's target estimate, weighted by the
+/// quality monitor's noise feature (the spread of the recent estimates, an RMS distance in 3-D:
+/// per axis noise / sqrt(3); the predicted error before three estimates are at hand). Taking the
+/// larger of spread and the estimator's predicted error instead was measured and is worse: on 24
+/// seeds of the policy ranking the median place error rose from 0.71 to 0.94 mm (global) and
+/// from 0.60 to 0.91 mm (head-only).
+inline void FuseSkillSighting(TickContext& tick, const PlaceContext& place,
+                              const TargetFusion& fusion) {
+  const ObjectSighting* s = SkillSighting(tick, place);
+  if (!s || !s->estimate.detected || !s->estimate.features.fresh || !IsFinite(s->p_WO)) return;
+  double spread_m = s->estimate.features.noise_m;
+  if (!std::isfinite(spread_m)) spread_m = std::sqrt(s->estimate.covariance.trace());
+  tick.belief.target.Fuse(tick.model.skill(place.skill).camera, s->p_WO, spread_m / std::sqrt(3.0),
+                          s->estimate.time_s, fusion);
+}
+
+/// The two keys of a controller that fuses its camera's sightings into the target (TargetFusion),
+/// in its gains.
+template <class P>
+void AddTargetFusionKeys(Schema<P>& s) {
+  s.Number("target_drift_mps", "gains", "m/s", 0.0, 1.0,
+           "the target may creep this fast between measurements (the fused estimate's variance "
+           "grows by (drift * dt)^2)",
+           &P::target_drift_mps)
+      .Number("target_gate_sigma", "gains", "", 1.0, 100.0,
+              "a measurement this many sigmas off the estimate means the object moved: the "
+              "estimate restarts from it",
+              &P::target_gate_sigma);
 }
 
 /// This tick's E of the place's skill.
