@@ -20,9 +20,11 @@ hybrid_motion:
   set_points: {hover_m: 0.25, funnel_start_m: 0.005, funnel_width_m: 0.03}
   # v = max(E, min_speed_fraction) * max_speed_mps: slower when the measurement is poor
   # the target is every fresh estimate fused by its spread (control/task/target_estimate.h):
-  # the object may creep target_drift_mps; target_gate_sigma off means it moved
+  # the object may creep target_drift_mps; target_restart_count measurements in a row
+  # target_gate_sigma off mean it moved
   gains: {max_speed_mps: 0.2, min_speed_fraction: 0.25, position_gain: 4.0, orientation_gain: 4.0,
-          target_drift_mps: 0.0005, target_gate_sigma: 4.0}
+          target_drift_mps: 0.0005, target_gate_sigma: 4.0,
+          target_restart_count: 3}
 leave_condition: {condition: target_reached, parameters: {tolerance_m: 0.01}}
 commands:
   - {command: activate, resource: palm_camera}

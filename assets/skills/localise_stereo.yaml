@@ -11,7 +11,8 @@ resources:
 hybrid_motion:
   controller: look_for_object
   control_frame: H
-  gains: {head_gain: 5.0, target_drift_mps: 0.0005, target_gate_sigma: 4.0}
+  gains: {head_gain: 5.0, target_drift_mps: 0.0005, target_gate_sigma: 4.0,
+         target_restart_count: 3}
 # the camera's first frames take 0.2 s
 leave_condition: {condition: object_localised, parameters: {min_held_s: 0.2}}
 # waiting here for an approach with E*a above 0 (or for touch) ends the task after 10 s

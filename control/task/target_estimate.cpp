@@ -9,6 +9,7 @@ void TargetEstimate::Reset(const Eigen::Vector3d& p_W, double sigma_m) {
   variance_m2_ = sigma_m * sigma_m;
   time_s_ = -std::numeric_limits<double>::infinity();
   fused_s_.clear();
+  inconsistent_ = 0;
 }
 
 bool TargetEstimate::Fuse(int camera, const Eigen::Vector3d& p_WO, double sigma_m, double time_s,
@@ -38,10 +39,13 @@ bool TargetEstimate::Fuse(int camera, const Eigen::Vector3d& p_WO, double sigma_
   // |d|^2 of a consistent measurement has mean 3 (P + R) (three axes)
   const double spread_m2 = 3.0 * (variance_m2_ + r);
   if (d.squaredNorm() > fusion.gate_sigma * fusion.gate_sigma * spread_m2) {
+    if (r > variance_m2_ && ++inconsistent_ < fusion.restart_count) return false;
     p_W_ = p_WO;  // the object moved
     variance_m2_ = r;
+    inconsistent_ = 0;
     return true;
   }
+  inconsistent_ = 0;
   const double k = variance_m2_ / (variance_m2_ + r);
   p_W_ += k * d;
   variance_m2_ *= 1.0 - k;

@@ -11,18 +11,23 @@ struct TargetFusion {
   /// The object may creep at this speed between measurements: the estimate's variance grows by
   /// (drift_mps * dt)^2 per axis over dt [m/s].
   double drift_mps = 0.0005;
-  /// A measurement farther from the estimate than this many sigmas of their combined spread
-  /// means the object moved: the estimate restarts from the measurement.
+  /// A measurement farther from the estimate than this many sigmas of their combined spread is
+  /// inconsistent with it.
   double gate_sigma = 4.0;
+  /// The object moved when this many inconsistent measurements come in a row, or one that is at
+  /// least as precise as the estimate: the estimate restarts from the newest. A single wild
+  /// measurement of a coarse camera (the palm camera's first sight of the can from 0.5 m, 7 cm
+  /// off) is ignored.
+  int restart_count = 3;
 };
 
 /// The task's estimate of the target object's position (per-episode state): the fresh
 /// measurements of every camera a skill closes its loop with, fused by their spread, an
 /// inverse-variance (Kalman) filter for a static point with a random-walk drift and a
 /// consistency gate. A precise fix (the palm camera near the object) then outlasts a switch to a
-/// coarser camera (the head stereo camera with the hand in its view), while a measurement that
-/// only a moved object explains replaces the estimate at once. Isotropic: one variance for the
-/// three axes, as the quality monitor's noise feature is one spread.
+/// coarser camera (the head stereo camera with the hand in its view), while measurements that
+/// only a moved object explains replace the estimate (TargetFusion::restart_count). Isotropic: one
+/// variance for the three axes, as the quality monitor's noise feature is one spread.
 class TargetEstimate {
  public:
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -46,6 +51,7 @@ class TargetEstimate {
   double variance_m2_ = std::numeric_limits<double>::infinity();
   double time_s_ = -std::numeric_limits<double>::infinity();
   std::vector<double> fused_s_;  ///< per camera: the newest fused measurement's time [s]
+  int inconsistent_ = 0;         ///< inconsistent measurements in a row
 };
 
 }  // namespace kitchensim::control

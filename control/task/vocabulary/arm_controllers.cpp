@@ -31,6 +31,7 @@ struct ServoParameters {
   double funnel_width_m = 0.03;
   double target_drift_mps = TargetFusion{}.drift_mps;
   double target_gate_sigma = TargetFusion{}.gate_sigma;
+  int target_restart_count = TargetFusion{}.restart_count;
 };
 
 Schema<ServoParameters> ServoSchema() {
@@ -68,7 +69,8 @@ class ServoRun : public MotionRun {
     c.X_WD = b.X_WE_hold;
     c.position_gain = p_.position_gain;
     c.orientation_gain = p_.orientation_gain;
-    internal::FuseSkillSighting(tick, place, {p_.target_drift_mps, p_.target_gate_sigma});
+    internal::FuseSkillSighting(
+        tick, place, {p_.target_drift_mps, p_.target_gate_sigma, p_.target_restart_count});
     const Eigen::Vector3d& p_W_target = b.target.p_W();
     if (IsFinite(p_W_target)) {
       const Eigen::Isometry3d X_WG = tick.model.GraspPose(p_W_target);

@@ -44,6 +44,7 @@ struct LookForObjectParameters {
   double head_gain = 5.0;
   double target_drift_mps = TargetFusion{}.drift_mps;
   double target_gate_sigma = TargetFusion{}.gate_sigma;
+  int target_restart_count = TargetFusion{}.restart_count;
 };
 Schema<LookForObjectParameters> LookForObjectSchema() {
   Schema<LookForObjectParameters> s;
@@ -61,7 +62,8 @@ class LookForObjectRun : public MotionRun {
     MotionCommand c = HoldCommand(tick);
     c.head_gain = p_.head_gain;
     c.look_at = tick.belief.p_W_search;
-    internal::FuseSkillSighting(tick, place, {p_.target_drift_mps, p_.target_gate_sigma});
+    internal::FuseSkillSighting(
+        tick, place, {p_.target_drift_mps, p_.target_gate_sigma, p_.target_restart_count});
     return c;
   }
 

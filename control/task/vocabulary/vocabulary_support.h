@@ -59,7 +59,11 @@ void AddTargetFusionKeys(Schema<P>& s) {
       .Number("target_gate_sigma", "gains", "", 1.0, 100.0,
               "a measurement this many sigmas off the estimate means the object moved: the "
               "estimate restarts from it",
-              &P::target_gate_sigma);
+              &P::target_gate_sigma)
+      .Integer("target_restart_count", "gains", 1, 1000,
+               "this many inconsistent measurements in a row (or one at least as precise as the "
+               "estimate) mean the object moved: the estimate restarts from the newest",
+               &P::target_restart_count);
 }
 
 /// This tick's E of the place's skill.

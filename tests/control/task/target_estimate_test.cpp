@@ -9,7 +9,7 @@ namespace {
 
 constexpr int kHead = 0;
 constexpr int kPalm = 1;
-const TargetFusion kNoDrift{0.0, 4.0};
+const TargetFusion kNoDrift{0.0, 4.0, 3};
 
 // Two measurements of a static point are weighted by their inverse variances: the fused mean
 // and variance of two Gaussians, exactly.
@@ -69,13 +69,32 @@ TEST(TargetEstimateTest, RestartsWhenTheObjectMoved) {
   EXPECT_NEAR(t.p_W().x(), moved.x() + 0.0015, 1e-12);
 }
 
+// A wild measurement of a coarser camera (the palm camera's first sight of the can from 0.5 m,
+// 7 cm off with a 4.7 mm spread, seed 9195578603513233457 of the policy ranking) does not
+// replace a 0.16 mm estimate; three in a row do: then the object moved.
+TEST(TargetEstimateTest, AWildCoarseMeasurementIsIgnoredThreeInARowRestart) {
+  TargetEstimate t;
+  const Eigen::Vector3d p(0.72, 0.08, 0.961);
+  ASSERT_TRUE(t.Fuse(kHead, p, 0.00016, 2.7, kNoDrift));
+  const Eigen::Vector3d wild = p + Eigen::Vector3d(-0.07, 0.015, 0.0);
+  EXPECT_FALSE(t.Fuse(kPalm, wild, 0.0047, 2.867, kNoDrift));
+  EXPECT_EQ(t.p_W(), p);
+  // a consistent measurement in between clears the count
+  ASSERT_TRUE(t.Fuse(kHead, p, 0.00016, 3.0, kNoDrift));
+  EXPECT_FALSE(t.Fuse(kPalm, wild, 0.0047, 3.067, kNoDrift));
+  EXPECT_FALSE(t.Fuse(kPalm, wild, 0.0047, 3.133, kNoDrift));
+  EXPECT_LT((t.p_W() - p).norm(), 1e-9);
+  ASSERT_TRUE(t.Fuse(kPalm, wild, 0.0047, 3.2, kNoDrift));
+  EXPECT_EQ(t.p_W(), wild);
+}
+
 // The object may creep: an old estimate's variance grows by (drift * dt)^2, so that a new
 // measurement weighs more the older the estimate is.
 TEST(TargetEstimateTest, VarianceGrowsWithTheDrift) {
   TargetEstimate t;
   const Eigen::Vector3d p(0.7, 0.1, 0.96);
-  ASSERT_TRUE(t.Fuse(kHead, p, 0.001, 0.0, TargetFusion{0.001, 4.0}));
-  ASSERT_TRUE(t.Fuse(kHead, p, 0.001, 1.0, TargetFusion{0.001, 4.0}));
+  ASSERT_TRUE(t.Fuse(kHead, p, 0.001, 0.0, TargetFusion{0.001, 4.0, 3}));
+  ASSERT_TRUE(t.Fuse(kHead, p, 0.001, 1.0, TargetFusion{0.001, 4.0, 3}));
   // (1e-6 + 1e-6) and 1e-6 fused
   EXPECT_NEAR(t.variance_m2(), 1.0 / (1.0 / 2e-6 + 1.0 / 1e-6), 1e-18);
 }
