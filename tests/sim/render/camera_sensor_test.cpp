@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -204,6 +205,93 @@ TEST(CameraSensorTest, RenderedAgainOrDeferredFramesEqualTheFullFrameBitForBit) 
   EXPECT_EQ(deferred.window, band);
   EXPECT_TRUE(BitIdentical(deferred.bgr, full.bgr(band)));
   EXPECT_EQ(window_camera.frames_rendered_again(), 1u);
+}
+
+// The sensor model written out as its separate steps, one plain scalar pass each over the
+// window's rendered radiance (R, G, B): exposure, the counter-based normal draws, noise of the
+// modelled variance, rounding to nearest (ties to even, the FPU's mode) and clipping to 8 bits,
+// then the channel order B, G, R. Pixel (u, v) of the image draws counters 2 (v w + u) and
+// 2 (v w + u) + 1: R from the first hash's low word, G from its high word, B from the second's
+// low word (sim/render/sensor_model.h). The fused pass must give these bytes exactly.
+cv::Mat ReferenceSensorModel(const cv::Mat& radiance_rgb, const CameraSpec& spec,
+                             std::uint64_t seed, cv::Point origin, int image_width_px) {
+  const float gain = static_cast<float>(255.0 * spec.exposure);
+  const float shot = static_cast<float>(spec.shot_noise);
+  const float read2 = static_cast<float>(spec.read_noise * spec.read_noise);
+  cv::Mat signal(radiance_rgb.size(), CV_32FC3), z(radiance_rgb.size(), CV_32FC3);
+  cv::Mat dn(radiance_rgb.size(), CV_32FC3), rgb(radiance_rgb.size(), CV_8UC3);
+  cv::Mat bgr(radiance_rgb.size(), CV_8UC3);
+  const auto each = [&](auto step) {
+    for (int v = 0; v < radiance_rgb.rows; ++v) {
+      for (int u = 0; u < radiance_rgb.cols; ++u) step(u, v);
+    }
+  };
+  each([&](int u, int v) {  // exposure
+    for (int c = 0; c < 3; ++c)
+      signal.at<cv::Vec3f>(v, u)[c] = gain * radiance_rgb.at<cv::Vec3f>(v, u)[c];
+  });
+  each([&](int u, int v) {  // the pixel's normal draws, from its place in the full image
+    const std::uint64_t counter =
+        2 * (static_cast<std::uint64_t>(origin.y + v) * image_width_px + origin.x + u);
+    const std::uint64_t h0 = sensor_noise::CounterHash(seed, counter);
+    const std::uint64_t h1 = sensor_noise::CounterHash(seed, counter + 1);
+    const std::uint32_t bits[3] = {static_cast<std::uint32_t>(h0),
+                                   static_cast<std::uint32_t>(h0 >> 32),
+                                   static_cast<std::uint32_t>(h1)};
+    for (int c = 0; c < 3; ++c) z.at<cv::Vec3f>(v, u)[c] = sensor_noise::StandardNormal(bits[c]);
+  });
+  each([&](int u, int v) {  // shot and read noise
+    for (int c = 0; c < 3; ++c) {
+      const float s = signal.at<cv::Vec3f>(v, u)[c];
+      dn.at<cv::Vec3f>(v, u)[c] =
+          s + std::sqrt(std::max(s, 0.0f) * shot + read2) * z.at<cv::Vec3f>(v, u)[c];
+    }
+  });
+  each([&](int u, int v) {  // quantisation
+    for (int c = 0; c < 3; ++c) {
+      const long q = std::lrint(dn.at<cv::Vec3f>(v, u)[c]);
+      rgb.at<cv::Vec3b>(v, u)[c] = static_cast<uchar>(std::clamp(q, 0L, 255L));
+    }
+  });
+  each([&](int u, int v) {  // OpenCV's channel order
+    for (int c = 0; c < 3; ++c) bgr.at<cv::Vec3b>(v, u)[c] = rgb.at<cv::Vec3b>(v, u)[2 - c];
+  });
+  return bgr;
+}
+
+TEST(CameraSensorTest, FramesAreTheSensorModelsStepsComposedByteForByte) {
+  // the robot's palm camera (barrel distortion) over the kitchen counter, lit below nominal and
+  // exposed well above it so that the brightest pixels clip, full frame and windows (the dark
+  // end's clipping: SensorModelTest.NoiseIsTheModelledVarianceAndClipsToEightBits)
+  const auto renderer = PosedRenderer(Kitchen());
+  const std::vector<CameraSpec> specs = ReadCameraSpecs(nullptr, Kitchen());
+  const auto palm = std::find_if(specs.begin(), specs.end(),
+                                 [](const CameraSpec& s) { return s.name == "palm"; });
+  ASSERT_NE(palm, specs.end());
+  CameraSpec spec = *palm;
+  ASSERT_NE(spec.model.dist[0], 0.0);  // the rays carry the lens's distortion
+  spec.exposure = 5.0;
+  spec.read_noise = 3.0;
+  spec.shot_noise = 0.8;
+  const int w = spec.model.width_px, h = spec.model.height_px;
+  const SensorFaults faults(4);
+  for (const cv::Rect window : {cv::Rect(0, 0, w, h), cv::Rect(w / 2 - 37, h / 2 - 19, 75, 41),
+                                cv::Rect(w - 7, 3, 7, 5), cv::Rect(1, h - 1, w - 1, 1)}) {
+    CameraSensor camera(spec, 4);
+    camera.Capture(*renderer, HeadView(), 0.8, faults, FrameRequest::Window(window));
+    const CameraFrame frame = camera.Deliver(1.0, faults).at(0);
+    RenderedView view;
+    renderer->Render(camera.rays(), HeadView(), 0.8, &view, window);
+    const cv::Mat expected = ReferenceSensorModel(view.radiance_rgb, spec,
+                                                  CameraFrameSeed(4, "palm", 0), window.tl(), w);
+    EXPECT_TRUE(BitIdentical(frame.bgr, expected)) << window;
+    if (window.area() == w * h) {
+      // the counter and its props fill the frame, the brightest of them clip at full scale
+      EXPECT_GT(cv::countNonZero(frame.bgr.reshape(1) == 255), 1000);
+      EXPECT_GT(cv::countNonZero(frame.bgr.reshape(1) < 250), w * h);
+      EXPECT_GT(cv::countNonZero(view.ids >= 0), w * h / 2);
+    }
+  }
 }
 
 TEST(CameraSensorTest, AWindowOutsideTheImageIsABug) {
