@@ -50,17 +50,53 @@ const std::array<float, kTableSize + 1>& QuantileTable() {
   return table;
 }
 
+bool InTail(std::uint32_t cell) { return cell < kExactTail || cell >= kTableSize - kExactTail; }
+
+float TailNormal(std::uint32_t bits) {
+  return static_cast<float>(Ppnd7((static_cast<double>(bits) + 0.5) * 0x1.0p-32));
+}
+
 }  // namespace
 
 float StandardNormal(std::uint32_t bits) {
   const std::uint32_t cell = bits >> (32 - kTableBits);
-  if (cell < kExactTail || cell >= kTableSize - kExactTail) {
-    return static_cast<float>(Ppnd7((static_cast<double>(bits) + 0.5) * 0x1.0p-32));
-  }
+  if (InTail(cell)) return TailNormal(bits);
   const std::array<float, kTableSize + 1>& t = QuantileTable();
   const float fraction =
       (static_cast<float>(bits & ((1u << (32 - kTableBits)) - 1)) + 0.5f) * 0x1.0p-20f;
   return t[cell] + (t[cell + 1] - t[cell]) * fraction;
+}
+
+void StandardNormals(const std::uint32_t* bits, int n, float* z) {
+  using cv::v_float32x4;
+  using cv::v_int32x4;
+  const float* t = QuantileTable().data();
+  const v_int32x4 fraction_mask = cv::v_setall_s32((1 << (32 - kTableBits)) - 1);
+  // a tail cell is below kExactTail or above the last inner one
+  const v_int32x4 first_inner = cv::v_setall_s32(kExactTail);
+  const v_int32x4 last_inner = cv::v_setall_s32(kTableSize - kExactTail - 1);
+  const v_float32x4 half = cv::v_setall_f32(0.5f), scale = cv::v_setall_f32(0x1.0p-20f);
+  int j = 0;
+  for (; j + 4 <= n; j += 4) {
+    const v_int32x4 b = cv::v_reinterpret_as_s32(cv::v_load(bits + j));
+    const v_float32x4 fraction = (cv::v_cvt_f32(b & fraction_mask) + half) * scale;
+    alignas(16) float lo[4], hi[4];
+    for (int q = 0; q < 4; ++q) {
+      const std::uint32_t cell = bits[j + q] >> (32 - kTableBits);
+      lo[q] = t[cell];
+      hi[q] = t[cell + 1];
+    }
+    const v_float32x4 t0 = cv::v_load(lo);
+    cv::v_store(z + j, t0 + (cv::v_load(hi) - t0) * fraction);
+    const v_int32x4 cell =
+        cv::v_reinterpret_as_s32(cv::v_reinterpret_as_u32(b) >> (32 - kTableBits));
+    if (cv::v_check_any((cell < first_inner) | (cell > last_inner))) {
+      for (int q = 0; q < 4; ++q) {
+        if (InTail(bits[j + q] >> (32 - kTableBits))) z[j + q] = TailNormal(bits[j + q]);
+      }
+    }
+  }
+  for (; j < n; ++j) z[j] = StandardNormal(bits[j]);
 }
 
 }  // namespace sensor_noise
@@ -98,12 +134,14 @@ cv::Mat ExposeWindow(const cv::Mat& radiance_rgb, const CameraSpec& spec, std::u
   const float read2 = static_cast<float>(spec.read_noise * spec.read_noise);
   const int w = radiance_rgb.cols;
   const int n = (3 * w + 15) / 16 * 16;  // padded to whole vectors
+  // padding words draw from the table's middle, not its exact tails
+  std::vector<std::uint32_t> bits_bgr(n, 0x80000000u);
   std::vector<float> radiance_bgr(n, 0.0f), noise_bgr(n, 0.0f);
   std::vector<uchar> row_bgr(n);
   cv::Mat bgr(radiance_rgb.size(), CV_8UC3);
-  // one pass over the image, a row at a time: each pixel's noise from its place in the full
-  // image (two hashes give four 32-bit uniforms, three of them used) and its radiance, both in
-  // B, G, R order, then the arithmetic on the whole row
+  // one pass over the image, a row at a time: each pixel's random words from its place in the
+  // full image (two hashes give four 32-bit words, three of them used) and its radiance, both in
+  // B, G, R order, then the normal draws and the arithmetic on the whole row
   for (int v = 0; v < radiance_rgb.rows; ++v) {
     const float* radiance = radiance_rgb.ptr<float>(v);
     const std::uint64_t row =
@@ -113,12 +151,13 @@ cv::Mat ExposeWindow(const cv::Mat& radiance_rgb, const CameraSpec& spec, std::u
       const std::uint64_t counter = 2 * (row + static_cast<std::uint64_t>(u));
       const std::uint64_t h0 = sensor_noise::CounterHash(seed, counter);
       const std::uint64_t h1 = sensor_noise::CounterHash(seed, counter + 1);
-      float* z = &noise_bgr[3 * u];
-      z[2] = sensor_noise::StandardNormal(static_cast<std::uint32_t>(h0));        // R
-      z[1] = sensor_noise::StandardNormal(static_cast<std::uint32_t>(h0 >> 32));  // G
-      z[0] = sensor_noise::StandardNormal(static_cast<std::uint32_t>(h1));        // B
+      std::uint32_t* b = &bits_bgr[3 * u];
+      b[2] = static_cast<std::uint32_t>(h0);        // R
+      b[1] = static_cast<std::uint32_t>(h0 >> 32);  // G
+      b[0] = static_cast<std::uint32_t>(h1);        // B
       for (int c = 0; c < 3; ++c) radiance_bgr[3 * u + 2 - c] = radiance[3 * u + c];
     }
+    sensor_noise::StandardNormals(bits_bgr.data(), n, noise_bgr.data());
     ExposeRow(radiance_bgr.data(), noise_bgr.data(), n, gain, shot, read2, row_bgr.data());
     std::copy(row_bgr.begin(), row_bgr.begin() + 3 * w, bgr.ptr<uchar>(v));
   }

@@ -29,6 +29,9 @@ inline std::uint64_t CounterHash(std::uint64_t key, std::uint64_t n) {
 /// value for the same bits everywhere.
 float StandardNormal(std::uint32_t bits);
 
+/// StandardNormal of each of n words, z[i] = StandardNormal(bits[i]) to the bit, four at a time.
+void StandardNormals(const std::uint32_t* bits, int n, float* z);
+
 }  // namespace sensor_noise
 
 /// The sensor model applied in one pass over a window of a rendered view: for each channel,

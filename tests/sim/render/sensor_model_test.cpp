@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "sim/render/camera_config.h"
@@ -33,6 +34,25 @@ TEST(SensorNoiseTest, StandardNormalIsTheNormalQuantileOfItsUniform) {
   EXPECT_NEAR(sensor_noise::StandardNormal(0u), -6.34, 0.01);  // the quantile of 2^-33
   EXPECT_NEAR(sensor_noise::StandardNormal(0x7fffffffu), -sensor_noise::StandardNormal(0x80000000u),
               1e-6);  // symmetric about p = 1/2
+}
+
+TEST(SensorNoiseTest, DrawsFourAtATimeAreTheScalarDrawsToTheBit) {
+  // every cell's first and last word (the exact tails' edges among them), then hashed words;
+  // an odd count so that the last draws are not a whole vector
+  std::vector<std::uint32_t> bits;
+  for (std::uint32_t cell = 0; cell < 4096; ++cell) {
+    bits.push_back(cell << 20);
+    bits.push_back((cell << 20) | 0xfffffu);
+  }
+  for (std::uint64_t k = 0; k < 20001; ++k) {
+    bits.push_back(static_cast<std::uint32_t>(sensor_noise::CounterHash(5, k)));
+  }
+  std::vector<float> z(bits.size());
+  sensor_noise::StandardNormals(bits.data(), static_cast<int>(bits.size()), z.data());
+  for (std::size_t i = 0; i < bits.size(); ++i) {
+    const float scalar = sensor_noise::StandardNormal(bits[i]);
+    ASSERT_EQ(std::memcmp(&z[i], &scalar, sizeof(float)), 0) << bits[i];
+  }
 }
 
 TEST(SensorNoiseTest, DrawsAreStandardNormalAndUncorrelatedAcrossPixelsAndFrames) {
