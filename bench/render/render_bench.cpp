@@ -165,6 +165,64 @@ void BM_ShadowMapBuild(benchmark::State& state) {
   state.counters["rays"] = 7.0 * n * n;
 }
 
+// The palm camera's view as it grasps: 0.35 m above the counter's props, looking straight down.
+Eigen::Isometry3d KitchenPalmView() {
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;  // x_C = -y_W, y_C = -x_W, z_C = -z_W
+  X_WC.translation() = Eigen::Vector3d(0.85, 0.2, 1.25);
+  return X_WC;
+}
+
+const sim::CameraRays& PalmRays() {
+  static const sim::CameraRays rays = [] {
+    const std::vector<sim::CameraSpec> specs = sim::ReadCameraSpecs(nullptr, Kitchen());
+    return sim::CameraRays(std::find_if(specs.begin(), specs.end(), [](const sim::CameraSpec& s) {
+                             return s.name == "palm";
+                           })->model);
+  }();
+  return rays;
+}
+
+// One view rendered with the given shadow method (-1: no shadows), as an episode renders it
+// (poses set and committed per frame). Counters: shadow rays per frame.
+void ShadowView(benchmark::State& state, bool palm) {
+  sim::RenderOptions options;
+  options.cast_shadows = state.range(0) >= 0;
+  options.shadow_method = std::max<int>(0, state.range(0));
+  options.top_quality = static_cast<int>(state.range(1));
+  sim::Renderer renderer(std::make_shared<const sim::RenderGeometry>(Kitchen()), options);
+  sim::RenderedView view;
+  const sim::CameraRays& rays = palm ? PalmRays() : HeadRays();
+  const Eigen::Isometry3d X_WC = palm ? KitchenPalmView() : KitchenHeadView();
+  for (auto _ : state) {
+    renderer.SetPoses(Kitchen().initial_world_poses());
+    renderer.Render(rays, X_WC, 1.0, &view);
+  }
+  state.counters["shadow_rays"] = static_cast<double>(view.shadow_rays);
+  benchmark::DoNotOptimize(view.depth_C.data);
+}
+void BM_ShadowHead(benchmark::State& state) { ShadowView(state, false); }
+void BM_ShadowPalm(benchmark::State& state) { ShadowView(state, true); }
+
+BENCHMARK(BM_ShadowHead)
+    ->ArgsProduct({{-1, 0, 2, 3, 4}, {0}})
+    ->Args({-1, 1})
+    ->Args({0, 1})
+    ->Args({-1, 2})
+    ->Args({0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_ShadowPalm)
+    ->ArgsProduct({{-1, 0, 2, 3, 4}, {0}})
+    ->Args({-1, 1})
+    ->Args({0, 1})
+    ->Args({-1, 2})
+    ->Args({0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+
 BENCHMARK(BM_BareEmbreePrimaryRays)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)

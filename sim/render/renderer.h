@@ -43,6 +43,10 @@ struct RenderOptions {
   /// One shadow ray per lit pixel and light (true), or none, so that every surface facing a light
   /// is lit by it: benchmarks turn shadows off to measure what they cost.
   bool cast_shadows = true;
+  /// EXPERIMENT: how shadow rays go to Embree (0 packet16, 1 packet16 coherent, 2 two packet8,
+  /// 3 stream 1M of the tile's valid rays coherent, 4 stream 1M incoherent).
+  int shadow_method = 0;
+  int top_quality = 0;  ///< EXPERIMENT: 0 low + dynamic, 1 medium, 2 high
 };
 
 /// One rendered view of the scene, before the sensor model. All images are the size of `window`;
@@ -53,6 +57,7 @@ struct RenderedView {
                          ///< surface facing a unit light at 1 m); may exceed 1
   cv::Mat depth_C;       ///< CV_32F, depth along the optical axis z_C [m]; 0 where nothing is hit
   cv::Mat ids;           ///< CV_32S, index of the scene node hit, -1 where nothing is hit
+  long shadow_rays = 0;  ///< shadow rays cast for this view (packet lanes that needed one)
 };
 
 /// One episode's renderer (state): the top-level Embree scene that instances the geometry with
