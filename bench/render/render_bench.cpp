@@ -127,18 +127,6 @@ void BM_SensorModelFused(benchmark::State& state) {
 // directional light, cast by bare Embree in 4x4 packets. Lookups and filtering would come on top,
 // so this is a lower bound of a shadow-mapped frame's shadow cost. A map serves every camera
 // rendered with the same poses (all three at most, the head pair at 15 Hz and the palm at 30 Hz).
-void BM_RenderHeadFrameNoShadows(benchmark::State& state) {
-  sim::RenderOptions options;
-  options.cast_shadows = false;
-  sim::Renderer renderer(std::make_shared<const sim::RenderGeometry>(Kitchen()), options);
-  sim::RenderedView view;
-  for (auto _ : state) {
-    renderer.SetPoses(Kitchen().initial_world_poses());
-    renderer.Render(HeadRays(), KitchenHeadView(), 1.0, &view);
-  }
-  benchmark::DoNotOptimize(view.depth_C.data);
-}
-
 void BM_ShadowMapBuild(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const BareEmbreeKitchen bare(Kitchen());
@@ -183,13 +171,14 @@ const sim::CameraRays& PalmRays() {
   return rays;
 }
 
-// One view rendered with the given shadow method (-1: no shadows), as an episode renders it
-// (poses set and committed per frame). Counters: shadow rays per frame.
+// One view rendered as an episode renders it (poses set and committed per frame), with shadow
+// rays (argument 1) or without (0): what shadows cost is the difference. Counter: shadow rays
+// per frame. Embree's other ways of casting the same shadow rays were measured against one
+// packet of 16 per tile and light and lost on both views (commit 0710657: two packets of 8
+// +28 % / +21 % frame time, rtcOccluded1M streams +20 % coherent, +170 % incoherent).
 void ShadowView(benchmark::State& state, bool palm) {
   sim::RenderOptions options;
-  options.cast_shadows = state.range(0) >= 0;
-  options.shadow_method = std::max<int>(0, state.range(0));
-  options.top_quality = static_cast<int>(state.range(1));
+  options.cast_shadows = state.range(0) != 0;
   sim::Renderer renderer(std::make_shared<const sim::RenderGeometry>(Kitchen()), options);
   sim::RenderedView view;
   const sim::CameraRays& rays = palm ? PalmRays() : HeadRays();
@@ -205,20 +194,14 @@ void BM_ShadowHead(benchmark::State& state) { ShadowView(state, false); }
 void BM_ShadowPalm(benchmark::State& state) { ShadowView(state, true); }
 
 BENCHMARK(BM_ShadowHead)
-    ->ArgsProduct({{-1, 0, 2, 3, 4}, {0}})
-    ->Args({-1, 1})
-    ->Args({0, 1})
-    ->Args({-1, 2})
-    ->Args({0, 2})
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_ShadowPalm)
-    ->ArgsProduct({{-1, 0, 2, 3, 4}, {0}})
-    ->Args({-1, 1})
-    ->Args({0, 1})
-    ->Args({-1, 2})
-    ->Args({0, 2})
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
@@ -248,10 +231,6 @@ BENCHMARK(BM_SensorModelMultiPass)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_SensorModelFused)
-    ->Unit(benchmark::kMillisecond)
-    ->Repetitions(9)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_RenderHeadFrameNoShadows)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
@@ -294,17 +273,31 @@ int main(int argc, char** argv) {
           std::printf("  one pass, counter-based noise         %8.3f ms\n", fused);
           std::printf("  ratio fused / multi-pass              %8.3f\n", fused / multi);
         }
-        const double unshadowed = reporter.Median("BM_RenderHeadFrameNoShadows");
         const double map256 = reporter.Median("BM_ShadowMapBuild/256");
         const double map512 = reporter.Median("BM_ShadowMapBuild/512");
-        if (ours > 0 && unshadowed > 0 && map256 > 0) {
-          const double rays = ours - unshadowed;
-          std::printf("\nshadows of the 640x480 head frame (two lights):\n");
-          std::printf("  shadow rays (frame - frame without)   %8.3f ms\n", rays);
+        std::printf("\nshadows (two lights), frame with and without shadow rays:\n");
+        for (const char* view : {"Head", "Palm"}) {
+          const std::string name = std::string("BM_Shadow") + view;
+          const double with = reporter.Median(name + "/1"), without = reporter.Median(name + "/0");
+          const double rays = reporter.Counter(name + "/1", "shadow_rays");
+          if (with <= 0 || without <= 0 || rays <= 0) continue;
+          std::printf(
+              "  %s view  %7.3f ms - %7.3f ms = %6.3f ms, %4.1f %% of the frame, %.0f k "
+              "shadow rays, %.1f ns each\n",
+              view, with, without, with - without, 100.0 * (with - without) / with, rays / 1e3,
+              1e6 * (with - without) / rays);
+        }
+        const double head_rays =
+            reporter.Median("BM_ShadowHead/1") - reporter.Median("BM_ShadowHead/0");
+        if (map256 > 0 && map512 > 0 && head_rays > 0) {
           std::printf("  shadow maps, build only, 256 / 512    %8.3f / %.3f ms per pose\n", map256,
                       map512);
-          std::printf("  ratio maps(256) / rays, 1 and 3 frames per pose  %6.2f  %6.2f\n",
-                      map256 / rays, map256 / (3 * rays));
+          std::printf("  ratio maps(256) / head rays, 1 and 3 full frames per pose  %6.2f  %6.2f\n",
+                      map256 / head_rays, map256 / (3 * head_rays));
+        }
+        if (head > 0 && fused > 0) {
+          std::printf("\nsensor model share of a head camera frame: %.3f / %.3f ms = %.1f %%\n",
+                      fused, head, 100.0 * fused / head);
         }
         if (head > 0 && palm > 0) {
           std::printf("  head camera 640x480 frame  %8.2f ms = %.1f fps per camera\n", head,

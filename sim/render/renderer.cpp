@@ -144,13 +144,8 @@ Renderer::Renderer(std::shared_ptr<const RenderGeometry> geometry, RenderOptions
   State& s = *state_;
   s.top = rtcNewScene(g.device);
   // the top level is rebuilt every frame from a few dozen instances: build fast
-  if (options_.top_quality == 0) {
-    rtcSetSceneFlags(s.top, RTC_SCENE_FLAG_DYNAMIC);
-    rtcSetSceneBuildQuality(s.top, RTC_BUILD_QUALITY_LOW);
-  } else {
-    rtcSetSceneBuildQuality(
-        s.top, options_.top_quality == 1 ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH);
-  }
+  rtcSetSceneFlags(s.top, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(s.top, RTC_BUILD_QUALITY_LOW);
   s.shaped_of_node.assign(static_cast<std::size_t>(g.node_count), -1);
   for (std::size_t k = 0; k < g.shaped.size(); ++k) {
     RTCGeometry inst = rtcNewGeometry(g.device, RTC_GEOMETRY_TYPE_INSTANCE);
@@ -409,9 +404,6 @@ long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   primary_context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   RTCIntersectContext shadow_context;
   rtcInitIntersectContext(&shadow_context);
-  RTCIntersectContext coherent_context;
-  rtcInitIntersectContext(&coherent_context);
-  coherent_context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   out->shadow_rays = 0;
 
   // Rays go to Embree in packets of kTile x kTile pixels: neighbouring rays traverse the same
@@ -491,54 +483,7 @@ long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
         if (LightLanes(l, level, surfaces, &shadow, shadow_valid, weight, lit) &&
             options_.cast_shadows) {
           out->shadow_rays += std::count(shadow_valid, shadow_valid + kLanes, -1);
-          switch (options_.shadow_method) {
-            case 0:
-              rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
-              break;
-            case 1:
-              rtcOccluded16(shadow_valid, s.top, &coherent_context, &shadow);
-              break;
-            case 2: {
-              RTCRay8 half[2];
-              for (int k = 0; k < 2; ++k) {
-                for (int i = 0; i < 8; ++i) {
-                  const int j = 8 * k + i;
-                  half[k].org_x[i] = shadow.org_x[j];
-                  half[k].org_y[i] = shadow.org_y[j];
-                  half[k].org_z[i] = shadow.org_z[j];
-                  half[k].dir_x[i] = shadow.dir_x[j];
-                  half[k].dir_y[i] = shadow.dir_y[j];
-                  half[k].dir_z[i] = shadow.dir_z[j];
-                  half[k].tnear[i] = 0.0f;
-                  half[k].tfar[i] = shadow.tfar[j];
-                  half[k].time[i] = 0.0f;
-                  half[k].mask[i] = 0xFFFFFFFFu;
-                  half[k].id[i] = 0;
-                  half[k].flags[i] = 0;
-                }
-                if (std::count(shadow_valid + 8 * k, shadow_valid + 8 * k + 8, -1) == 0) continue;
-                rtcOccluded8(shadow_valid + 8 * k, s.top, &shadow_context, &half[k]);
-                for (int i = 0; i < 8; ++i) shadow.tfar[8 * k + i] = half[k].tfar[i];
-              }
-              break;
-            }
-            default: {
-              RTCRay single[kLanes];
-              int lane[kLanes];
-              unsigned m = 0;
-              for (int i = 0; i < kLanes; ++i) {
-                if (!shadow_valid[i]) continue;
-                InitRay({shadow.org_x[i], shadow.org_y[i], shadow.org_z[i]},
-                        {shadow.dir_x[i], shadow.dir_y[i], shadow.dir_z[i]}, 0.0f, shadow.tfar[i],
-                        &single[m]);
-                lane[m++] = i;
-              }
-              rtcOccluded1M(s.top,
-                            options_.shadow_method == 3 ? &coherent_context : &shadow_context,
-                            single, m, sizeof(RTCRay));
-              for (unsigned k = 0; k < m; ++k) shadow.tfar[lane[k]] = single[k].tfar;
-            }
-          }
+          rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
         }
         light.Add(l.power, weight, lit, shadow_valid, shadow);
       }

@@ -43,10 +43,6 @@ struct RenderOptions {
   /// One shadow ray per lit pixel and light (true), or none, so that every surface facing a light
   /// is lit by it: benchmarks turn shadows off to measure what they cost.
   bool cast_shadows = true;
-  /// EXPERIMENT: how shadow rays go to Embree (0 packet16, 1 packet16 coherent, 2 two packet8,
-  /// 3 stream 1M of the tile's valid rays coherent, 4 stream 1M incoherent).
-  int shadow_method = 0;
-  int top_quality = 0;  ///< EXPERIMENT: 0 low + dynamic, 1 medium, 2 high
 };
 
 /// One rendered view of the scene, before the sensor model. All images are the size of `window`;

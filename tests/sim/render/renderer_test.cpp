@@ -249,6 +249,14 @@ nodes:
   // in the blocker's shadow (the light through the blocker's centre hits the floor at
   // (1, 1, 0)): ambient only
   EXPECT_NEAR(radiance_at({1.0, 1.0, 0}), 0.5 * 0.2, 1e-4);
+  // every surface in view faces the one light: one shadow ray per pixel that hits, none when
+  // shadows are off
+  EXPECT_EQ(view.shadow_rays, cv::countNonZero(view.ids >= 0));
+  RenderOptions unshadowed = options;
+  unshadowed.cast_shadows = false;
+  RenderedView unshadowed_view;
+  PosedRenderer(scene, unshadowed)->Render(rays, X_WC, 1.0, &unshadowed_view);
+  EXPECT_EQ(unshadowed_view.shadow_rays, 0);
   // the light level scales everything
   RenderedView dim;
   renderer->Render(rays, X_WC, 0.5, &dim);
