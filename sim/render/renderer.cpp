@@ -404,6 +404,7 @@ long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   primary_context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   RTCIntersectContext shadow_context;
   rtcInitIntersectContext(&shadow_context);
+  out->shadow_rays = 0;
 
   // Rays go to Embree in packets of kTile x kTile pixels: neighbouring rays traverse the same
   // BVH nodes, and Embree tests them together. Each lane is the ray the pixel would cast alone,
@@ -481,6 +482,7 @@ long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
         alignas(16) int lit[kLanes];
         if (LightLanes(l, level, surfaces, &shadow, shadow_valid, weight, lit) &&
             options_.cast_shadows) {
+          out->shadow_rays += std::count(shadow_valid, shadow_valid + kLanes, -1);
           rtcOccluded16(shadow_valid, s.top, &shadow_context, &shadow);
         }
         light.Add(l.power, weight, lit, shadow_valid, shadow);

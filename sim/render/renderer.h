@@ -53,6 +53,7 @@ struct RenderedView {
                          ///< surface facing a unit light at 1 m); may exceed 1
   cv::Mat depth_C;       ///< CV_32F, depth along the optical axis z_C [m]; 0 where nothing is hit
   cv::Mat ids;           ///< CV_32S, index of the scene node hit, -1 where nothing is hit
+  long shadow_rays = 0;  ///< shadow rays cast for this view (packet lanes that needed one)
 };
 
 /// One episode's renderer (state): the top-level Embree scene that instances the geometry with
