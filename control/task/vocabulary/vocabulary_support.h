@@ -57,8 +57,8 @@ void AddTargetFusionKeys(Schema<P>& s) {
            "grows by (drift * dt)^2)",
            &P::target_drift_mps)
       .Number("target_gate_sigma", "gains", "", 1.0, 100.0,
-              "a measurement this many sigmas off the estimate means the object moved: the "
-              "estimate restarts from it",
+              "a measurement this many sigmas of their combined spread off the estimate is "
+              "inconsistent with it (target_restart_count says when that means a move)",
               &P::target_gate_sigma)
       .Integer("target_restart_count", "gains", 1, 1000,
                "this many inconsistent measurements in a row (or one at least as precise as the "
