@@ -4,9 +4,9 @@
 
 namespace kitchensim::control {
 
-void TargetEstimate::Reset(const Eigen::Vector3d& p_W, double sigma_m) {
+void TargetEstimate::Reset(const Eigen::Vector3d& p_W) {
   p_W_ = p_W;
-  variance_m2_ = sigma_m * sigma_m;
+  variance_m2_ = std::numeric_limits<double>::infinity();
   time_s_ = -std::numeric_limits<double>::infinity();
   fused_s_.clear();
   inconsistent_ = 0;

@@ -37,9 +37,9 @@ class TargetEstimate {
   /// The estimate's variance per axis [m^2]; infinite for a prior that any measurement replaces.
   double variance_m2() const { return variance_m2_; }
 
-  /// A position known otherwise (a touch, a search's finding, a new object: NaN for unknown),
-  /// or a measurement the estimate starts from, with its spread sigma_m (infinite: a prior).
-  void Reset(const Eigen::Vector3d& p_W, double sigma_m = std::numeric_limits<double>::infinity());
+  /// A position known otherwise (a touch, a search's finding; NaN for a new, unknown object): a
+  /// prior of infinite variance, which the next measurement replaces.
+  void Reset(const Eigen::Vector3d& p_W);
   /// Fuse camera `camera`'s measurement p_WO, taken at time_s with 1-sigma spread sigma_m per
   /// axis. A measurement not newer than the camera's last fused one is skipped (a camera frame
   /// is read on every control tick until the next arrives). Returns whether it was fused.

@@ -69,8 +69,7 @@ class ServoRun : public MotionRun {
     c.X_WD = b.X_WE_hold;
     c.position_gain = p_.position_gain;
     c.orientation_gain = p_.orientation_gain;
-    internal::FuseSkillSighting(
-        tick, place, {p_.target_drift_mps, p_.target_gate_sigma, p_.target_restart_count});
+    internal::FuseSkillSighting(tick, place, internal::FusionOf(p_));
     const Eigen::Vector3d& p_W_target = b.target.p_W();
     if (IsFinite(p_W_target)) {
       const Eigen::Isometry3d X_WG = tick.model.GraspPose(p_W_target);

@@ -62,8 +62,7 @@ class LookForObjectRun : public MotionRun {
     MotionCommand c = HoldCommand(tick);
     c.head_gain = p_.head_gain;
     c.look_at = tick.belief.p_W_search;
-    internal::FuseSkillSighting(
-        tick, place, {p_.target_drift_mps, p_.target_gate_sigma, p_.target_restart_count});
+    internal::FuseSkillSighting(tick, place, internal::FusionOf(p_));
     return c;
   }
 

@@ -48,8 +48,14 @@ inline void FuseSkillSighting(TickContext& tick, const PlaceContext& place,
                           s->estimate.time_s, fusion);
 }
 
-/// The two keys of a controller that fuses its camera's sightings into the target (TargetFusion),
-/// in its gains.
+/// A controller's TargetFusion, from the keys AddTargetFusionKeys declares.
+template <class P>
+TargetFusion FusionOf(const P& p) {
+  return {p.target_drift_mps, p.target_gate_sigma, p.target_restart_count};
+}
+
+/// The three keys, in its gains, of a controller that fuses its camera's sightings into the
+/// target (TargetFusion).
 template <class P>
 void AddTargetFusionKeys(Schema<P>& s) {
   s.Number("target_drift_mps", "gains", "m/s", 0.0, 1.0,
