@@ -12,10 +12,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A file named relative to the scenario's folder (lexically, symlinks kept).
+// A file named relative to the scenario's folder (lexically, symlinks kept). A scenario named
+// without a folder is in the working directory (its parent_path is empty, which fs::absolute
+// rejects).
 std::string RelativeName(const fs::path& file, const fs::path& base) {
   const fs::path absolute = fs::absolute(file).lexically_normal();
-  const fs::path relative = absolute.lexically_relative(fs::absolute(base).lexically_normal());
+  const fs::path folder = fs::absolute(base.empty() ? fs::path(".") : base).lexically_normal();
+  const fs::path relative = absolute.lexically_relative(folder);
   return (relative.empty() ? absolute : relative).generic_string();
 }
 

@@ -98,15 +98,17 @@ std::optional<fs::path> ResolveUrdfResource(const std::string& uri, const fs::pa
       FindPackageFolders(dir, package, 3, found);
       for (const fs::path& f : found) candidates.push_back(f / rest);
     }
-    // 3. the ROS layout NAME/urdf/robot.urdf: an ancestor of the URDF named NAME
-    for (fs::path dir = fs::absolute(urdf_folder); !dir.empty(); dir = dir.parent_path()) {
+    // 3. the ROS layout NAME/urdf/robot.urdf: an ancestor of the URDF named NAME (a URDF named
+    // without a folder is in the working directory; fs::absolute throws on an empty path)
+    const fs::path folder = fs::absolute(urdf_folder.empty() ? fs::path(".") : urdf_folder);
+    for (fs::path dir = folder; !dir.empty(); dir = dir.parent_path()) {
       if (dir.filename() == package) candidates.push_back(dir / rest);
       if (dir == dir.parent_path()) break;
     }
     // 4. PyBullet's fallback: what follows package:// (NAME/REST, as pybullet_data's
     //    package://meshes/... means it) relative to the URDF's folder and each of its parents,
     //    and REST in the URDF's folder
-    for (fs::path dir = fs::absolute(urdf_folder); !dir.empty(); dir = dir.parent_path()) {
+    for (fs::path dir = folder; !dir.empty(); dir = dir.parent_path()) {
       candidates.push_back(dir / rest_of_uri);
       if (dir == dir.parent_path()) break;
     }

@@ -56,6 +56,19 @@ TEST_F(RunCommandTest, DefaultScenarioWritesItsOutputs) {
   EXPECT_NE(ReadFile(dir_ / "default" / "run.json").find("\"seed\": 1"), std::string::npos);
 }
 
+// A scenario named without a folder, run in its folder (its parent_path is empty): an ordinary
+// command line, once an internal error in run.json's relative names.
+TEST_F(RunCommandTest, AScenarioNamedWithoutAFolderRunsInItsFolder) {
+  Write("bare.yaml", "scene: " + Kitchen() + "\nseed: 2\nduration_s: 0.05\n");
+  const fs::path before = fs::current_path();
+  fs::current_path(dir_);
+  std::string out;
+  const int code = RunCli({"run", "bare.yaml", "--out", "out"}, &out);
+  fs::current_path(before);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_NE(ReadFile(dir_ / "out" / "run.json").find("\"seed\": 2"), std::string::npos);
+}
+
 // The physics monitor (issue 18) ends the episode at its first fault and says so in every
 // output: a mug starting 7 m beyond the side of a 4 m floor has left the room.
 TEST_F(RunCommandTest, APhysicsFaultFailsTheEpisodeAndIsRecorded) {
