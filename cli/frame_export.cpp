@@ -139,9 +139,9 @@ void FrameExporter::Deliver(const sim::CameraFrame& frame) {
                                   file,
                                   depth_file,
                                   ids_file};
-  const Eigen::Quaterniond q(frame.X_WC.linear());
-  for (const double v : {frame.X_WC.translation().x(), frame.X_WC.translation().y(),
-                         frame.X_WC.translation().z(), q.w(), q.x(), q.y(), q.z()}) {
+  const Eigen::Quaterniond q(frame.X_WA.linear());
+  for (const double v : {frame.X_WA.translation().x(), frame.X_WA.translation().y(),
+                         frame.X_WA.translation().z(), q.w(), q.x(), q.y(), q.z()}) {
     row.push_back(FormatDouble(v));
   }
   camera.index_csv += CsvRow(row);

@@ -32,7 +32,9 @@ FrameRequest ParseFrameRequest(const std::string& text);
 ///   CAMERA/NNNNNN_depth.png  with depth: 16-bit, millimetres along the optical axis, 0 = none
 ///   CAMERA/NNNNNN_ids.png    with ids: 16-bit, scene node index + 1, 0 = nothing hit
 ///   CAMERA/frames.csv        one row per written frame: frame, time_s, delivery_time_s, the
-///                            files, and the camera's pose X_WC (camera_x_m ... camera_qz)
+///                            files, and the pose the frame was rendered from (camera_x_m ...
+///                            camera_qz): the camera's actual pose X_WA, its calibrated pose
+///                            with its calibration error (CameraSpec::calibration)
 ///   ids.csv                  with ids: id, node (the legend of the id images)
 ///   CAMERA.mp4               with video and ffmpeg on PATH: the frames at their times (H.264)
 /// Every file goes through an AtomicFile; the same episode writes the same bytes.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "common/input_error.h"
@@ -26,10 +27,12 @@ int SuiteCamera(const sim::SensorSuite& sensors, const control::TaskResource& re
 
 // One frame slot of a camera resource: the estimate (a detection or not) through the quality
 // monitor. `model` is null when the slot brought no frame (dropped or late), which says nothing
-// about whether the object is in view and so is no miss.
+// about whether the object is in view and so is no miss. `calibration_sigma_m`: the error the
+// camera's calibration leaves in this estimate (CalibrationSigma).
 void Update(control::ObjectSighting& s, perception::VisualEstimate e,
             perception::VisualQualityMonitor& monitor, bool link_up, const Eigen::Isometry3d& X_WC,
-            const perception::CameraModel* model, const control::ExpectedObject& expected) {
+            const perception::CameraModel* model, const control::ExpectedObject& expected,
+            double calibration_sigma_m) {
   // a detection far from where the object should be is another object alike: not a sighting
   if (e.detected && (X_WC * e.p_CO - expected.p_W).norm() > expected.radius_m) e.detected = false;
   monitor.Update(e, link_up, X_WC);
@@ -37,6 +40,7 @@ void Update(control::ObjectSighting& s, perception::VisualEstimate e,
   s.estimate = e;
   if (e.detected) {
     s.p_WO = X_WC * e.p_CO;
+    s.calibration_sigma_m = calibration_sigma_m;
     s.p_WO_last = s.p_WO;
     s.last_detection_s = e.time_s;
     s.last_range_normalized = e.features.range_normalized;
@@ -46,6 +50,7 @@ void Update(control::ObjectSighting& s, perception::VisualEstimate e,
     return;
   }
   s.p_WO = Eigen::Vector3d::Constant(kNaN);
+  s.calibration_sigma_m = kNaN;
   if (link_up && model) ++s.missed_frames;
   if (model && s.seen) {
     const Eigen::Vector3d p_CO = X_WC.inverse() * s.p_WO_last;
@@ -64,6 +69,21 @@ struct PerceptionStage::CameraResource {
   std::unique_ptr<perception::PalmCameraLocalizer> mono;
   perception::VisualQualityMonitor quality;
   int occlusion_frames = 2;
+  sim::CalibrationAccuracy calibration;  // the first camera's
+  double baseline_m = 0.0;               // a stereo pair's
+
+  // The error the cameras' calibration leaves in an estimate at p_CO, 1 sigma per axis [m]:
+  // the rotation of the rig and the camera turns it about the camera by r sigma; a pair's
+  // relative error, sqrt(2) sigma_camera between the two, shifts the disparity by f dtheta and
+  // the depth by r^2 dtheta / baseline.
+  double CalibrationSigma(const Eigen::Vector3d& p_CO) const {
+    constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+    const double r = p_CO.norm();
+    const double turn = r * kRadPerDeg * std::hypot(calibration.rig_deg, calibration.camera_deg);
+    if (baseline_m <= 0.0) return turn;
+    return std::hypot(turn,
+                      r * r * std::sqrt(2.0) * calibration.camera_deg * kRadPerDeg / baseline_m);
+  }
   // a stereo pair's requested window: rectified left pixels, and the raw left window it reads
   cv::Rect rectified_window;
   cv::Rect raw_window;
@@ -111,6 +131,8 @@ PerceptionStage::PerceptionStage(const control::TaskModel& model, sim::SensorSui
     quality.fresh_frames = resource.fresh_frames;
     c->quality = perception::VisualQualityMonitor(quality);
     c->occlusion_frames = resource.occlusion_frames;
+    c->calibration = first.calibration;
+    if (c->stereo) c->baseline_m = cv::norm(c->stereo->model().T);
     cameras_.push_back(std::move(c));
   }
   latest_.resize(specs.size());
@@ -165,14 +187,14 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
                              p_C_expected);
     e.camera = id;
     const perception::CameraModel& model = r.stereo ? r.stereo->model().left : r.mono->model();
-    Update(s, e, r.quality, link_up, first->X_WC, &model, expected);
+    Update(s, e, r.quality, link_up, first->X_WC, &model, expected, r.CalibrationSigma(e.p_CO));
     first.reset();
     second.reset();
   } else if (slot) {
     perception::VisualEstimate e;
     e.time_s = sample.time_s;
     e.camera = id;
-    Update(s, e, r.quality, link_up, Eigen::Isometry3d::Identity(), nullptr, expected);
+    Update(s, e, r.quality, link_up, Eigen::Isometry3d::Identity(), nullptr, expected, kNaN);
   }
   // occlusion evidence: the camera works and has seen the object, but not in its last frames;
   // an object lost below the near end of the working range is too close to see

@@ -28,6 +28,14 @@ struct TargetFusion {
 /// coarser camera (the head stereo camera with the hand in its view), while measurements that
 /// only a moved object explains replace the estimate (TargetFusion::restart_count). Isotropic: one
 /// variance for the three axes, as the quality monitor's noise feature is one spread.
+///
+/// A measurement's error has a random part, new in every frame, and a systematic part (what a
+/// camera's calibration leaves), the same in every frame of that camera: averaging one camera's
+/// frames shrinks the first and not the second. The estimate keeps its systematic share apart
+/// and treats that of consecutive measurements of one camera as one error (fully correlated: it
+/// cancels in their difference, and the gain weighs the random shares alone), that of different
+/// cameras as independent errors. A camera's frames after another camera's count as independent
+/// of its earlier ones: an approximation that can only understate what they have in common.
 class TargetEstimate {
  public:
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -40,15 +48,20 @@ class TargetEstimate {
   /// A position known otherwise (a touch, a search's finding; NaN for a new, unknown object): a
   /// prior of infinite variance, which the next measurement replaces.
   void Reset(const Eigen::Vector3d& p_W);
-  /// Fuse camera `camera`'s measurement p_WO, taken at time_s with 1-sigma spread sigma_m per
-  /// axis. A measurement not newer than the camera's last fused one is skipped (a camera frame
-  /// is read on every control tick until the next arrives). Returns whether it was fused.
-  bool Fuse(int camera, const Eigen::Vector3d& p_WO, double sigma_m, double time_s,
-            const TargetFusion& fusion);
+  /// Fuse camera `camera`'s measurement p_WO, taken at time_s with 1-sigma errors per axis
+  /// sigma_m (random, > 0) and systematic_m (>= 0). A measurement not newer than the camera's
+  /// last fused one is skipped (a camera frame is read on every control tick until the next
+  /// arrives). Returns whether it was fused.
+  bool Fuse(int camera, const Eigen::Vector3d& p_WO, double sigma_m, double systematic_m,
+            double time_s, const TargetFusion& fusion);
+  /// The systematic share of variance_m2() [m^2].
+  double systematic_m2() const { return systematic_m2_; }
 
  private:
   Eigen::Vector3d p_W_ = Eigen::Vector3d::Constant(kNaN);
   double variance_m2_ = std::numeric_limits<double>::infinity();
+  double systematic_m2_ = 0.0;
+  int last_camera_ = -1;  ///< the camera of the newest fused measurement
   double time_s_ = -std::numeric_limits<double>::infinity();
   std::vector<double> fused_s_;  ///< per camera: the newest fused measurement's time [s]
   int inconsistent_ = 0;         ///< inconsistent measurements in a row

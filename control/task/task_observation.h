@@ -23,6 +23,11 @@ struct ObjectSighting {
   /// illumination, range) as perception's quality monitor completed them.
   perception::VisualEstimate estimate;
   Eigen::Vector3d p_WO = Eigen::Vector3d::Constant(perception::VisualEstimate::kNaN);  ///< [m]
+  /// The share of p_WO's error that the camera's extrinsic calibration leaves: its stated
+  /// accuracy [rad] times the range, 1-sigma per axis across the line of sight, the same in
+  /// every frame from one pose (no average over frames shrinks it). 0 for a camera calibrated
+  /// exactly, NaN without a detection [m].
+  double calibration_sigma_m = perception::VisualEstimate::kNaN;
   /// The newest detected position, kept while the camera does not see the object [m].
   Eigen::Vector3d p_WO_last = Eigen::Vector3d::Constant(perception::VisualEstimate::kNaN);
   /// Time of the newest frame that detected the object (-inf before any) [s].

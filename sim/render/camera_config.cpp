@@ -37,7 +37,7 @@ void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec,
                 const std::string& mount_prefix = "") {
   node.ExpectKeys({"mount", "width_px", "height_px", "fx", "fy", "cx", "cy", "fov_deg",
                    "distortion", "rate_hz", "exposure", "read_noise", "shot_noise", "latency_s",
-                   "good_range_m"});
+                   "good_range_m", "calibration_error_deg"});
   if (auto m = node.Find("mount")) {
     spec->mount = mount_prefix + m->AsString();
   }
@@ -98,6 +98,11 @@ void ReadCamera(const YamlNode& node, const Scene& scene, CameraSpec* spec,
     if (!(r[0] >= 0.0 && r[1] > r[0])) g->Fail("expected [near, far] with 0 <= near < far [m]");
     spec->good_range_near_m = r[0];
     spec->good_range_far_m = r[1];
+  }
+  if (auto e = node.Find("calibration_error_deg")) {
+    e->ExpectKeys({"rig", "camera"});
+    if (auto r = e->Find("rig")) spec->calibration.rig_deg = r->AsDoubleIn(0.0, 10.0);
+    if (auto c = e->Find("camera")) spec->calibration.camera_deg = c->AsDoubleIn(0.0, 10.0);
   }
   perception::ValidateCameraModel(spec->model, node.file());
 }

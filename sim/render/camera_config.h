@@ -33,6 +33,8 @@ CameraSpec DefaultCameraSpec(const std::string& name);
 ///   distortion: [k1, k2, p1, p2, k3]  4, 5, 8, 12 or 14 terms in OpenCV's order
 ///   rate_hz, exposure, read_noise [DN], shot_noise [DN], latency_s
 ///   good_range_m: [near, far]
+///   calibration_error_deg: {rig, camera}  the extrinsic calibration's accuracy, 1-sigma per
+///                                         axis [deg] (CalibrationAccuracy)
 /// Every field is optional and overrides the robot's settings, or DefaultCameraSpec(name) for a
 /// camera the robot has not; any camera listed must have its mount in the scene. Result in name
 /// order.

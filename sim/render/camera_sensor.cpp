@@ -23,8 +23,12 @@ perception::CameraModel CheckedModel(const CameraSpec& spec) {
 
 }  // namespace
 
-CameraSensor::CameraSensor(CameraSpec spec, std::uint64_t episode_seed)
-    : spec_(std::move(spec)), rays_(CheckedModel(spec_)), episode_seed_(episode_seed) {}
+CameraSensor::CameraSensor(CameraSpec spec, std::uint64_t episode_seed,
+                           const Eigen::Isometry3d& X_CA)
+    : spec_(std::move(spec)),
+      rays_(CheckedModel(spec_)),
+      episode_seed_(episode_seed),
+      X_CA_(X_CA) {}
 
 double CameraSensor::next_time_s() const {
   return static_cast<double>(next_index_) / spec_.rate_hz;
@@ -49,6 +53,7 @@ bool CameraSensor::Capture(const Renderer& renderer, const Eigen::Isometry3d& X_
   frame.time_s = t;
   frame.delivery_time_s = t + spec_.latency_s;
   frame.X_WC = X_WC;
+  frame.X_WA = X_WC * X_CA_;
   frame.light_level = light_level;
   if (request.kind == FrameRequest::Kind::kSkip || request.kind == FrameRequest::Kind::kDeferred) {
     frame.rendered = false;
@@ -78,7 +83,7 @@ void CameraSensor::RenderInto(const Renderer& renderer, CameraFrame* frame,
   frame->window = window;
   frame->rendered = true;
   frame->deferred = false;
-  rays_cast_ += renderer.Render(rays_, frame->X_WC, frame->light_level, &view_, window);
+  rays_cast_ += renderer.Render(rays_, frame->X_WA, frame->light_level, &view_, window);
   frame->bgr = ExposeWindow(view_.radiance_rgb, spec_,
                             CameraFrameSeed(episode_seed_, spec_.name, frame->index), window.tl(),
                             rays_.width_px());

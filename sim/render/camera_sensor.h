@@ -16,6 +16,16 @@
 
 namespace kitchensim::sim {
 
+/// The accuracy of a camera's extrinsic calibration, 1-sigma per axis of a rotation [deg].
+struct CalibrationAccuracy {
+  /// The rig against the robot (a hand-eye calibration): one rotation of every camera on the
+  /// mount's parent link together, about the link's origin.
+  double rig_deg = 0.0;
+  /// This camera against the others on its link (a stereo pair's relative calibration), about
+  /// its own optical centre.
+  double camera_deg = 0.0;
+};
+
 /// A camera as a scenario configures it (model).
 struct CameraSpec {
   std::string name;   ///< sensor name, as SensorFaults and the trace know it
@@ -28,6 +38,11 @@ struct CameraSpec {
   double latency_s = 0.0;   ///< a frame taken at t is delivered at t + latency_s
   double good_range_near_m = 0.3;  ///< working range where the camera localises well [m]
   double good_range_far_m = 2.0;
+  /// The accuracy of the camera's extrinsic calibration: its actual optical frame A is off its
+  /// calibrated frame C (the mount node) by rotations drawn once per episode
+  /// (DrawCalibrationError). Perception sees the images of A and knows only C and these
+  /// accuracies. 0: a perfect calibration.
+  CalibrationAccuracy calibration;
 };
 
 /// One frame as a camera delivers it.
@@ -36,7 +51,11 @@ struct CameraFrame {
   std::uint64_t index = 0;  ///< frame number k (taken at k / rate_hz)
   double time_s = 0.0;      ///< when the frame was taken
   double delivery_time_s = 0.0;
-  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< the camera's pose when taken
+  /// The camera's calibrated pose when taken: its mount's pose, what perception knows.
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  /// The pose the image was rendered from: the actual optical frame A, off C by the camera's
+  /// calibration error (CameraSpec::calibration). Ground truth: perception must not read it.
+  Eigen::Isometry3d X_WA = Eigen::Isometry3d::Identity();
   /// False for a skipped frame (FrameRequest::Skip): it went through the timing and fault model
   /// exactly as a rendered frame (it is here because its link was up when taken and at delivery
   /// and it was not dropped), X_WC and the times are set, and bgr, depth_C, ids and window are
@@ -86,8 +105,11 @@ std::uint64_t CameraFrameSeed(std::uint64_t episode_seed, const std::string& cam
 /// t_k + latency_s. A frame's noise depends only on the episode seed, the camera's name and k.
 class CameraSensor {
  public:
+  /// @param X_CA the camera's calibration error: its actual optical frame A, which the images
+  ///        are rendered from, in its calibrated frame C (the pose Capture is given).
   /// @throws InputError (source "<camera NAME>") for a non-positive rate or a bad model.
-  CameraSensor(CameraSpec spec, std::uint64_t episode_seed);
+  CameraSensor(CameraSpec spec, std::uint64_t episode_seed,
+               const Eigen::Isometry3d& X_CA = Eigen::Isometry3d::Identity());
 
   const CameraSpec& spec() const { return spec_; }
   const CameraRays& rays() const { return rays_; }
@@ -96,7 +118,8 @@ class CameraSensor {
   /// True when the next frame is due at or before t_s.
   bool IsDue(double t_s) const { return next_time_s() <= t_s + 1e-9; }
 
-  /// Takes the next frame (the renderer must hold the poses of its time): renders what
+  /// Takes the next frame at calibrated pose X_WC (the renderer must hold the poses of its time;
+  /// the image is rendered from X_WC X_CA): renders what
   /// `request` asks unless the link is down or the sample is dropped, and queues it for
   /// delivery. Advances to the next frame either way. Returns true when a frame was queued.
   /// @throws std::invalid_argument for a window that does not overlap the image.
@@ -126,6 +149,7 @@ class CameraSensor {
   CameraSpec spec_;
   CameraRays rays_;
   std::uint64_t episode_seed_;
+  Eigen::Isometry3d X_CA_;
   std::uint64_t next_index_ = 0;
   std::uint64_t lost_link_ = 0, dropped_ = 0, skipped_ = 0, rendered_again_ = 0;
   long rays_cast_ = 0;

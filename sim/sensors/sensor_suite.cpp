@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/input_error.h"
+#include "sim/sensors/camera_calibration_error.h"
 
 namespace kitchensim::sim {
 
@@ -19,7 +20,8 @@ SensorSuite::SensorSuite(SensorSuiteSpec spec, const PhysicsWorld& world,
     if (!mount) {
       throw InputError("<cameras>", 0, c.name, "no scene node '" + c.mount + "' to mount on");
     }
-    cameras_.emplace_back(c, seed);
+    cameras_.emplace_back(c, seed,
+                          DrawCalibrationError(world.scene(), *mount, c.calibration, seed));
     mounts_.push_back(*mount);
   }
   requests_.assign(cameras_.size(), FrameRequest::Full());

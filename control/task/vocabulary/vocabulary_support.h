@@ -44,8 +44,10 @@ inline void FuseSkillSighting(TickContext& tick, const PlaceContext& place,
   if (!s || !s->estimate.detected || !s->estimate.features.fresh || !IsFinite(s->p_WO)) return;
   double spread_m = s->estimate.features.noise_m;
   if (!std::isfinite(spread_m)) spread_m = std::sqrt(s->estimate.covariance.trace());
+  // the frame-to-frame spread per axis, and the calibration's error, which it does not show
+  const double calibration_m = std::isfinite(s->calibration_sigma_m) ? s->calibration_sigma_m : 0.0;
   tick.belief.target.Fuse(tick.model.skill(place.skill).camera, s->p_WO, spread_m / std::sqrt(3.0),
-                          s->estimate.time_s, fusion);
+                          calibration_m, s->estimate.time_s, fusion);
 }
 
 /// A controller's TargetFusion, from the keys AddTargetFusionKeys declares.

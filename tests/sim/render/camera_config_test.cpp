@@ -53,7 +53,7 @@ TEST(CameraConfigTest, ScenarioOverridesDefaults) {
   EXPECT_TRUE(ReadCameraSpecs(nullptr, scene).empty());
   const YamlNode cameras = YamlNode::LoadString(R"(
 head_left: {width_px: 320, height_px: 240, rate_hz: 5, distortion: [0.1, 0, 0, 0, 0],
-            latency_s: 0.05, good_range_m: [0.5, 1.0]}
+            latency_s: 0.05, good_range_m: [0.5, 1.0], calibration_error_deg: {camera: 0.02}}
 extra: {mount: other, fx: 300, cx: 100, cy: 80, width_px: 200, height_px: 160}
 )",
                                                 "scenario.yaml");
@@ -69,6 +69,10 @@ extra: {mount: other, fx: 300, cx: 100, cy: 80, width_px: 200, height_px: 160}
   EXPECT_DOUBLE_EQ(specs[1].model.dist[0], 0.1);
   EXPECT_DOUBLE_EQ(specs[1].latency_s, 0.05);
   EXPECT_DOUBLE_EQ(specs[1].good_range_far_m, 1.0);
+  // a calibration accuracy not given is exact
+  EXPECT_DOUBLE_EQ(specs[1].calibration.camera_deg, 0.02);
+  EXPECT_DOUBLE_EQ(specs[1].calibration.rig_deg, 0.0);
+  EXPECT_DOUBLE_EQ(specs[0].calibration.camera_deg, 0.0);
   // a pair of cameras the scenario knows, each in one pair
   const YamlNode bad = YamlNode::LoadString("[[head_left, extra], [extra, head_left]]", "s.yaml");
   try {
@@ -81,9 +85,12 @@ extra: {mount: other, fx: 300, cx: 100, cy: 80, width_px: 200, height_px: 160}
 
 TEST(CameraConfigTest, BadEntriesNameFileLineAndKey) {
   const Scene scene = LoadInline(kMounts);
-  for (const char* text : {"head_left: {widht_px: 3}", "cam: {mount: nowhere}",
-                           "head_left: {fov_deg: 50, fx: 300}", "head_left: {distortion: [1, 2]}",
-                           "head_left: {good_range_m: [2, 1]}", "head_left: {rate_hz: -1}"}) {
+  for (const char* text :
+       {"head_left: {widht_px: 3}", "cam: {mount: nowhere}", "head_left: {fov_deg: 50, fx: 300}",
+        "head_left: {distortion: [1, 2]}", "head_left: {good_range_m: [2, 1]}",
+        "head_left: {rate_hz: -1}", "head_left: {calibration_error_deg: 0.2}",
+        "head_left: {calibration_error_deg: {rig: -0.1}}",
+        "head_left: {calibration_error_deg: {hand_eye: 0.1}}"}) {
     const YamlNode cameras = YamlNode::LoadString(text, "scenario.yaml");
     try {
       ReadCameraSpecs(&cameras, scene);

@@ -1,0 +1,4 @@
+# tests of sim/sensors: the cameras' calibration error
+kitchensim_add_test(sim_sensors_test
+  SOURCES camera_calibration_error_test.cpp
+  LIBS kitchensim_sim ${OpenCV_LIBS})
