@@ -355,21 +355,22 @@ robots:
   EXPECT_NE(events.find(",collision,"), std::string::npos);
 }
 
-// Stereo occlusions one after the other (the occlusions-and-faults family, seed 4: the board
-// slides into the head's view five times while the arm is over the can): each lateral
-// correction goes to the same point beside the can. When each started from where the last one
-// ended, four of them walked the hand 26 cm sideways, the arm itself hid the can and the last
-// point was out of reach: the episode ran out of time in move_lateral.
+// Stereo occlusions one after the other (the occlusions-and-faults family, seed 10: six
+// stereo_occluded corrections while the arm is over the can; seed 4 before the family's
+// calibration errors and palm fault interval): each lateral correction goes to the same point
+// beside the can. When each started from where the last one ended, four of them walked the hand
+// 26 cm sideways, the arm itself hid the can and the last point was out of reach: the episode ran
+// out of time in move_lateral.
 TEST(ScenarioTest, StereoOcclusionsInARowDoNotWalkTheHandAway) {
   const fs::path dir = TestDir();
   std::string out;
-  EXPECT_EQ(RunCli({"run", (kScenarios / "occlusions_and_faults.yaml").string(), "--seed", "4",
+  EXPECT_EQ(RunCli({"run", (kScenarios / "occlusions_and_faults.yaml").string(), "--seed", "10",
                     "--policy", "global", "--out", dir.string()},
                    &out),
             0)
       << out;
   const auto fired = Transitions(dir / "events.csv");
-  EXPECT_GE(Count(fired, "stereo_occluded"), 2) << Joined(fired);
+  EXPECT_GE(Count(fired, "stereo_occluded"), 3) << Joined(fired);
 }
 
 }  // namespace
