@@ -67,7 +67,39 @@ bool CameraSensor::Capture(const Renderer& renderer, const Eigen::Isometry3d& X_
 void CameraSensor::RenderAgain(const Renderer& renderer, CameraFrame* frame,
                                const cv::Rect& window) {
   ++rendered_again_;
-  RenderInto(renderer, frame, window & cv::Rect(0, 0, rays_.width_px(), rays_.height_px()));
+  const cv::Rect wanted = window & cv::Rect(0, 0, rays_.width_px(), rays_.height_px());
+  const cv::Rect have = frame->rendered ? frame->window : cv::Rect();
+  if (have.empty() || (have & wanted) != have || have == wanted || frame->bgr.empty() ||
+      frame->depth_C.empty() || frame->ids.empty()) {
+    RenderInto(renderer, frame, wanted);
+    return;
+  }
+  // a window's pixels are bit for bit the full frame's: only the rest of `wanted` is rendered,
+  // in up to four rectangles (the rows above and below the window, its rows left and right)
+  const cv::Rect pieces[] = {{wanted.x, wanted.y, wanted.width, have.y - wanted.y},
+                             {wanted.x, have.br().y, wanted.width, wanted.br().y - have.br().y},
+                             {wanted.x, have.y, have.x - wanted.x, have.height},
+                             {have.br().x, have.y, wanted.br().x - have.br().x, have.height}};
+  cv::Mat bgr(wanted.size(), frame->bgr.type());
+  cv::Mat depth_C(wanted.size(), frame->depth_C.type());
+  cv::Mat ids(wanted.size(), frame->ids.type());
+  const auto place = [&](const CameraFrame& part) {
+    const cv::Rect at = part.window - wanted.tl();
+    part.bgr.copyTo(bgr(at));
+    part.depth_C.copyTo(depth_C(at));
+    part.ids.copyTo(ids(at));
+  };
+  place(*frame);
+  for (const cv::Rect& piece : pieces) {
+    if (piece.width <= 0 || piece.height <= 0) continue;
+    CameraFrame part = *frame;
+    RenderInto(renderer, &part, piece);
+    place(part);
+  }
+  frame->window = wanted;
+  frame->bgr = bgr;
+  frame->depth_C = depth_C;
+  frame->ids = ids;
 }
 
 void CameraSensor::RenderInto(const Renderer& renderer, CameraFrame* frame,

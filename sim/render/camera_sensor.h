@@ -105,7 +105,9 @@ class CameraSensor {
   /// Renders the rectangle `window` of `frame`, a frame this camera captured, through the same
   /// path as Capture with the frame's pose, light level and noise seed: the pixels equal a full
   /// frame's there. The renderer must still hold the poses of the frame's capture (the world
-  /// has not stepped since). The frame's images, window and `rendered` are replaced.
+  /// has not stepped since). The frame's images, window and `rendered` are replaced; when the
+  /// frame already holds a rendered part of `window`, only the rest is rendered (rays_cast
+  /// counts those rays alone).
   /// @throws std::invalid_argument for a window that does not overlap the image.
   void RenderAgain(const Renderer& renderer, CameraFrame* frame, const cv::Rect& window);
   /// Frames whose delivery time is at or before t_s, oldest first (frames whose link is down

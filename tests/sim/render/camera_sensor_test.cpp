@@ -207,6 +207,34 @@ TEST(CameraSensorTest, RenderedAgainOrDeferredFramesEqualTheFullFrameBitForBit) 
   EXPECT_EQ(window_camera.frames_rendered_again(), 1u);
 }
 
+TEST(CameraSensorTest, AFallbackRendersOnlyTheRestOfItsWindow) {
+  // the window's own pixels are the full frame's already: the fallback casts the rest's rays
+  const auto renderer = PosedRenderer(Kitchen());
+  const CameraSpec spec = DefaultCameraSpec("head_left");
+  const cv::Rect image(0, 0, spec.model.width_px, spec.model.height_px);
+  const SensorFaults faults(3);
+  CameraSensor full_camera(spec, 5);
+  full_camera.Capture(*renderer, HeadView(), 0.8, faults);
+  const CameraFrame full = full_camera.Deliver(1.0, faults).at(0);
+  for (const cv::Rect window : {cv::Rect(100, 80, 320, 240), cv::Rect(0, 0, 200, 480),
+                                cv::Rect(0, 470, 640, 10), cv::Rect(3, 5, 1, 1)}) {
+    CameraSensor camera(spec, 5);
+    camera.Capture(*renderer, HeadView(), 0.8, faults, FrameRequest::Window(window));
+    CameraFrame frame = camera.Deliver(1.0, faults).at(0);
+    const long window_rays = camera.rays_cast();
+    camera.RenderAgain(*renderer, &frame, image);
+    ASSERT_EQ(frame.window, image);
+    EXPECT_TRUE(BitIdentical(frame.bgr, full.bgr)) << window;
+    EXPECT_TRUE(BitIdentical(frame.depth_C, full.depth_C)) << window;
+    EXPECT_TRUE(BitIdentical(frame.ids, full.ids)) << window;
+    // the rest's pieces, each with at most a packet's 3 pixels beyond its edges
+    const long rest_rays = camera.rays_cast() - window_rays;
+    EXPECT_GE(rest_rays, image.area() - window.area()) << window;
+    EXPECT_LE(rest_rays, image.area() - window.area() + 4 * 3 * (image.width + image.height))
+        << window;
+  }
+}
+
 // The sensor model written out as its separate steps, one plain scalar pass each over the
 // window's rendered radiance (R, G, B): exposure, the counter-based normal draws, noise of the
 // modelled variance, rounding to nearest (ties to even, the FPU's mode) and clipping to 8 bits,
