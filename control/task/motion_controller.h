@@ -57,7 +57,8 @@ class MotionController {
   virtual bool observes() const { return false; }
   /// Where perception should associate detections while this runs, when the controller knows
   /// better than the task's default (a head searching after a sound: anything where it looks).
-  virtual std::optional<ExpectedObject> Expectation(const TaskBelief& /*belief*/) const {
+  virtual std::optional<ExpectedObject> Expectation(const TaskBelief& /*belief*/,
+                                                    const TaskModel& /*model*/) const {
     return std::nullopt;
   }
 };

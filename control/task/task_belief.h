@@ -16,6 +16,15 @@ namespace kitchensim::control {
 struct ExpectedObject {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< [m, world]
   double radius_m = 0.0;                          ///< [m]; infinite: anywhere
+  /// While a search after a sound runs: the cone of directions whose sightings explain the
+  /// sound (audio-visual consistency), a hint to perception of where to look first. It does not
+  /// narrow the association: a sighting outside it is still a sighting.
+  struct Cone {
+    Eigen::Vector3d p_W_apex = Eigen::Vector3d::Zero();  ///< the microphone array [m, world]
+    Eigen::Vector3d u_W = Eigen::Vector3d::UnitX();      ///< the sound's direction, unit
+    double half_angle_rad = 0.0;                         ///< the consistency tolerance [rad]
+  };
+  std::optional<Cone> cone;
 };
 
 /// What a search after a sound has seen so far (audio-visual consistency, sec. 5.2): a sighting

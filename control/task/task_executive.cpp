@@ -80,15 +80,18 @@ ExpectedObject TaskExecutive::expected_object() const {
   const std::vector<int>& skill_of = model_.definition().skill_of_place();
   for (const int p : model_.net().ActiveSkillPlaces(marking_)) {
     if (skill_of[p] < 0) continue;
-    if (const auto e = model_.skill(skill_of[p]).controller->Expectation(belief_)) return *e;
+    if (const auto e = model_.skill(skill_of[p]).controller->Expectation(belief_, model_))
+      return *e;
   }
   const AssociationOptions& a = model_.definition().association();
   // the object in the hand moves with it
   if (belief_.carrying && gripper_.holding() && !hand_history_.empty()) {
-    return {hand_history_.back().p_WE, a.hand_radius_m};
+    return {hand_history_.back().p_WE, a.hand_radius_m, std::nullopt};
   }
-  if (belief_.target.p_W().allFinite()) return {belief_.target.p_W(), a.target_radius_m};
-  return {belief_.p_W_search, a.search_radius_m};
+  if (belief_.target.p_W().allFinite()) {
+    return {belief_.target.p_W(), a.target_radius_m, std::nullopt};
+  }
+  return {belief_.p_W_search, a.search_radius_m, std::nullopt};
 }
 
 std::vector<char> TaskExecutive::ReadResources() const {

@@ -29,6 +29,19 @@ double ValuePercentile(const cv::Mat& bgr, double fraction) {
 
 }  // namespace
 
+double BrightReference(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    throw std::invalid_argument("BrightReference: expected a non-empty 8-bit 3-channel image");
+  }
+  return std::max(ValuePercentile(bgr, 0.99), 1.0 / 255.0);
+}
+
+std::optional<double> BrightReference(const ImagePart& part, const cv::Rect& roi) {
+  const cv::Rect clipped = roi & cv::Rect({0, 0}, part.image_size);
+  if (clipped.empty() || (clipped & part.rect()) != clipped) return std::nullopt;
+  return BrightReference(part.bgr(clipped - part.origin));
+}
+
 cv::Mat ColourBlobDetector::Mask(const cv::Mat& bgr, const ColourRange& range) const {
   cv::Mat mask = RangeMask(bgr, range);
   Open(mask);
@@ -40,13 +53,9 @@ cv::Mat ColourBlobDetector::RangeMask(const cv::Mat& bgr, const ColourRange& ran
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     throw std::invalid_argument("ColourBlobDetector: expected an 8-bit 3-channel image");
   }
-  double v_lo = range.value_min, v_hi = range.value_max;
-  if (range.value_relative) {
-    const double reference = std::max(ValuePercentile(bgr, 0.99), 1.0 / 255.0);
-    v_lo *= reference;
-    // a value_max of 1 means "up to the brightest", not "up to the reference"
-    v_hi = v_hi >= 1.0 ? 1.0 : std::min(1.0, v_hi * reference);
-  }
+  const ColourRange absolute =
+      range.value_relative ? WithValueReference(range, BrightReference(bgr)) : range;
+  const double v_lo = absolute.value_min, v_hi = absolute.value_max;
   // one pass over the 8-bit pixels with hue in degrees at full precision: OpenCV's 8-bit HSV
   // quantises hue to 2 deg, and a float HSV image costs two large temporaries per frame
   const bool any_hue = range.AnyHue();

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "perception/vision/image_part.h"
 #include "perception/vision/object_appearance.h"
 
 namespace kitchensim::perception {
@@ -47,7 +48,8 @@ class ColourBlobDetector {
   /// cannot tell: an in-range pixel lies within 2 open_radius_px + 1 pixels of an edge of the
   /// part that is not the image's edge (a region may continue beyond it, and the opening there
   /// depends on pixels outside), or the range's value is relative (ColourRange::value_relative:
-  /// its reference is the whole image's). Regions of the image outside the part are not found.
+  /// its reference is the whole image's; a caller that knows a reference from part of the image
+  /// passes WithValueReference's absolute range). Regions outside the part are not found.
   std::optional<std::vector<Blob>> DetectInPart(const cv::Mat& part, cv::Point origin,
                                                 cv::Size image_size,
                                                 const ColourRange& range) const;
@@ -64,6 +66,13 @@ class ColourBlobDetector {
   std::vector<Blob> Regions(const cv::Mat& bgr, const cv::Mat& mask, cv::Point origin,
                             cv::Size image_size) const;
 };
+
+/// The bright reference of a relative colour range (ColourRange::value_relative): the 99th
+/// percentile of the HSV value of an 8-bit BGR image, in [1/255, 1].
+double BrightReference(const cv::Mat& bgr);
+/// The bright reference of `roi` of the image, clipped to the image; nothing when the clipped
+/// roi is empty or not inside the part (the image's pixels there are unknown).
+std::optional<double> BrightReference(const ImagePart& part, const cv::Rect& roi);
 
 /// Mean brightness of a region of an 8-bit BGR image in [0, 1] (mean of the grey image / 255);
 /// an empty roi means the whole image.

@@ -42,6 +42,16 @@ ColourRange RangeFromValues(const std::vector<double>& v, const std::string& sou
 
 }  // namespace
 
+ColourRange WithValueReference(const ColourRange& range, double reference) {
+  if (!range.value_relative) return range;
+  ColourRange absolute = range;
+  absolute.value_relative = false;
+  absolute.value_min = range.value_min * reference;
+  // a value_max of 1 means "up to the brightest", not "up to the reference"
+  absolute.value_max = range.value_max >= 1.0 ? 1.0 : std::min(1.0, range.value_max * reference);
+  return absolute;
+}
+
 ColourRange ColourRangeFromRgb(const cv::Vec3b& rgb) {
   const double r = rgb[0] / 255.0, g = rgb[1] / 255.0, b = rgb[2] / 255.0;
   const double max = std::max({r, g, b});

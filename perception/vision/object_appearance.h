@@ -12,8 +12,10 @@ namespace kitchensim::perception {
 /// carry the detection; value only rejects pixels too dark to have a meaningful hue.
 ///
 /// When `value_relative` is set (achromatic objects such as a white plate, whose only cue is
-/// being brighter than their surroundings), value_min and value_max are fractions of the image's
-/// bright reference (its 99th-percentile value) rather than absolute values.
+/// being brighter than their surroundings), value_min and value_max are fractions of a bright
+/// reference (a 99th-percentile value, BrightReference) rather than absolute values: of the
+/// whole image's when nothing better is known, of the object's surroundings where it was last
+/// seen while it is tracked (WithValueReference; cli's PerceptionStage).
 struct ColourRange {
   double hue_lo_deg = 0.0;  ///< hue interval start; the interval wraps through 0 when lo > hi
   double hue_hi_deg = 360.0;
@@ -36,6 +38,11 @@ struct ObjectAppearance {
                         ///< from above, its rim diameter; for a ball, its diameter)
   ColourRange colour;   ///< derived from rgb by ColourRangeFromRgb unless the file overrides it
 };
+
+/// A relative range (value_relative) made absolute against `reference`, the bright reference
+/// in [0, 1] (BrightReference): value_min and value_max become fractions of it, a value_max of 1
+/// still meaning "up to the brightest". An absolute range is returned as it is.
+ColourRange WithValueReference(const ColourRange& range, double reference);
 
 /// The default pixel range for a colour: hue within +-14 deg of the colour's hue (+-10 deg is the
 /// spread of hue under the image noise at 30% light for a saturated colour), saturation at least

@@ -154,6 +154,17 @@ Schema<LookAtSoundParameters> ScanSchema() {
   return s;
 }
 
+// The audio-visual consistency's tolerance: a sighting whose direction from the array lies
+// within this of the sound's explains it [deg]. A blunt direction peak leaves the direction
+// uncertain (up to twice the nominal match); a widened search accepts widened_factor times it.
+double ToleranceDeg(const LookAtSoundParameters& p, const TaskModel& model, const TaskBelief& b,
+                    const HeardSound& sound) {
+  const HearingOptions& hearing = model.definition().hearing();
+  const double sharp = hearing.sharp_peak;
+  const double match_scale = 1.0 + std::max(0.0, sharp - sound.peak_sharpness) / sharp;
+  return hearing.match_deg * match_scale * (b.widened_searches > 0 ? p.widened_factor : 1.0);
+}
+
 class LookAtSoundRun : public MotionRun {
  public:
   LookAtSoundRun(const LookAtSoundParameters& p, SoundLook kind) : p_(p), kind_(kind) {}
@@ -202,9 +213,7 @@ class LookAtSoundRun : public MotionRun {
     const bool sighted = s.estimate.features.fresh && IsFinite(s.p_WO);
     bool consistent = false;
     if (sighted) {
-      const double tolerance_deg = tick.model.definition().hearing().match_deg *
-                                   MatchScale(tick, sound) *
-                                   (b.widened_searches > 0 ? p_.widened_factor : 1.0);
+      const double tolerance_deg = ToleranceDeg(p_, tick.model, b, sound);
       const Eigen::Vector3d d = (s.p_WO - sound.p_WM).normalized();
       const double angle_deg = std::acos(std::clamp(d.dot(sound.u_W), -1.0, 1.0)) * 180 / M_PI;
       consistent = angle_deg < tolerance_deg;
@@ -243,12 +252,6 @@ class LookAtSoundRun : public MotionRun {
     if (e.found) b.p_W_fallen = s.p_WO;
   }
 
-  // a blunt direction peak leaves the direction uncertain: up to twice the nominal match
-  static double MatchScale(const TickContext& tick, const HeardSound& sound) {
-    const double sharp = tick.model.definition().hearing().sharp_peak;
-    return 1.0 + std::max(0.0, sharp - sound.peak_sharpness) / sharp;
-  }
-
   LookAtSoundParameters p_;
   SoundLook kind_;
 };
@@ -260,10 +263,18 @@ class LookAtSound : public MotionController {
     if (kind_ == SoundLook::kSearch) tick.belief.search = SearchEvidence{};
     return std::make_unique<LookAtSoundRun>(p_, kind_);
   }
-  std::optional<ExpectedObject> Expectation(const TaskBelief& belief) const override {
-    // searching after a sound: whatever lies where the head looks
+  std::optional<ExpectedObject> Expectation(const TaskBelief& belief,
+                                            const TaskModel& model) const override {
+    // searching after a sound: whatever lies where the head looks; the search that checks
+    // sightings against the sound tells perception the cone of those that would explain it
     if (kind_ == SoundLook::kReport) return std::nullopt;
-    return ExpectedObject{belief.p_W_look, std::numeric_limits<double>::infinity()};
+    ExpectedObject e{belief.p_W_look, std::numeric_limits<double>::infinity(), std::nullopt};
+    if (kind_ == SoundLook::kSearch && belief.sound) {
+      const double half_angle_deg = ToleranceDeg(p_, model, belief, *belief.sound);
+      e.cone = ExpectedObject::Cone{belief.sound->p_WM, belief.sound->u_W.normalized(),
+                                    half_angle_deg * M_PI / 180.0};
+    }
+    return e;
   }
   bool observes() const override { return true; }
 

@@ -124,6 +124,76 @@ TEST(ColourBlobDetectorTest, ShapeChecksRejectThinAndSmallRegions) {
   EXPECT_NEAR(blobs[0].centroid_px.y, 400.0, 0.1);
 }
 
+// A relative range against the whole image's bright reference is the detector's own relative
+// detection, bit for bit.
+TEST(ColourBlobDetectorTest, TheWholeImagesReferenceDetectsAsTheRelativeRange) {
+  const ObjectCatalogue catalogue = DefaultCatalogue();
+  const ColourRange& plate = catalogue.Find("white_plate").colour;
+  const cv::Mat image = DefaultTabletop(catalogue).Capture(Pinhole(), 0.3, 4);
+  const ColourBlobDetector detector;
+  const std::vector<Blob> relative = detector.Detect(image, plate);
+  const std::vector<Blob> absolute =
+      detector.Detect(image, WithValueReference(plate, BrightReference(image)));
+  ASSERT_EQ(relative.size(), 1u);
+  ASSERT_EQ(absolute.size(), 1u);
+  EXPECT_EQ(relative[0].centroid_px, absolute[0].centroid_px);
+  EXPECT_EQ(relative[0].area_px, absolute[0].area_px);
+}
+
+// The white plate while tracked: its bright reference from its surroundings (its box and as much
+// again around it) finds it in a window as in the whole image, at full and dim light, and as the
+// whole image's reference does: the reference is the plate's own highlights either way.
+TEST(ColourBlobDetectorTest, ThePlateIsFoundInAWindowAgainstItsSurroundingsReference) {
+  const ObjectCatalogue catalogue = DefaultCatalogue();
+  const ColourRange& plate = catalogue.Find("white_plate").colour;
+  const Tabletop table = DefaultTabletop(catalogue);
+  const ColourBlobDetector detector;
+  for (double light : {1.0, 0.3}) {
+    const cv::Mat image = table.Capture(Pinhole(), light, 5);
+    const std::vector<Blob> whole = detector.Detect(image, plate);
+    ASSERT_EQ(whole.size(), 1u) << light;
+    const cv::Rect& box = whole[0].bbox;
+    const cv::Rect surroundings(box.x - box.width / 2, box.y - box.height / 2, 2 * box.width,
+                                2 * box.height);
+    // a window around the surroundings with the detector's edge band to spare
+    const cv::Rect window =
+        (surroundings + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, image.cols, image.rows);
+    const ImagePart part{image(window), window.tl(), image.size()};
+    const std::optional<double> reference = BrightReference(part, surroundings);
+    ASSERT_TRUE(reference) << light;
+    // the window cannot tell a relative range; the same pixels' reference it can
+    EXPECT_FALSE(detector.DetectInPart(part.bgr, part.origin, part.image_size, plate));
+    EXPECT_EQ(*reference, *BrightReference(ImagePart::Whole(image), surroundings));
+    const ColourRange absolute = WithValueReference(plate, *reference);
+    const auto in_window = detector.DetectInPart(part.bgr, part.origin, part.image_size, absolute);
+    ASSERT_TRUE(in_window) << light;
+    const std::vector<Blob> in_image = detector.Detect(image, absolute);
+    ASSERT_EQ(in_window->size(), 1u) << light;
+    ASSERT_EQ(in_image.size(), 1u) << light;
+    EXPECT_EQ((*in_window)[0].centroid_px, in_image[0].centroid_px);
+    EXPECT_EQ((*in_window)[0].area_px, in_image[0].area_px);
+    // against the whole image's reference: the same plate to within a pixel's rim
+    const double rim_px = 2.0 * M_PI * std::sqrt(whole[0].area_px / M_PI);
+    EXPECT_LT(cv::norm(in_image[0].centroid_px - whole[0].centroid_px), 0.25) << light;
+    EXPECT_NEAR(in_image[0].area_px, whole[0].area_px, rim_px) << light;
+    std::printf(
+        "light %.1f: reference %.3f (whole image %.3f), area %.0f px (%.0f), centroid "
+        "moved %.3f px\n",
+        light, *reference, BrightReference(image), in_image[0].area_px, whole[0].area_px,
+        cv::norm(in_image[0].centroid_px - whole[0].centroid_px));
+  }
+}
+
+// A reference region outside the part, or clipped away, is unknown.
+TEST(ColourBlobDetectorTest, BrightReferenceNeedsItsRegionInThePart) {
+  const cv::Mat image(100, 100, CV_8UC3, cv::Scalar(40, 40, 40));
+  const ImagePart part{image(cv::Rect(10, 10, 50, 50)), {10, 10}, image.size()};
+  EXPECT_TRUE(BrightReference(part, cv::Rect(20, 20, 10, 10)));
+  EXPECT_FALSE(BrightReference(part, cv::Rect(50, 50, 20, 20)));
+  EXPECT_FALSE(BrightReference(part, cv::Rect(200, 200, 20, 20)));
+  EXPECT_NEAR(*BrightReference(part, cv::Rect(20, 20, 10, 10)), 40.0 / 255.0, 1e-12);
+}
+
 TEST(ColourBlobDetectorTest, RejectsImagesThatAreNotBgr) {
   const cv::Mat grey(10, 10, CV_8U, cv::Scalar(0));
   EXPECT_THROW(ColourBlobDetector().Detect(grey, ColourRange()), std::invalid_argument);

@@ -97,5 +97,21 @@ TEST(ObjectAppearanceTest, MalformedTablesNameFileLineAndKey) {
   }
 }
 
+TEST(ObjectAppearanceTest, AValueReferenceMakesARelativeRangeAbsolute) {
+  ColourRange relative = ColourRangeFromRgb({240, 240, 235});
+  ASSERT_TRUE(relative.value_relative);
+  const ColourRange absolute = WithValueReference(relative, 0.8);
+  EXPECT_FALSE(absolute.value_relative);
+  EXPECT_DOUBLE_EQ(absolute.value_min, relative.value_min * 0.8);
+  EXPECT_EQ(absolute.value_max, 1.0);  // "up to the brightest", not up to the reference
+  EXPECT_EQ(absolute.saturation_max, relative.saturation_max);
+  relative.value_max = 0.9;
+  EXPECT_DOUBLE_EQ(WithValueReference(relative, 0.5).value_max, 0.45);
+  // an absolute range stays as it is
+  const ColourRange green = ColourRangeFromRgb({30, 170, 50});
+  EXPECT_EQ(WithValueReference(green, 0.5).value_min, green.value_min);
+  EXPECT_FALSE(WithValueReference(green, 0.5).value_relative);
+}
+
 }  // namespace
 }  // namespace kitchensim::perception
