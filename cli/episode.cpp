@@ -165,6 +165,7 @@ class Episode {
   long rays_cast() const { return task_ ? task_->sensors().rays_cast() : 0; }
   long window_frames() const { return task_ ? task_->perception().window_frames() : 0; }
   long window_fallbacks() const { return task_ ? task_->perception().window_fallbacks() : 0; }
+  long cone_windows() const { return task_ ? task_->perception().cone_windows() : 0; }
 
   /// Physics substeps up to t: disturbances fire, contacts become impacts (and sounds), the
   /// robot's collisions are watched. False when the physics monitor found a fault (the episode
@@ -286,6 +287,9 @@ std::vector<SoundEventRecord> Episode::Listen(double t_s) {
 void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord>& sounds) {
   if (!task_) return;
   TaskEpisode& task = *task_;
+  // the rays of a search's frames: asked for under the expectation of the last tick
+  const bool searching = profile_ && task.executive().expected_object().cone.has_value();
+  const long rays_before = searching ? task.sensors().rays_cast() : 0;
   // 1. sense: the sensors sample
   sim::SensorSample sample;
   {
@@ -304,6 +308,7 @@ void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord
     observation =
         task.perception().Perceive(sample, Heard(sounds), task.executive().expected_object());
   }
+  if (searching) profile_->search_rays += task.sensors().rays_cast() - rays_before;
   // 3. decide: the executive and the decision unit
   control::TaskCommand command;
   {
@@ -448,6 +453,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     profile->camera_rays += episode.rays_cast();
     profile->window_frames += episode.window_frames();
     profile->window_fallbacks += episode.window_fallbacks();
+    profile->cone_windows += episode.cone_windows();
   }
   return episode.summary();
 }

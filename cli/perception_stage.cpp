@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "perception/vision/colour_blob_detector.h"
 #include "sim/render/camera_config.h"
 
 namespace kitchensim::cli {
@@ -69,6 +70,7 @@ struct PerceptionStage::CameraResource {
   cv::Rect raw_window;
   // frames to come whose right image renders every row of the band's columns at once
   int tall_band_frames = 0;
+  double object_size_m = 0.0;  // the object's characteristic diameter [m]
 };
 
 PerceptionStage::PerceptionStage(const control::TaskModel& model, sim::SensorSuite& sensors,
@@ -111,6 +113,7 @@ PerceptionStage::PerceptionStage(const control::TaskModel& model, sim::SensorSui
     quality.fresh_frames = resource.fresh_frames;
     c->quality = perception::VisualQualityMonitor(quality);
     c->occlusion_frames = resource.occlusion_frames;
+    c->object_size_m = object.size_m;
     cameras_.push_back(std::move(c));
   }
   latest_.resize(specs.size());
@@ -147,7 +150,9 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
                        first->deferred || second->deferred;
     std::optional<perception::VisualEstimate> windowed;
     if (parts) {
-      windowed = LocateInWindows(r, *first, *second, p_C_expected);
+      const std::optional<perception::ColourRange> colour =
+          first->rendered ? FrameColour(r, *first) : std::nullopt;
+      if (colour) windowed = LocateInWindows(r, *first, *second, p_C_expected, *colour);
       if (windowed) {
         ++window_frames_;
       } else {
@@ -157,12 +162,14 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
         if (right != left) RenderWhole(right, *second);
       }
     }
+    // a whole frame always knows its colour range (a reference region clipped to the image)
+    const perception::ColourRange colour =
+        windowed ? perception::ColourRange{} : FrameColour(r, *first).value();
     perception::VisualEstimate e =
         windowed ? *windowed
         : r.stereo
-            ? r.stereo->Locate(first->bgr, second->bgr, object_.colour, first->time_s, p_C_expected)
-            : r.mono->Locate(first->bgr, object_.colour, object_.size_m, first->time_s,
-                             p_C_expected);
+            ? r.stereo->Locate(first->bgr, second->bgr, colour, first->time_s, p_C_expected)
+            : r.mono->Locate(first->bgr, colour, object_.size_m, first->time_s, p_C_expected);
     e.camera = id;
     const perception::CameraModel& model = r.stereo ? r.stereo->model().left : r.mono->model();
     Update(s, e, r.quality, link_up, first->X_WC, &model, expected);
@@ -189,21 +196,45 @@ void PerceptionStage::RenderWhole(int camera, sim::CameraFrame& frame) {
   }
 }
 
+std::optional<perception::ColourRange> PerceptionStage::FrameColour(
+    const CameraResource& r, const sim::CameraFrame& first) const {
+  if (!object_.colour.value_relative) return object_.colour;
+  const control::ObjectSighting& s = sightings_[r.resource];
+  const cv::Rect& box = s.estimate.box_px;
+  const Eigen::Vector3d p_CO = first.X_WC.inverse() * s.p_WO;
+  // nothing known of where the object is: the whole image's reference, as the detector takes it
+  if (!s.estimate.detected || !p_CO.allFinite() || !(p_CO.z() > 0.05) || box.empty()) {
+    return object_.colour;
+  }
+  // tracking: the object's surroundings where it was last seen, its box and as much again
+  // around it (the illumination window), in this frame's raw image of the (left) camera
+  const perception::CameraModel& model = sensors_.spec().cameras[r.cameras.front()].model;
+  const cv::Point2d px = model.Project(cv::Vec3d(p_CO.x(), p_CO.y(), p_CO.z()));
+  if (!std::isfinite(px.x) || !std::isfinite(px.y)) return object_.colour;
+  const cv::Point tl(static_cast<int>(std::floor(std::clamp(px.x - box.width, -1e5, 1e5))),
+                     static_cast<int>(std::floor(std::clamp(px.y - box.height, -1e5, 1e5))));
+  const cv::Rect region(tl, cv::Size(2 * box.width + 1, 2 * box.height + 1));
+  if ((region & cv::Rect({0, 0}, model.size())).empty()) return object_.colour;
+  const std::optional<double> reference =
+      perception::BrightReference({first.bgr, first.window.tl(), model.size()}, region);
+  if (!reference) return std::nullopt;
+  return perception::WithValueReference(object_.colour, *reference);
+}
+
 std::optional<perception::VisualEstimate> PerceptionStage::LocateInWindows(
     CameraResource& r, sim::CameraFrame& first, sim::CameraFrame& second,
-    const Eigen::Vector3d& p_C_expected) {
+    const Eigen::Vector3d& p_C_expected, const perception::ColourRange& colour) {
   const int left = r.cameras.front();
   const cv::Size size = sensors_.spec().cameras[left].model.size();
   if (!first.rendered) return std::nullopt;
   const perception::ImagePart left_raw{first.bgr, first.window.tl(), size};
   if (r.mono) {
-    return r.mono->LocateInPart(left_raw, object_.colour, object_.size_m, first.time_s,
-                                p_C_expected);
+    return r.mono->LocateInPart(left_raw, colour, object_.size_m, first.time_s, p_C_expected);
   }
   // the window the left camera was asked for; another (a clipped one) is perceived whole
   if (r.rectified_window.empty() || first.window != r.raw_window) return std::nullopt;
   const perception::ImagePart left_rect = r.stereo->RectifyPart(left_raw, r.rectified_window, 0);
-  const auto sighting = r.stereo->LocateLeftInPart(left_rect, object_.colour, p_C_expected);
+  const auto sighting = r.stereo->LocateLeftInPart(left_rect, colour, p_C_expected);
   if (!sighting) return std::nullopt;
   // the epipolar band, or every row of its columns when a region crossed the band lately
   std::vector<cv::Rect> bands = {sighting->right_band, sighting->right_columns};
@@ -216,7 +247,7 @@ std::optional<perception::VisualEstimate> PerceptionStage::LocateInWindows(
     if (raw.empty() || !sensors_.RenderAgain(r.cameras.back(), &second, raw)) return std::nullopt;
     const perception::ImagePart right_raw{second.bgr, second.window.tl(), size};
     const perception::ImagePart right_rect = r.stereo->RectifyPart(right_raw, band, 1);
-    if (auto e = r.stereo->LocateRightInPart(*sighting, right_rect, object_.colour, first.time_s)) {
+    if (auto e = r.stereo->LocateRightInPart(*sighting, right_rect, colour, first.time_s)) {
       return e;
     }
     if (band == sighting->right_band) r.tall_band_frames = kTallBandFrames;
@@ -224,10 +255,92 @@ std::optional<perception::VisualEstimate> PerceptionStage::LocateInWindows(
   return std::nullopt;
 }
 
+namespace {
+
+// the camera's motion over a tick and the detector's edge band [px]
+constexpr double kMarginPx = 8.0;
+// points on each circle of the cone, and circles along its axis, that bound its image
+constexpr int kConePoints = 16;
+constexpr int kConeCircles = 6;
+
+// The integer rectangle of [lo, hi] (pixel centres) with a pixel to spare, clipped to `image`.
+cv::Rect PixelRect(cv::Point2d lo, cv::Point2d hi, const cv::Rect& image) {
+  const auto at = [](double v) { return static_cast<int>(std::floor(std::clamp(v, -1e5, 1e5))); };
+  return cv::Rect(cv::Point(at(lo.x), at(lo.y)), cv::Point(at(hi.x) + 2, at(hi.y) + 2)) & image;
+}
+
+}  // namespace
+
+std::optional<cv::Rect> PerceptionStage::TrackingWindow(const CameraResource& c,
+                                                        const control::ExpectedObject& expected,
+                                                        const PixelOf& pixel) const {
+  const control::ObjectSighting& s = sightings_[c.resource];
+  if (!s.rendering || !s.estimate.detected || !std::isfinite(s.p_WO.x())) return std::nullopt;
+  const sim::CameraSpec& spec = sensors_.spec().cameras[c.cameras.front()];
+  const Eigen::Isometry3d X_CW = sensors_.CameraPose(c.cameras.front()).inverse();
+  const Eigen::Vector3d p_C_object = X_CW * s.p_WO;
+  const Eigen::Vector3d p_C_expected = X_CW * expected.p_W;
+  if (!(p_C_object.z() > 0.05) || !(p_C_expected.z() > 0.05)) return std::nullopt;
+  const std::optional<cv::Point2d> object_px = pixel(p_C_object);
+  const std::optional<cv::Point2d> expected_px = pixel(p_C_expected);
+  if (!object_px || !expected_px) return std::nullopt;
+  // centred on the expected pixel (the detection must be nearer it than any inner edge), out
+  // to the last detection's box with its illumination window (twice the box), 3 sigma of its
+  // noise, the camera's motion over a tick and the detector's edge band
+  const cv::Rect& box = s.estimate.box_px;
+  const double noise_m =
+      std::isfinite(s.estimate.features.noise_m) ? s.estimate.features.noise_m : 0.0;
+  const double margin = 3.0 * spec.model.fx() * noise_m / p_C_object.z() + kMarginPx;
+  const double offset = cv::norm(*object_px - *expected_px);
+  const double half_x = offset + box.width + margin;
+  const double half_y = offset + box.height + margin;
+  if (!std::isfinite(half_x) || !std::isfinite(half_y) || box.empty()) return std::nullopt;
+  return PixelRect(*expected_px - cv::Point2d(half_x, half_y),
+                   *expected_px + cv::Point2d(half_x, half_y), cv::Rect({0, 0}, spec.model.size()));
+}
+
+std::optional<cv::Rect> PerceptionStage::ConeWindow(const CameraResource& c,
+                                                    const control::ExpectedObject& expected,
+                                                    const PixelOf& pixel) const {
+  if (!expected.cone) return std::nullopt;
+  const control::ExpectedObject::Cone& cone = *expected.cone;
+  const double tan_half = std::tan(cone.half_angle_rad);
+  if (!(cone.half_angle_rad > 0.0) || !(tan_half < 10.0)) return std::nullopt;
+  const sim::CameraSpec& spec = sensors_.spec().cameras[c.cameras.front()];
+  const Eigen::Isometry3d X_CW = sensors_.CameraPose(c.cameras.front()).inverse();
+  const Eigen::Vector3d p_C_expected = X_CW * expected.p_W;
+  if (!(p_C_expected.z() > 0.05) || !pixel(p_C_expected)) return std::nullopt;
+  // the cone's circles from half the near end of the working range (where the stereo pair stops
+  // measuring) to its far end; farther, the circles' images shrink towards the axis' vanishing
+  // point, which the far circle's image holds
+  const Eigen::Vector3d u = cone.u_W.normalized();
+  const Eigen::Vector3d e1 = u.unitOrthogonal();
+  const Eigen::Vector3d e2 = u.cross(e1);
+  const double near_m = 0.5 * spec.good_range_near_m;
+  const double far_m = std::max(spec.good_range_far_m, near_m);
+  cv::Point2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (int k = 0; k < kConeCircles; ++k) {
+    const double d = near_m * std::pow(far_m / near_m, k / (kConeCircles - 1.0));
+    for (int j = 0; j < kConePoints; ++j) {
+      const double phi = 2.0 * M_PI * j / kConePoints;
+      const Eigen::Vector3d p_W =
+          cone.p_W_apex + d * (u + tan_half * (std::cos(phi) * e1 + std::sin(phi) * e2));
+      const Eigen::Vector3d p_C = X_CW * p_W;
+      // a part of the cone beside or behind the camera: its image is unbounded
+      if (!(p_C.z() > 0.05)) return std::nullopt;
+      const std::optional<cv::Point2d> px = pixel(p_C);
+      if (!px) return std::nullopt;
+      // an object centred there reaches its apparent size farther, and the camera moves
+      const double reach = spec.model.fx() * c.object_size_m / p_C.z() + kMarginPx;
+      lo = {std::min(lo.x, px->x - reach), std::min(lo.y, px->y - reach)};
+      hi = {std::max(hi.x, px->x + reach), std::max(hi.y, px->y + reach)};
+    }
+  }
+  return PixelRect(lo, hi, cv::Rect({0, 0}, spec.model.size()));
+}
+
 void PerceptionStage::RequestWindows(const std::vector<char>& read,
                                      const control::ExpectedObject& expected) {
-  // the camera's motion over a tick and the detector's edge band [px]
-  constexpr double kMarginPx = 8.0;
   const auto& specs = sensors_.spec().cameras;
   // a camera that two read resources share renders in full (each would want its own window)
   std::vector<int> readers(specs.size(), 0);
@@ -242,46 +355,29 @@ void PerceptionStage::RequestWindows(const std::vector<char>& read,
     bool alone = true;
     for (const int k : c->cameras) alone = alone && readers[k] == 1;
     if (!alone) continue;
-    const control::ObjectSighting& s = sightings_[c->resource];
     bool timely = true;
     for (const int k : c->cameras) timely = timely && specs[k].latency_s == 0.0;
-    if (!timely || !s.rendering || !s.estimate.detected || !std::isfinite(s.p_WO.x())) continue;
+    if (!timely) continue;
     const int left = c->cameras.front();
     const sim::CameraSpec& spec = specs[left];
     const cv::Rect image({0, 0}, spec.model.size());
-    const Eigen::Isometry3d X_CW = sensors_.CameraPose(left).inverse();
-    const Eigen::Vector3d p_C_object = X_CW * s.p_WO;
-    const Eigen::Vector3d p_C_expected = X_CW * expected.p_W;
-    if (!(p_C_object.z() > 0.05) || !(p_C_expected.z() > 0.05)) continue;
     // pixels of the stereo pair's rectified left image, or the raw image of one camera
-    const auto pixel = [&](const Eigen::Vector3d& p_C) -> std::optional<cv::Point2d> {
+    const PixelOf pixel = [&](const Eigen::Vector3d& p_C) -> std::optional<cv::Point2d> {
       if (c->stereo) return c->stereo->RectifiedPixel(p_C);
       return spec.model.Project(cv::Vec3d(p_C.x(), p_C.y(), p_C.z()));
     };
-    const std::optional<cv::Point2d> object_px = pixel(p_C_object);
-    const std::optional<cv::Point2d> expected_px = pixel(p_C_expected);
-    if (!object_px || !expected_px) continue;
-    // centred on the expected pixel (the detection must be nearer it than any inner edge), out
-    // to the last detection's box with its illumination window (twice the box), 3 sigma of its
-    // noise, the camera's motion over a tick and the detector's edge band
-    const cv::Rect& box = s.estimate.box_px;
-    const double noise_m =
-        std::isfinite(s.estimate.features.noise_m) ? s.estimate.features.noise_m : 0.0;
-    const double margin = 3.0 * spec.model.fx() * noise_m / p_C_object.z() + kMarginPx;
-    // the detection must be nearer the expected pixel than any inner edge
-    const double offset = cv::norm(*object_px - *expected_px);
-    const double half_x = offset + box.width + margin;
-    const double half_y = offset + box.height + margin;
-    if (!std::isfinite(half_x) || !std::isfinite(half_y) || box.empty()) continue;
-    const auto at = [](double v) { return static_cast<int>(std::floor(std::clamp(v, -1e5, 1e5))); };
-    const cv::Rect window =
-        cv::Rect(cv::Point(at(expected_px->x - half_x), at(expected_px->y - half_y)),
-                 cv::Point(at(expected_px->x + half_x) + 2, at(expected_px->y + half_y) + 2)) &
-        image;
-    cv::Rect raw = window;
-    if (c->stereo && !window.empty()) {
-      c->rectified_window = window;
-      raw = c->stereo->RawWindowFor(window, 0);
+    // tracking: around the expected object out to the last detection; searching after a sound:
+    // the cone of sightings that would explain it
+    std::optional<cv::Rect> window = TrackingWindow(*c, expected, pixel);
+    if (!window && !sightings_[c->resource].estimate.detected) {
+      window = ConeWindow(*c, expected, pixel);
+      if (window) ++cone_windows_;
+    }
+    if (!window || window->empty()) continue;
+    cv::Rect raw = *window;
+    if (c->stereo) {
+      c->rectified_window = *window;
+      raw = c->stereo->RawWindowFor(*window, 0);
     }
     // a window the size of the image is a full frame; an empty one finds nothing
     if (raw.empty() || raw == image) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -67,15 +68,31 @@ class PerceptionStage {
   /// image (fallbacks), over all camera resources.
   long window_frames() const { return window_frames_; }
   long window_fallbacks() const { return window_fallbacks_; }
+  /// Windows requested of searching cameras from the cone around a sound's direction.
+  long cone_windows() const { return cone_windows_; }
 
  private:
   struct CameraResource;
+  using PixelOf = std::function<std::optional<cv::Point2d>(const Eigen::Vector3d& p_C)>;
+  std::optional<cv::Rect> TrackingWindow(const CameraResource& c,
+                                         const control::ExpectedObject& expected,
+                                         const PixelOf& pixel) const;
+  std::optional<cv::Rect> ConeWindow(const CameraResource& c,
+                                     const control::ExpectedObject& expected,
+                                     const PixelOf& pixel) const;
   void Localise(CameraResource& r, const sim::SensorSample& sample,
                 const control::ExpectedObject& expected);
   std::optional<perception::VisualEstimate> LocateInWindows(CameraResource& r,
                                                             sim::CameraFrame& first,
                                                             sim::CameraFrame& second,
-                                                            const Eigen::Vector3d& p_C_expected);
+                                                            const Eigen::Vector3d& p_C_expected,
+                                                            const perception::ColourRange& colour);
+  /// The object's colour range for a frame of resource r's (left) camera: a relative one
+  /// (ColourRange::value_relative) made absolute against the bright reference of the object's
+  /// surroundings where it was last seen while it is tracked; nothing when the frame is a window
+  /// that does not hold that region.
+  std::optional<perception::ColourRange> FrameColour(const CameraResource& r,
+                                                     const sim::CameraFrame& first) const;
   void RenderWhole(int camera, sim::CameraFrame& frame);
 
   const control::TaskModel& model_;
@@ -90,6 +107,7 @@ class PerceptionStage {
   std::vector<bool> skipped_;
   long window_frames_ = 0;
   long window_fallbacks_ = 0;
+  long cone_windows_ = 0;
 };
 
 }  // namespace kitchensim::cli

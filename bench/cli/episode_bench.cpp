@@ -86,6 +86,8 @@ void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::Sta
   state.counters["rays"] = static_cast<double>(p.camera_rays);
   state.counters["window_frames"] = static_cast<double>(p.window_frames);
   state.counters["window_fallbacks"] = static_cast<double>(p.window_fallbacks);
+  state.counters["search_rays"] = static_cast<double>(p.search_rays);
+  state.counters["cone_windows"] = static_cast<double>(p.cone_windows);
 }
 
 void BM_DefaultEpisode(benchmark::State& state) {
@@ -159,10 +161,27 @@ void BM_QuarterRaysEpisode(benchmark::State& state) {
   }
   SetStageCounters(p, sim_s, state);
 }
+// Scenario 04: the carried can falls, the head searches where it was heard and finds it (T1):
+// a search whose object lies in the sound's cone.
+void BM_FallSearchEpisode(benchmark::State& state) {
+  static sim::MeshCache meshes;
+  static const cli::Scenario scenario = cli::LoadScenario(
+      cli::DefaultScenarioPath().parent_path() / "04_carried_object_fell.yaml", meshes);
+  cli::EpisodeProfile p;
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const cli::EpisodeSummary s = RunProfiled(scenario, &p);
+    sim_s = s.sim_time_s;
+    benchmark::DoNotOptimize(s.impacts);
+  }
+  SetStageCounters(p, sim_s, state);
+}
+
 BENCHMARK(BM_DefaultEpisode)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_DefaultEpisodeEveryFrame)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_DefaultEpisodeFullFrames)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_QuarterRaysEpisode)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FallSearchEpisode)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace kitchensim::bench
@@ -192,6 +211,8 @@ int main(int argc, char** argv) {
           std::printf(
               "  %.0f frames perceived in windows, %.0f window fallbacks to the whole frame\n",
               k("window_frames"), k("window_fallbacks"));
+          std::printf("  %.2f M rays while searching after a sound, %.0f windows from its cone\n",
+                      1e-6 * k("search_rays"), k("cone_windows"));
         };
         std::printf(
             "\ndefault scenario, full sensing, one core, CPU time (medians of the "
@@ -214,6 +235,10 @@ int main(int argc, char** argv) {
         if (r.Counter("BM_DefaultEpisodeFullFrames", "total_s") > 0) {
           std::printf("\nthe same episode rendering whole frames while tracking (windows off):\n");
           stages("BM_DefaultEpisodeFullFrames");
+        }
+        if (r.Counter("BM_FallSearchEpisode", "total_s") > 0) {
+          std::printf("\nscenario 04 (the carried can falls, found where it was heard):\n");
+          stages("BM_FallSearchEpisode");
         }
         const double quarter = r.Counter("BM_QuarterRaysEpisode", "total_s");
         if (quarter <= 0) return;

@@ -28,12 +28,11 @@ struct WindowRuns {
   long window_rays = 0, full_rays = 0;
 };
 
-// Runs `seeds` of `scenario_file` with windows on and off and expects the same outputs.
-WindowRuns ExpectSameWithAndWithoutWindows(const std::string& scenario_file, int first_seed,
-                                           int seeds) {
-  sim::MeshCache meshes;
-  const Scenario scenario =
-      LoadScenario(fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios" / scenario_file, meshes);
+// Runs `seeds` of `scenario` with windows on and off and expects the same outputs; `case_study`:
+// and every episode completed, with most tracked frames perceived in windows.
+WindowRuns ExpectSameWithAndWithoutWindows(const Scenario& scenario,
+                                           const std::string& scenario_file, int first_seed,
+                                           int seeds, bool case_study = true) {
   const fs::path dir = testing_support::TestDir();
   WindowRuns runs;
   for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
@@ -49,7 +48,9 @@ WindowRuns ExpectSameWithAndWithoutWindows(const std::string& scenario_file, int
       outputs.run_json = false;
       fs::create_directories(outputs.dir);
       const EpisodeSummary summary = RunEpisode(scenario, overrides, outputs);
-      EXPECT_EQ(summary.outcome, "completed") << scenario_file << " seed " << seed;
+      if (case_study) {
+        EXPECT_EQ(summary.outcome, "completed") << scenario_file << " seed " << seed;
+      }
       files[full][0] = ReadFile(outputs.dir / "events.csv");
       files[full][1] = ReadFile(outputs.dir / "trace.csv");
       if (full) {
@@ -66,13 +67,54 @@ WindowRuns ExpectSameWithAndWithoutWindows(const std::string& scenario_file, int
     EXPECT_TRUE(files[0][1] == files[1][1]) << scenario_file << " seed " << seed << ": trace.csv";
   }
   // the windows did the work: most tracked frames are perceived in them, with fewer rays
-  EXPECT_GT(runs.window_frames, 2 * runs.window_fallbacks) << scenario_file;
-  EXPECT_LT(runs.window_rays, runs.full_rays) << scenario_file;
+  if (case_study) {
+    EXPECT_GT(runs.window_frames, 2 * runs.window_fallbacks) << scenario_file;
+    EXPECT_LT(runs.window_rays, runs.full_rays) << scenario_file;
+  }
   std::printf("%s seeds %d-%d: %ld frames in windows, %ld fallbacks; %.2f M rays against %.2f M\n",
               scenario_file.c_str(), first_seed, first_seed + seeds - 1, runs.window_frames,
               runs.window_fallbacks, 1e-6 * static_cast<double>(runs.window_rays),
               1e-6 * static_cast<double>(runs.full_rays));
   return runs;
+}
+
+WindowRuns ExpectSameWithAndWithoutWindows(const std::string& scenario_file, int first_seed,
+                                           int seeds) {
+  sim::MeshCache meshes;
+  const Scenario scenario =
+      LoadScenario(fs::path(KITCHENSIM_SOURCE_DIR) / "assets/scenarios" / scenario_file, meshes);
+  return ExpectSameWithAndWithoutWindows(scenario, scenario_file, first_seed, seeds);
+}
+
+// The white plate as the task's object (it cannot be grasped: the episode ends at its time
+// limit while the cameras track it): its relative brightness takes its reference from its
+// surroundings where it was last seen, which a window holds, so a window can perceive it (it
+// always fell back before), and windows change no measurement. Most of its windows still fall
+// back: other bright achromatic regions (the white mug behind it, a pale surface) cross their
+// edges, as any region of the object's colour would.
+TEST(WindowEquivalenceTest, TheWhitePlateIsTrackedInWindows) {
+  const fs::path source(KITCHENSIM_SOURCE_DIR);
+  const fs::path file = testing_support::TestDir() / "white_plate.yaml";
+  WriteFileAtomically(file, R"(name: white_plate
+scene: )" + (source / "assets/scenes/kitchen.yaml").string() +
+                                R"(
+seed: 1
+duration_s: 6
+task:
+  file: )" + (source / "assets/tasks/case_study.yaml").string() +
+                                R"(
+  object: white_plate
+  start: {xyz: [0.72, 0.08, 0.905]}
+  place: [0.72, -0.22]
+cameras:
+  head_left: {width_px: 320, height_px: 240, rate_hz: 10}
+  head_right: {width_px: 320, height_px: 240, rate_hz: 10}
+  palm: {rate_hz: 15}
+)");
+  sim::MeshCache meshes;
+  const Scenario scenario = LoadScenario(file, meshes);
+  const WindowRuns runs = ExpectSameWithAndWithoutWindows(scenario, "white_plate", 1, 1, false);
+  EXPECT_GT(runs.window_frames, 0);
 }
 
 #if KITCHENSIM_ACCEPTANCE
@@ -83,9 +125,20 @@ TEST(WindowEquivalenceAcceptance, DefaultScenarioTwentySeedsDecideAlikeWithAndWi
 TEST(WindowEquivalenceAcceptance, OcclusionScenarioTwentySeedsDecideAlikeWithAndWithoutWindows) {
   ExpectSameWithAndWithoutWindows("03_occlusions.yaml", 1, 20);
 }
+
+// searches after a sound that find the fallen can in the sound's cone (T1, T2)
+TEST(WindowEquivalenceAcceptance, FallScenariosTenSeedsDecideAlikeWithAndWithoutWindows) {
+  ExpectSameWithAndWithoutWindows("04_carried_object_fell.yaml", 1, 10);
+  ExpectSameWithAndWithoutWindows("05_other_object_fell.yaml", 1, 10);
+}
 #else
 TEST(WindowEquivalenceTest, DefaultScenarioDecidesAlikeWithAndWithoutWindows) {
   ExpectSameWithAndWithoutWindows("default.yaml", 1, 2);
+}
+
+TEST(WindowEquivalenceTest, FallScenariosDecideAlikeWithAndWithoutWindows) {
+  ExpectSameWithAndWithoutWindows("04_carried_object_fell.yaml", 1, 1);
+  ExpectSameWithAndWithoutWindows("05_other_object_fell.yaml", 1, 1);
 }
 #endif
 
