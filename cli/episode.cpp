@@ -287,8 +287,9 @@ std::vector<SoundEventRecord> Episode::Listen(double t_s) {
 void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord>& sounds) {
   if (!task_) return;
   TaskEpisode& task = *task_;
-  // the rays of a search's frames: asked for under the expectation of the last tick
-  const bool searching = profile_ && task.executive().expected_object().cone.has_value();
+  // the rays of a search's frames (the head looking along a sound: the object may be anywhere),
+  // asked for under the expectation of the last tick
+  const bool searching = profile_ && std::isinf(task.executive().expected_object().radius_m);
   const long rays_before = searching ? task.sensors().rays_cast() : 0;
   // 1. sense: the sensors sample
   sim::SensorSample sample;

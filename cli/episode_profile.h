@@ -26,8 +26,9 @@ struct EpisodeProfile {
   long camera_rays = 0;       ///< primary rays of every frame rendered (one per pixel)
   long window_frames = 0;     ///< frames perceived through their windows alone
   long window_fallbacks = 0;  ///< frames whose window needed the rest of the image
-  /// Camera rays cast in the ticks whose frames a search after a sound asked for (the
-  /// executive's expectation carried the cone of the sound's direction), fallbacks included.
+  /// Camera rays cast in the ticks whose frames a search after a sound asked for (the head
+  /// looked along the sound's direction and the object could be anywhere: the executive's
+  /// expectation had an infinite radius), fallbacks included.
   long search_rays = 0;
   long cone_windows = 0;  ///< windows requested of searching cameras from that cone
 };
