@@ -9,6 +9,7 @@
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "common/random.h"
 #include "control/arm/inverse_kinematics.h"
@@ -119,6 +120,49 @@ TEST(RobotArticulationTest, AMimicJointFollowsItsLeaderAndHasNoDriveOfItsOwn) {
   // the drive closes both fingers from 0.06 to 0.05 m; the coupling keeps them within 0.1 mm
   EXPECT_NEAR(robot.gripper_width(), 0.05, 5e-4);
   EXPECT_LT(worst_m, 1e-4);
+}
+
+// The gripper closed on nothing (a grasp that missed) and held closed: the fingers stop at
+// their closed limit (0 m, pads touching) and stay there, at no more than the commanded speed.
+// Closing as the robot's drive does (the width ramped at the gripper logic's 0.05 m/s), and as a
+// step to closed (the drive's whole effort at once), each with the grasp skill's 40 N.
+TEST(RobotArticulationTest, AGripperClosedOnNothingStopsAtItsClosedLimit) {
+  for (const bool ramp : {true, false}) {
+    const Scene scene = RobotScene(kRobot);
+    PhysicsWorld world(scene, PhysicsConfig{});
+    RobotArticulation robot(world, 0, *scene.robots().front().description,
+                            ConfigFromSensors(scene.robots().front()));
+    robot.ResetPositions(Eigen::VectorXd::Zero(robot.num_joints()));
+    const std::vector<int> fingers = {*robot.JointIndex("left_finger_joint"),
+                                      *robot.JointIndex("right_finger_joint")};
+    robot.CommandGripper(0.08, 40.0);
+    for (int i = 0; i < 240; ++i) world.Step();
+    ASSERT_NEAR(robot.gripper_width(), 0.08, 5e-4);
+
+    constexpr double kSpeed = 0.05;  // width [m/s]: each finger at half of it
+    double width_m = robot.gripper_width(), beyond_m = 0.0, fastest_mps = 0.0;
+    while (world.time() < 4.0) {  // 1.6 s of closing (ramped), then held closed
+      width_m = ramp ? std::max(0.0, width_m - kSpeed * world.dt()) : 0.0;
+      robot.CommandGripper(width_m, 40.0);
+      world.Step();
+      for (const int f : fingers) {
+        const double q = robot.positions()[f];
+        beyond_m = std::max({beyond_m, -q, q - 0.04});
+        fastest_mps = std::max(fastest_mps, std::abs(robot.velocities()[f]));
+      }
+    }
+    // Bullet's limit is a velocity-level constraint corrected over a few steps: a finger driven
+    // into its stop by its drive sits within a fraction of a millimetre of it (0.54 mm at the
+    // open stop is the most seen in 16 case-study episodes)
+    EXPECT_LT(beyond_m, 1e-3) << (ramp ? "ramped" : "step");
+    EXPECT_NEAR(robot.gripper_width(), 0.0, 1e-4) << (ramp ? "ramped" : "step");
+    for (const int f : fingers) EXPECT_LT(std::abs(robot.velocities()[f]), 1e-3);
+    // ramped, a finger follows its half of the ramp (0.025 m/s) within the URDF's 0.1 m/s;
+    // stepped, the servo asks for position_gain * 0.04 m per step (2.9 m/s at 240 Hz) and the
+    // 70 N drive cannot give more
+    const double servo_mps = ArticulationConfig{}.position_gain * 0.04 / world.dt();
+    EXPECT_LT(fastest_mps, ramp ? 0.1 : 1.05 * servo_mps) << (ramp ? "ramped" : "step");
+  }
 }
 
 // A robot link striking a resting box: the impact's approach speed is the link's. Bullet keeps a
