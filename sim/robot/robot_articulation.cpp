@@ -219,7 +219,8 @@ RobotArticulation::RobotArticulation(PhysicsWorld& world, int robot_index,
     }
     mb.getLink(k).m_jointDamping = joint.damping;
     mb.getLink(k).m_jointFriction = joint.friction;
-    mb.getLink(k).m_linkName = name.c_str();
+    // Bullet keeps the pointers: the description's strings outlive the multibody, `members` not
+    mb.getLink(k).m_linkName = links.at(name)->name.c_str();
     mb.getLink(k).m_jointName = joint.name.c_str();
   }
   mb.finalizeMultiDof();
