@@ -1,5 +1,9 @@
 #include "sim/physics/physics_monitor.h"
 
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "common/message_text.h"
@@ -55,6 +59,8 @@ const char* PhysicsFault::kind_name() const {
       return "too_fast";
     case Kind::kEnergyGain:
       return "energy_gain";
+    case Kind::kJointBeyondLimit:
+      return "joint_beyond_limit";
   }
   return "?";
 }
@@ -71,6 +77,7 @@ PhysicsMonitor::PhysicsMonitor(const PhysicsWorld& world, const PhysicsLimits& l
 
 std::optional<PhysicsFault> PhysicsMonitor::Check() {
   if (auto fault = CheckBodies()) return fault;
+  if (auto fault = CheckRobots()) return fault;
   return CheckEnergy();
 }
 
@@ -143,6 +150,77 @@ std::optional<PhysicsFault> PhysicsMonitor::CheckBodies() {
                                 "geometry (allowed: " +
                                 FormatNumber(limits_.room_margin_m) + " m)"};
       }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<PhysicsFault> PhysicsMonitor::CheckRobots() {
+  const btMultiBodyDynamicsWorld& w = world_.bullet().world();
+  const Scene& scene = world_.scene();
+  const double t = world_.time();
+  // the scene node of a multibody link (its collider's), for the fault's subject and position
+  const auto link_node = [&](const btMultiBody& mb, int link) {
+    const btMultiBodyLinkCollider* c =
+        link < 0 ? mb.getBaseCollider() : mb.getLink(link).m_collider;
+    const int node = c ? c->getUserIndex() : -1;
+    if (node >= 0) return scene.node(node).name;
+    const char* name = link < 0 ? mb.getBaseName() : mb.getLink(link).m_linkName;
+    return std::string(name ? name : "?");
+  };
+  // every joint limit an articulation enforces
+  for (int i = 0; i < w.getNumMultiBodyConstraints(); ++i) {
+    const btMultiBodyConstraint* constraint = w.getMultiBodyConstraint(i);
+    if (constraint->getConstraintType() != MULTIBODY_CONSTRAINT_LIMIT) continue;
+    const auto* limit = static_cast<const btMultiBodyJointLimitConstraint*>(constraint);
+    // getMultiBodyA has no const overload; the body is only read
+    const btMultiBody& mb = *const_cast<btMultiBodyJointLimitConstraint*>(limit)->getMultiBodyA();
+    const int link = limit->getLinkA();
+    const btMultibodyLink& joint = mb.getLink(link);
+    const double q = mb.getJointPos(link);
+    const double lower = limit->getLowerBound(), upper = limit->getUpperBound();
+    const double beyond = std::max(lower - q, q - upper);
+    const bool prismatic = joint.m_jointType == btMultibodyLink::ePrismatic;
+    const double margin = prismatic ? limits_.joint_limit_margin_m : limits_.joint_limit_margin_rad;
+    if (!(beyond <= margin)) {
+      const char* unit = prismatic ? " m" : " rad";
+      const std::string name = joint.m_jointName ? joint.m_jointName : "?";
+      return PhysicsFault{PhysicsFault::Kind::kJointBeyondLimit,
+                          t,
+                          link_node(mb, link),
+                          beyond,
+                          MultiBodyLinkPose(mb, link).translation(),
+                          "robot joint " + name + " is at " + FormatNumber(q) + unit + ", " +
+                              FormatNumber(beyond) + unit + " beyond its limits [" +
+                              FormatNumber(lower) + ", " + FormatNumber(upper) + "]" + unit +
+                              " (allowed: " + FormatNumber(margin) + unit +
+                              "): it broke through its stop"};
+    }
+  }
+  // link speeds: Bullet's link frames sit at the centres of mass, so the tree velocities are
+  // the centres of mass' (in link coordinates, whose norms are the speeds)
+  btAlignedObjectArray<btVector3> omega, vel;
+  for (int b = 0; b < w.getNumMultibodies(); ++b) {
+    const btMultiBody& mb = *w.getMultiBody(b);
+    omega.resize(mb.getNumLinks() + 1);
+    vel.resize(mb.getNumLinks() + 1);
+    mb.compTreeLinkVelocities(&omega[0], &vel[0]);
+    for (int k = 0; k <= mb.getNumLinks(); ++k) {
+      const double speed = vel[k].length(), spin = omega[k].length();
+      if (speed <= limits_.max_speed_mps && spin <= limits_.max_angular_speed_radps) continue;
+      const std::string name = link_node(mb, k - 1);
+      const bool linear = !(speed <= limits_.max_speed_mps);
+      return PhysicsFault{
+          PhysicsFault::Kind::kTooFast,
+          t,
+          name,
+          linear ? speed : spin,
+          MultiBodyLinkPose(mb, k - 1).translation(),
+          "robot link " + name +
+              (linear ? " moves at " + FormatNumber(speed) + " m/s, above the limit of " +
+                            FormatNumber(limits_.max_speed_mps) + " m/s"
+                      : " spins at " + FormatNumber(spin) + " rad/s, above the limit of " +
+                            FormatNumber(limits_.max_angular_speed_radps) + " rad/s")};
     }
   }
   return std::nullopt;

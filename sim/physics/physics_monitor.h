@@ -23,19 +23,36 @@ struct PhysicsLimits {
   /// How far beyond the room's static geometry a body may be [m] (the floor: below its bottom).
   double room_margin_m = 1.0;
   double floor_margin_m = 0.05;
+  /// How far a robot joint may be beyond a limit its articulation enforces [m for a prismatic
+  /// joint, rad for a revolute one]. Bullet's limit is a velocity-level constraint whose
+  /// position error is corrected over a few steps, so a joint driven into its stop sits a little
+  /// beyond it: at most 0.54 mm (a finger at its open stop) and 5.1 mrad (arm_joint6) in 16
+  /// episodes of the case study. Ten times that: a joint further out has broken through.
+  double joint_limit_margin_m = 0.005;
+  double joint_limit_margin_rad = 0.05;
 };
 
 /// A fault the monitor found, for events.csv and the episode's failure reason.
 struct PhysicsFault {
-  enum class Kind { kNonFinitePose, kBelowFloor, kOutsideRoom, kTooFast, kEnergyGain };
+  enum class Kind {
+    kNonFinitePose,
+    kBelowFloor,
+    kOutsideRoom,
+    kTooFast,
+    kEnergyGain,
+    kJointBeyondLimit
+  };
   Kind kind = Kind::kNonFinitePose;
   double time_s = 0.0;
-  std::string node;    ///< the body at fault (empty for the energy of the system)
-  double value = 0.0;  ///< z [m], distance [m], speed [m/s or rad/s] or energy gained [J]
+  std::string node;  ///< the body or robot link at fault (empty for the energy of the system)
+  /// z [m], distance [m], speed [m/s or rad/s], energy gained [J] or how far a joint is beyond
+  /// its limit [m or rad]
+  double value = 0.0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< where the body was
   std::string reason;  ///< a sentence: what happened, with the numbers and the limit
 
-  /// "non_finite_pose", "below_floor", "outside_room", "too_fast", "energy_gain".
+  /// "non_finite_pose", "below_floor", "outside_room", "too_fast", "energy_gain",
+  /// "joint_beyond_limit".
   const char* kind_name() const;
 };
 
@@ -43,7 +60,10 @@ struct PhysicsFault {
 ///
 /// The room is the bounding box of the scene's static geometry (floor, walls, furniture), the
 /// floor its lowest face; a scene without static geometry has neither. Dynamic bodies are
-/// checked against them and against the speed limits; every node's pose must stay finite. The
+/// checked against them and against the speed limits; every node's pose must stay finite. Robot
+/// links are held to the same speed limits, and every joint limit an articulation enforces (a
+/// btMultiBodyJointLimitConstraint in the world) to its margin: a drive cannot push a joint
+/// through its stop or a link to such speeds, a diverging solver can. The
 /// energy E = sum of (m v^2 / 2 + w^T I w / 2 - m g . p) counts the dynamic bodies that nothing
 /// does work on in a step: bodies touching a robot link or a kinematic body, and every body
 /// touching those (transitively), are driven; a body placed by a disturbance is skipped in the
@@ -62,6 +82,7 @@ class PhysicsMonitor {
 
  private:
   std::optional<PhysicsFault> CheckBodies();
+  std::optional<PhysicsFault> CheckRobots();
   std::optional<PhysicsFault> CheckEnergy();
 
   const PhysicsWorld& world_;

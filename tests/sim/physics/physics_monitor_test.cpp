@@ -1,11 +1,15 @@
 #include "sim/physics/physics_monitor.h"
 
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "sim/physics/bullet_world.h"
 #include "sim/physics/physics_world.h"
+#include "sim/robot/robot_articulation.h"
 #include "sim/scene/scene_loader.h"
 
 namespace kitchensim::sim {
@@ -152,6 +156,83 @@ TEST_F(PhysicsMonitorTest, APlacedBodysEnergyIsTheDisturbancesNotAFault) {
   world.SetBodyState(Node(scene, "box_a"), X, Eigen::Vector3d(1, 0, 3), Eigen::Vector3d::Zero());
   const auto fault = Run(world, monitor, 3.0);
   EXPECT_FALSE(fault.has_value()) << fault->reason;
+}
+
+// The default robot standing in the room, held in its zero configuration by its motors.
+class RobotMonitorTest : public PhysicsMonitorTest {
+ protected:
+  Scene RobotRoom() {
+    const std::filesystem::path urdf =
+        std::filesystem::path(KITCHENSIM_SOURCE_DIR) / "assets/robots/kitchen_robot.urdf";
+    return Load(std::string(kRoom) + "robots:\n  - name: robot\n    urdf: " + urdf.string() +
+                "\n    sensors: " + (urdf.parent_path() / "kitchen_robot_sensors.yaml").string() +
+                "\n    pose: {xyz: [-1, -1, 0]}\n");
+  }
+  // The multibody link of a joint (the articulation hides Bullet), for a test's blow-up.
+  static int LinkOfJoint(const btMultiBody& mb, const char* joint) {
+    for (int k = 0; k < mb.getNumLinks(); ++k) {
+      if (mb.getLink(k).m_jointName && std::strcmp(mb.getLink(k).m_jointName, joint) == 0) return k;
+    }
+    return -1;
+  }
+};
+
+// Driving the robot as a task does is no fault: the gripper closed on nothing and held closed,
+// and a joint driven into its stop (the drive pushes it a few mrad beyond, see PhysicsLimits).
+TEST_F(RobotMonitorTest, ARobotDrivenIntoItsStopsIsNoFault) {
+  const Scene scene = RobotRoom();
+  PhysicsWorld world(scene, PhysicsConfig{});
+  auto robots = PlaceSceneRobots(world);
+  RobotArticulation& robot = *robots.front();
+  PhysicsMonitor monitor(world);
+  robot.CommandGripper(0.08, 40.0);
+  ASSERT_FALSE(Run(world, monitor, 1.0).has_value());
+  robot.CommandGripper(0.0, 40.0);
+  const int elbow = *robot.JointIndex("arm_joint4");
+  robot.CommandJoint(elbow, 2.5, 0.0, 1e9);  // beyond its 2.09 rad limit
+  const auto fault = Run(world, monitor, 3.0);
+  EXPECT_FALSE(fault.has_value()) << fault->reason;
+  EXPECT_NEAR(robot.positions()[elbow], 2.0944, 0.05);
+  EXPECT_NEAR(robot.gripper_width(), 0.0, 1e-4);
+}
+
+// A finger thrown out of its 0-0.04 m travel, as a diverging solver would.
+TEST_F(RobotMonitorTest, AJointFarBeyondItsLimitIsAFault) {
+  const Scene scene = RobotRoom();
+  PhysicsWorld world(scene, PhysicsConfig{});
+  auto robots = PlaceSceneRobots(world);
+  RobotArticulation& robot = *robots.front();
+  PhysicsMonitor monitor(world);
+  ASSERT_FALSE(Run(world, monitor, 0.5).has_value());
+  Eigen::VectorXd q = robot.positions();
+  q[*robot.JointIndex("left_finger_joint")] = 0.3;
+  robot.ResetPositions(q);
+  const auto fault = monitor.Check();
+  ASSERT_TRUE(fault.has_value());
+  EXPECT_EQ(fault->kind, PhysicsFault::Kind::kJointBeyondLimit);
+  EXPECT_EQ(std::string(fault->kind_name()), "joint_beyond_limit");
+  EXPECT_EQ(fault->node, "left_finger");
+  EXPECT_NEAR(fault->value, 0.26, 1e-9);
+  EXPECT_NE(fault->reason.find("left_finger_joint is at 0.3 m"), std::string::npos)
+      << fault->reason;
+}
+
+// A link whirled faster than any drive can (the arm's joints are limited to 1.7-3.1 rad/s).
+TEST_F(RobotMonitorTest, ARobotLinkFasterThanTheLimitIsAFault) {
+  const Scene scene = RobotRoom();
+  PhysicsWorld world(scene, PhysicsConfig{});
+  auto robots = PlaceSceneRobots(world);
+  PhysicsMonitor monitor(world);
+  ASSERT_FALSE(Run(world, monitor, 0.5).has_value());
+  btMultiBody& mb = *world.bullet().world().getMultiBody(0);
+  const int shoulder = LinkOfJoint(mb, "arm_joint2");
+  ASSERT_GE(shoulder, 0);
+  mb.setJointVel(shoulder, 500.0);  // within the spin limit: the links' speeds are the fault
+  const auto fault = monitor.Check();
+  ASSERT_TRUE(fault.has_value());
+  EXPECT_EQ(fault->kind, PhysicsFault::Kind::kTooFast);
+  EXPECT_GT(fault->value, 50.0);
+  EXPECT_EQ(fault->reason.rfind("robot link ", 0), 0u) << fault->reason;
 }
 
 }  // namespace
