@@ -159,13 +159,12 @@ std::optional<PhysicsFault> PhysicsMonitor::CheckRobots() {
   const btMultiBodyDynamicsWorld& w = world_.bullet().world();
   const Scene& scene = world_.scene();
   const double t = world_.time();
-  // the scene node of a multibody link (its collider's), for the fault's subject and position
+  // the scene node of a multibody link (its collider's), for the fault's subject
   const auto link_node = [&](const btMultiBody& mb, int link) {
-    const btMultiBodyLinkCollider* c =
-        link < 0 ? mb.getBaseCollider() : mb.getLink(link).m_collider;
+    const btMultiBodyLinkCollider* c = mb.getLink(link).m_collider;
     const int node = c ? c->getUserIndex() : -1;
     if (node >= 0) return scene.node(node).name;
-    const char* name = link < 0 ? mb.getBaseName() : mb.getLink(link).m_linkName;
+    const char* name = mb.getLink(link).m_linkName;
     return std::string(name ? name : "?");
   };
   // every joint limit an articulation enforces
@@ -196,31 +195,20 @@ std::optional<PhysicsFault> PhysicsMonitor::CheckRobots() {
                               " (allowed: " + FormatNumber(margin) + unit +
                               "): it broke through its stop"};
     }
-  }
-  // link speeds: Bullet's link frames sit at the centres of mass, so the tree velocities are
-  // the centres of mass' (in link coordinates, whose norms are the speeds)
-  btAlignedObjectArray<btVector3> omega, vel;
-  for (int b = 0; b < w.getNumMultibodies(); ++b) {
-    const btMultiBody& mb = *w.getMultiBody(b);
-    omega.resize(mb.getNumLinks() + 1);
-    vel.resize(mb.getNumLinks() + 1);
-    mb.compTreeLinkVelocities(&omega[0], &vel[0]);
-    for (int k = 0; k <= mb.getNumLinks(); ++k) {
-      const double speed = vel[k].length(), spin = omega[k].length();
-      if (speed <= limits_.max_speed_mps && spin <= limits_.max_angular_speed_radps) continue;
-      const std::string name = link_node(mb, k - 1);
-      const bool linear = !(speed <= limits_.max_speed_mps);
-      return PhysicsFault{
-          PhysicsFault::Kind::kTooFast,
-          t,
-          name,
-          linear ? speed : spin,
-          MultiBodyLinkPose(mb, k - 1).translation(),
-          "robot link " + name +
-              (linear ? " moves at " + FormatNumber(speed) + " m/s, above the limit of " +
-                            FormatNumber(limits_.max_speed_mps) + " m/s"
-                      : " spins at " + FormatNumber(spin) + " rad/s, above the limit of " +
-                            FormatNumber(limits_.max_angular_speed_radps) + " rad/s")};
+    // the joint's rate against the speed limits of a body: the link moves or spins that fast
+    // relative to its parent (the drives give at most 3.14 rad/s and 0.1 m/s)
+    const double rate = std::abs(mb.getJointVel(link));
+    const double rate_limit = prismatic ? limits_.max_speed_mps : limits_.max_angular_speed_radps;
+    if (!(rate <= rate_limit)) {
+      const char* unit = prismatic ? " m/s" : " rad/s";
+      const std::string name = joint.m_jointName ? joint.m_jointName : "?";
+      return PhysicsFault{PhysicsFault::Kind::kTooFast,
+                          t,
+                          link_node(mb, link),
+                          rate,
+                          MultiBodyLinkPose(mb, link).translation(),
+                          "robot joint " + name + " moves at " + FormatNumber(rate) + unit +
+                              ", above the limit of " + FormatNumber(rate_limit) + unit};
     }
   }
   return std::nullopt;

@@ -60,14 +60,17 @@ struct PhysicsFault {
 ///
 /// The room is the bounding box of the scene's static geometry (floor, walls, furniture), the
 /// floor its lowest face; a scene without static geometry has neither. Dynamic bodies are
-/// checked against them and against the speed limits; every node's pose must stay finite. Robot
-/// links are held to the same speed limits, and every joint limit an articulation enforces (a
-/// btMultiBodyJointLimitConstraint in the world) to its margin: a drive cannot push a joint
-/// through its stop or a link to such speeds, a diverging solver can. The
+/// checked against them and against the speed limits; every node's pose must stay finite. Every
+/// joint limit an articulation enforces (a btMultiBodyJointLimitConstraint in the world) holds
+/// to its margin, and such a joint's rate to the speed limits (m/s for a prismatic joint, rad/s
+/// for a revolute one): a drive cannot push a joint through its stop or to such rates, a
+/// diverging solver can. (Robot links' speeds in the world would need Bullet's tree velocities
+/// every step: a quarter of the monitor's cost again.) The
 /// energy E = sum of (m v^2 / 2 + w^T I w / 2 - m g . p) counts the dynamic bodies that nothing
 /// does work on in a step: bodies touching a robot link or a kinematic body, and every body
 /// touching those (transitively), are driven; a body placed by a disturbance is skipped in the
-/// step it was placed. Costs about 1 % of a kitchen step (bench/sim/physics_bench).
+/// step it was placed. Costs about 2 % of a kitchen step with its robot (bench/sim/physics_bench:
+/// 2.9 us per step, 2.1 %; 1.95 % before the robot checks, measured back to back).
 class PhysicsMonitor {
  public:
   /// @param world the world to watch; only read, and it must outlive the monitor.

@@ -217,22 +217,26 @@ TEST_F(RobotMonitorTest, AJointFarBeyondItsLimitIsAFault) {
       << fault->reason;
 }
 
-// A link whirled faster than any drive can (the arm's joints are limited to 1.7-3.1 rad/s).
-TEST_F(RobotMonitorTest, ARobotLinkFasterThanTheLimitIsAFault) {
+// A finger flung at 100 m/s within its travel (the drive gives it at most 0.1 m/s, and a step
+// command about 3 m/s): the same speed limit as a body's, relative to the hand.
+TEST_F(RobotMonitorTest, ARobotJointFasterThanTheLimitIsAFault) {
   const Scene scene = RobotRoom();
   PhysicsWorld world(scene, PhysicsConfig{});
   auto robots = PlaceSceneRobots(world);
   PhysicsMonitor monitor(world);
   ASSERT_FALSE(Run(world, monitor, 0.5).has_value());
   btMultiBody& mb = *world.bullet().world().getMultiBody(0);
-  const int shoulder = LinkOfJoint(mb, "arm_joint2");
-  ASSERT_GE(shoulder, 0);
-  mb.setJointVel(shoulder, 500.0);  // within the spin limit: the links' speeds are the fault
+  const int finger = LinkOfJoint(mb, "left_finger_joint");
+  ASSERT_GE(finger, 0);
+  mb.setJointVel(finger, 100.0);
   const auto fault = monitor.Check();
   ASSERT_TRUE(fault.has_value());
   EXPECT_EQ(fault->kind, PhysicsFault::Kind::kTooFast);
-  EXPECT_GT(fault->value, 50.0);
-  EXPECT_EQ(fault->reason.rfind("robot link ", 0), 0u) << fault->reason;
+  EXPECT_EQ(fault->node, "left_finger");
+  EXPECT_NEAR(fault->value, 100.0, 1e-3);
+  EXPECT_NE(fault->reason.find("left_finger_joint moves at 100 m/s, above the limit of 50 m/s"),
+            std::string::npos)
+      << fault->reason;
 }
 
 }  // namespace
