@@ -1,5 +1,9 @@
 #include "sim/physics/physics_monitor.h"
 
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "common/message_text.h"
@@ -55,6 +59,8 @@ const char* PhysicsFault::kind_name() const {
       return "too_fast";
     case Kind::kEnergyGain:
       return "energy_gain";
+    case Kind::kJointBeyondLimit:
+      return "joint_beyond_limit";
   }
   return "?";
 }
@@ -71,6 +77,7 @@ PhysicsMonitor::PhysicsMonitor(const PhysicsWorld& world, const PhysicsLimits& l
 
 std::optional<PhysicsFault> PhysicsMonitor::Check() {
   if (auto fault = CheckBodies()) return fault;
+  if (auto fault = CheckRobots()) return fault;
   return CheckEnergy();
 }
 
@@ -143,6 +150,65 @@ std::optional<PhysicsFault> PhysicsMonitor::CheckBodies() {
                                 "geometry (allowed: " +
                                 FormatNumber(limits_.room_margin_m) + " m)"};
       }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<PhysicsFault> PhysicsMonitor::CheckRobots() {
+  const btMultiBodyDynamicsWorld& w = world_.bullet().world();
+  const Scene& scene = world_.scene();
+  const double t = world_.time();
+  // the scene node of a multibody link (its collider's), for the fault's subject
+  const auto link_node = [&](const btMultiBody& mb, int link) {
+    const btMultiBodyLinkCollider* c = mb.getLink(link).m_collider;
+    const int node = c ? c->getUserIndex() : -1;
+    if (node >= 0) return scene.node(node).name;
+    const char* name = mb.getLink(link).m_linkName;
+    return std::string(name ? name : "?");
+  };
+  // every joint limit an articulation enforces
+  for (int i = 0; i < w.getNumMultiBodyConstraints(); ++i) {
+    const btMultiBodyConstraint* constraint = w.getMultiBodyConstraint(i);
+    if (constraint->getConstraintType() != MULTIBODY_CONSTRAINT_LIMIT) continue;
+    const auto* limit = static_cast<const btMultiBodyJointLimitConstraint*>(constraint);
+    // getMultiBodyA has no const overload; the body is only read
+    const btMultiBody& mb = *const_cast<btMultiBodyJointLimitConstraint*>(limit)->getMultiBodyA();
+    const int link = limit->getLinkA();
+    const btMultibodyLink& joint = mb.getLink(link);
+    const double q = mb.getJointPos(link);
+    const double lower = limit->getLowerBound(), upper = limit->getUpperBound();
+    const double beyond = std::max(lower - q, q - upper);
+    const bool prismatic = joint.m_jointType == btMultibodyLink::ePrismatic;
+    const double margin = prismatic ? limits_.joint_limit_margin_m : limits_.joint_limit_margin_rad;
+    if (!(beyond <= margin)) {
+      const char* unit = prismatic ? " m" : " rad";
+      const std::string name = joint.m_jointName ? joint.m_jointName : "?";
+      return PhysicsFault{PhysicsFault::Kind::kJointBeyondLimit,
+                          t,
+                          link_node(mb, link),
+                          beyond,
+                          MultiBodyLinkPose(mb, link).translation(),
+                          "robot joint " + name + " is at " + FormatNumber(q) + unit + ", " +
+                              FormatNumber(beyond) + unit + " beyond its limits [" +
+                              FormatNumber(lower) + ", " + FormatNumber(upper) + "]" + unit +
+                              " (allowed: " + FormatNumber(margin) + unit +
+                              "): it broke through its stop"};
+    }
+    // the joint's rate against the speed limits of a body: the link moves or spins that fast
+    // relative to its parent (the drives give at most 3.14 rad/s and 0.1 m/s)
+    const double rate = std::abs(mb.getJointVel(link));
+    const double rate_limit = prismatic ? limits_.max_speed_mps : limits_.max_angular_speed_radps;
+    if (!(rate <= rate_limit)) {
+      const char* unit = prismatic ? " m/s" : " rad/s";
+      const std::string name = joint.m_jointName ? joint.m_jointName : "?";
+      return PhysicsFault{PhysicsFault::Kind::kTooFast,
+                          t,
+                          link_node(mb, link),
+                          rate,
+                          MultiBodyLinkPose(mb, link).translation(),
+                          "robot joint " + name + " moves at " + FormatNumber(rate) + unit +
+                              ", above the limit of " + FormatNumber(rate_limit) + unit};
     }
   }
   return std::nullopt;
