@@ -29,18 +29,20 @@ int SuiteCamera(const sim::SensorSuite& sensors, const control::TaskResource& re
 // One frame slot of a camera resource: the estimate (a detection or not) through the quality
 // monitor. `model` is null when the slot brought no frame (dropped or late), which says nothing
 // about whether the object is in view and so is no miss. `calibration_sigma_m`: the error the
-// camera's calibration leaves in this estimate (CalibrationSigma).
+// camera's calibration leaves in this estimate (CalibrationSigma). `p_PO_W`: from the point the
+// localiser finds to the object's centre, the point every sighting is of (world frame) [m].
 void Update(control::ObjectSighting& s, perception::VisualEstimate e,
             perception::VisualQualityMonitor& monitor, bool link_up, const Eigen::Isometry3d& X_WC,
             const perception::CameraModel* model, const control::ExpectedObject& expected,
-            double calibration_sigma_m) {
+            double calibration_sigma_m, const Eigen::Vector3d& p_PO_W) {
   // a detection far from where the object should be is another object alike: not a sighting
-  if (e.detected && (X_WC * e.p_CO - expected.p_W).norm() > expected.radius_m) e.detected = false;
+  const Eigen::Vector3d p_WO = X_WC * e.p_CO + p_PO_W;
+  if (e.detected && (p_WO - expected.p_W).norm() > expected.radius_m) e.detected = false;
   monitor.Update(e, link_up, X_WC);
   s.link_up = link_up;
   s.estimate = e;
   if (e.detected) {
-    s.p_WO = X_WC * e.p_CO;
+    s.p_WO = p_WO;
     s.calibration_sigma_m = calibration_sigma_m;
     s.p_WO_last = s.p_WO;
     s.last_detection_s = e.time_s;
@@ -54,7 +56,7 @@ void Update(control::ObjectSighting& s, perception::VisualEstimate e,
   s.calibration_sigma_m = kNaN;
   if (link_up && model) ++s.missed_frames;
   if (model && s.seen) {
-    const Eigen::Vector3d p_CO = X_WC.inverse() * s.p_WO_last;
+    const Eigen::Vector3d p_CO = X_WC.inverse() * (s.p_WO_last - p_PO_W);
     const cv::Point2d px = model->Project(cv::Vec3d(p_CO.x(), p_CO.y(), p_CO.z()));
     s.expected_in_view = p_CO.z() > 0.05 && px.x >= 0 && px.y >= 0 && px.x < model->width_px &&
                          px.y < model->height_px;
@@ -70,6 +72,10 @@ struct PerceptionStage::CameraResource {
   std::unique_ptr<perception::PalmCameraLocalizer> mono;
   perception::VisualQualityMonitor quality;
   int occlusion_frames = 2;
+  // from the point the localiser finds to the object's centre: a disc silhouette (a camera
+  // looking down) is the upright object's top face, half its height above the centre that the
+  // belief, the stereo pair and an upright cylinder's silhouette refer to
+  Eigen::Vector3d p_PO_W = Eigen::Vector3d::Zero();
   sim::CalibrationAccuracy calibration;  // the first camera's
   double baseline_m = 0.0;               // a stereo pair's
 
@@ -128,6 +134,9 @@ PerceptionStage::PerceptionStage(const control::TaskModel& model, sim::SensorSui
       options.good_range = {first.good_range_near_m, first.good_range_far_m};
       options.silhouette = static_cast<perception::SilhouetteModel>(resource.silhouette);
       c->mono = std::make_unique<perception::PalmCameraLocalizer>(first.model, options);
+      if (options.silhouette == perception::SilhouetteModel::kDisc) {
+        c->p_PO_W = Eigen::Vector3d(0.0, 0.0, -0.5 * model.spec().object_height_m);
+      }
     }
     perception::QualityMonitorOptions quality;
     quality.fresh_frames = resource.fresh_frames;
@@ -166,7 +175,7 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
   if (skipped_[r.cameras.front()] || skipped_[r.cameras.back()]) s.rendering = false;
   if (pair_ready) {
     s.rendering = true;
-    const Eigen::Vector3d p_C_expected = first->X_WC.inverse() * expected.p_W;
+    const Eigen::Vector3d p_C_expected = first->X_WC.inverse() * (expected.p_W - r.p_PO_W);
     const int left = r.cameras.front(), right = r.cameras.back();
     const bool parts = first->window.size() != sensors_.spec().cameras[left].model.size() ||
                        first->deferred || second->deferred;
@@ -194,14 +203,16 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
             : r.mono->Locate(first->bgr, colour, object_.size_m, first->time_s, p_C_expected);
     e.camera = id;
     const perception::CameraModel& model = r.stereo ? r.stereo->model().left : r.mono->model();
-    Update(s, e, r.quality, link_up, first->X_WC, &model, expected, r.CalibrationSigma(e.p_CO));
+    Update(s, e, r.quality, link_up, first->X_WC, &model, expected, r.CalibrationSigma(e.p_CO),
+           r.p_PO_W);
     first.reset();
     second.reset();
   } else if (slot) {
     perception::VisualEstimate e;
     e.time_s = sample.time_s;
     e.camera = id;
-    Update(s, e, r.quality, link_up, Eigen::Isometry3d::Identity(), nullptr, expected, kNaN);
+    Update(s, e, r.quality, link_up, Eigen::Isometry3d::Identity(), nullptr, expected, kNaN,
+           r.p_PO_W);
   }
   // occlusion evidence: the camera works and has seen the object, but not in its last frames;
   // an object lost below the near end of the working range is too close to see
@@ -223,7 +234,7 @@ std::optional<perception::ColourRange> PerceptionStage::FrameColour(
   if (!object_.colour.value_relative) return object_.colour;
   const control::ObjectSighting& s = sightings_[r.resource];
   const cv::Rect& box = s.estimate.box_px;
-  const Eigen::Vector3d p_CO = first.X_WC.inverse() * s.p_WO;
+  const Eigen::Vector3d p_CO = first.X_WC.inverse() * (s.p_WO - r.p_PO_W);
   // nothing known of where the object is: the whole image's reference, as the detector takes it
   if (!s.estimate.detected || !p_CO.allFinite() || !(p_CO.z() > 0.05) || box.empty()) {
     return object_.colour;
@@ -300,8 +311,8 @@ std::optional<cv::Rect> PerceptionStage::TrackingWindow(const CameraResource& c,
   if (!s.rendering || !s.estimate.detected || !std::isfinite(s.p_WO.x())) return std::nullopt;
   const sim::CameraSpec& spec = sensors_.spec().cameras[c.cameras.front()];
   const Eigen::Isometry3d X_CW = sensors_.CameraPose(c.cameras.front()).inverse();
-  const Eigen::Vector3d p_C_object = X_CW * s.p_WO;
-  const Eigen::Vector3d p_C_expected = X_CW * expected.p_W;
+  const Eigen::Vector3d p_C_object = X_CW * (s.p_WO - c.p_PO_W);
+  const Eigen::Vector3d p_C_expected = X_CW * (expected.p_W - c.p_PO_W);
   if (!(p_C_object.z() > 0.05) || !(p_C_expected.z() > 0.05)) return std::nullopt;
   const std::optional<cv::Point2d> object_px = pixel(p_C_object);
   const std::optional<cv::Point2d> expected_px = pixel(p_C_expected);
