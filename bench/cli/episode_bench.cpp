@@ -90,6 +90,19 @@ void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::Sta
   state.counters["cone_windows"] = static_cast<double>(p.cone_windows);
 }
 
+// Runs `scenario` once per iteration and reports its stages.
+void RunEpisodeBenchmark(benchmark::State& state, const cli::Scenario& scenario,
+                         bool every_frame = false, bool full_frames = false) {
+  cli::EpisodeProfile p;
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const cli::EpisodeSummary s = RunProfiled(scenario, &p, every_frame, full_frames);
+    sim_s = s.sim_time_s;
+    benchmark::DoNotOptimize(s.impacts);
+  }
+  SetStageCounters(p, sim_s, state);
+}
+
 void BM_DefaultEpisode(benchmark::State& state) {
   static sim::MeshCache meshes;
   static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
@@ -118,14 +131,7 @@ void BM_DefaultEpisode(benchmark::State& state) {
 void RunDefaultEpisodeWith(benchmark::State& state, bool every_frame, bool full_frames) {
   static sim::MeshCache meshes;
   static const cli::Scenario scenario = cli::LoadScenario(cli::DefaultScenarioPath(), meshes);
-  cli::EpisodeProfile p;
-  double sim_s = 0.0;
-  for (auto _ : state) {
-    const cli::EpisodeSummary s = RunProfiled(scenario, &p, every_frame, full_frames);
-    sim_s = s.sim_time_s;
-    benchmark::DoNotOptimize(s.impacts);
-  }
-  SetStageCounters(p, sim_s, state);
+  RunEpisodeBenchmark(state, scenario, every_frame, full_frames);
 }
 
 // The default episode as it ran before render on demand: every due frame of every camera
@@ -152,14 +158,7 @@ void BM_QuarterRaysEpisode(benchmark::State& state) {
     }
     return cli::LoadScenario(root, meshes);
   }();
-  cli::EpisodeProfile p;
-  double sim_s = 0.0;
-  for (auto _ : state) {
-    const cli::EpisodeSummary s = RunProfiled(scenario, &p);
-    sim_s = s.sim_time_s;
-    benchmark::DoNotOptimize(s.impacts);
-  }
-  SetStageCounters(p, sim_s, state);
+  RunEpisodeBenchmark(state, scenario);
 }
 // Scenario 04: the carried can falls, the head searches where it was heard and finds it (T1):
 // a search whose object lies in the sound's cone.
@@ -167,14 +166,7 @@ void BM_FallSearchEpisode(benchmark::State& state) {
   static sim::MeshCache meshes;
   static const cli::Scenario scenario = cli::LoadScenario(
       cli::DefaultScenarioPath().parent_path() / "04_carried_object_fell.yaml", meshes);
-  cli::EpisodeProfile p;
-  double sim_s = 0.0;
-  for (auto _ : state) {
-    const cli::EpisodeSummary s = RunProfiled(scenario, &p);
-    sim_s = s.sim_time_s;
-    benchmark::DoNotOptimize(s.impacts);
-  }
-  SetStageCounters(p, sim_s, state);
+  RunEpisodeBenchmark(state, scenario);
 }
 
 BENCHMARK(BM_DefaultEpisode)->Unit(benchmark::kSecond)->Iterations(1);

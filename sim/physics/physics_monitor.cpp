@@ -180,17 +180,18 @@ std::optional<PhysicsFault> PhysicsMonitor::CheckRobots() {
     const double lower = limit->getLowerBound(), upper = limit->getUpperBound();
     const double beyond = std::max(lower - q, q - upper);
     const bool prismatic = joint.m_jointType == btMultibodyLink::ePrismatic;
+    // a pointer: the name is only spelled out for a fault, off the per-step path
+    const char* name = joint.m_jointName ? joint.m_jointName : "?";
     const double margin = prismatic ? limits_.joint_limit_margin_m : limits_.joint_limit_margin_rad;
     if (!(beyond <= margin)) {
       const char* unit = prismatic ? " m" : " rad";
-      const std::string name = joint.m_jointName ? joint.m_jointName : "?";
       return PhysicsFault{PhysicsFault::Kind::kJointBeyondLimit,
                           t,
                           link_node(mb, link),
                           beyond,
                           MultiBodyLinkPose(mb, link).translation(),
-                          "robot joint " + name + " is at " + FormatNumber(q) + unit + ", " +
-                              FormatNumber(beyond) + unit + " beyond its limits [" +
+                          std::string("robot joint ") + name + " is at " + FormatNumber(q) + unit +
+                              ", " + FormatNumber(beyond) + unit + " beyond its limits [" +
                               FormatNumber(lower) + ", " + FormatNumber(upper) + "]" + unit +
                               " (allowed: " + FormatNumber(margin) + unit +
                               "): it broke through its stop"};
@@ -201,14 +202,13 @@ std::optional<PhysicsFault> PhysicsMonitor::CheckRobots() {
     const double rate_limit = prismatic ? limits_.max_speed_mps : limits_.max_angular_speed_radps;
     if (!(rate <= rate_limit)) {
       const char* unit = prismatic ? " m/s" : " rad/s";
-      const std::string name = joint.m_jointName ? joint.m_jointName : "?";
       return PhysicsFault{PhysicsFault::Kind::kTooFast,
                           t,
                           link_node(mb, link),
                           rate,
                           MultiBodyLinkPose(mb, link).translation(),
-                          "robot joint " + name + " moves at " + FormatNumber(rate) + unit +
-                              ", above the limit of " + FormatNumber(rate_limit) + unit};
+                          std::string("robot joint ") + name + " moves at " + FormatNumber(rate) +
+                              unit + ", above the limit of " + FormatNumber(rate_limit) + unit};
     }
   }
   return std::nullopt;
