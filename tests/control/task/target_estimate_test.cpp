@@ -82,6 +82,28 @@ TEST(TargetEstimateTest, ThePreciseCameraIsTheOneWithTheSmallerTotalError) {
   EXPECT_LT((t.p_W() - palm).norm(), 0.0005);
 }
 
+// The head camera taking over from the palm camera near the can (ranking family seed
+// 16122154744453235592, 14.07 s): the palm camera's fix is good to 0.3 mm, the head camera's
+// frames spread by 0.3 mm but share a calibration error that puts them 13 mm off (3 mm 1-sigma).
+// Its frames together count as one measurement of that error: six of them move the estimate by
+// about 1 % of their offset, not by more with each frame as if the estimate's systematic share
+// were the head camera's own (it was 8 mm off after three frames).
+TEST(TargetEstimateTest, AnotherCamerasFramesShareTheirCalibrationErrorAfterASwitch) {
+  TargetEstimate t;
+  const Eigen::Vector3d truth(0.72, 0.08, 0.961);
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(t.Fuse(kPalm, truth, 0.0002, 0.0003, 13.0 + 0.1 * i, kNoDrift));
+  }
+  const double palm_variance_m2 = t.variance_m2();
+  const Eigen::Vector3d head = truth + Eigen::Vector3d(-0.008, 0.0045, 0.0085);
+  for (int i = 1; i <= 6; ++i) {
+    ASSERT_TRUE(t.Fuse(kHead, head, 0.0003, 0.003, 14.0 + 0.1 * i, kNoDrift));
+  }
+  EXPECT_LT((t.p_W() - truth).norm(), 0.0003);
+  EXPECT_LT(t.variance_m2(), palm_variance_m2);
+  EXPECT_GT(t.variance_m2(), 0.95 * palm_variance_m2);
+}
+
 // A frame is read on every control tick until the next arrives: it counts once.
 TEST(TargetEstimateTest, FusesEachCameraFrameOnce) {
   TargetEstimate t;
