@@ -24,9 +24,18 @@ struct GraspParameters {
   double grip_force_n = 40.0;
 };
 
+// The fingers close at the target's grasp pose: the approach ends within its tolerance of it
+// (1 cm), and what is left of that would otherwise stay in the hand as an offset along the pads
+// (the pads centre the object across them only).
 class GraspRun : public MotionRun {
  public:
-  MotionCommand Step(TickContext& tick, const PlaceContext&) override { return HoldCommand(tick); }
+  MotionCommand Step(TickContext& tick, const PlaceContext&) override {
+    MotionCommand c = HoldCommand(tick);
+    if (internal::IsFinite(tick.belief.target.p_W())) {
+      c.X_WD = tick.model.GraspPose(tick.belief.target.p_W());
+    }
+    return c;
+  }
 };
 
 class Grasp : public MotionController {

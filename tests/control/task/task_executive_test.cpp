@@ -105,6 +105,35 @@ TEST(TaskExecutiveTest, ASwitchLowersTheMemoryFactorOfTheSkillItLeaves) {
   EXPECT_DOUBLE_EQ(m[library.IndexOf("approach_palm_camera")], 1.0);
 }
 
+// The approach ends within its tolerance of the grasp pose (1 cm); the grasp closes the fingers
+// at the grasp pose itself, so that what the approach left does not stay in the hand as an
+// offset along the pads. The arm follows its command exactly (q = the command's q); the
+// resolved-rate gain of 4/s leaves e^-1.2 = 30 % of the entry's error after 0.3 s, where holding
+// the tcp where the approach ended would keep all of it.
+TEST(TaskExecutiveTest, TheGraspClosesAtTheTargetsGraspPose) {
+  const Shipped s;
+  TaskExecutive executive = s.Executive();
+  TaskObservation o = s.Observation();
+  const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
+  o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
+  o.gripper_width_m = 0.08;
+  const Eigen::Vector3d p_WG = s.model.GraspPose(p_WO).translation();
+  auto tcp_error_m = [&] {
+    return (s.kinematics->FramePose(o.q, s.model.robot().tcp_link).translation() - p_WG).norm();
+  };
+  double at_entry_m = -1.0;
+  int grasp_ticks = 0;
+  for (int tick = 0; tick < 2000 && grasp_ticks < 30; ++tick) {
+    o.time_s = tick * 0.01;
+    o.q = executive.Tick(o, 0.01).q;
+    if (executive.process_skill(0) != "grasp_tactile") continue;
+    if (grasp_ticks++ == 0) at_entry_m = tcp_error_m();
+  }
+  ASSERT_EQ(grasp_ticks, 30) << "the approach did not reach the object";
+  EXPECT_GT(at_entry_m, 0.002);
+  EXPECT_LT(tcp_error_m(), 0.4 * at_entry_m);
+}
+
 // A camera that saw the object and has missed it for three frames since, its link up.
 ObjectSighting LostSighting(double last_range_normalized, bool expected_in_view) {
   ObjectSighting sighting;
