@@ -278,7 +278,11 @@ std::vector<SoundEventRecord> Episode::Listen(double t_s) {
   std::vector<SoundEventRecord> sound_events;
   if (audio_) {
     const StageTimer acoustics_timer(profile_ ? &profile_->acoustics_s : nullptr);
-    sound_events = audio_->Advance(t_s, world_.world_pose(audio_->array_node()));
+    // a microphone array whose link is down (sensor_off) delivers silence
+    const sim::SensorFaults& faults = disturbances_.faults();
+    sound_events = audio_->Advance(t_s, world_.world_pose(audio_->array_node()), [&](double t) {
+      return faults.IsDown(audio_->array_node_name(), t);
+    });
   }
   for (const auto& e : sound_events) events_.Add(SoundEventRow(e, audio_->array_node_name()));
   return sound_events;

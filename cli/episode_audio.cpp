@@ -1,5 +1,6 @@
 #include "cli/episode_audio.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -141,12 +142,19 @@ std::vector<SoundEventRecord> EpisodeAudio::Describe(
   return out;
 }
 
-std::vector<SoundEventRecord> EpisodeAudio::Advance(double t_end_s, const Eigen::Isometry3d& X_WM) {
+std::vector<SoundEventRecord> EpisodeAudio::Advance(double t_end_s, const Eigen::Isometry3d& X_WM,
+                                                    const std::function<bool(double)>& link_down) {
   poses_.emplace_back(last_t_s_, X_WM);
   while (poses_.size() > 1 && poses_[1].first < t_end_s - kPoseHistory_s) poses_.pop_front();
   last_t_s_ = t_end_s;
   std::vector<perception::SoundEvent> events;
-  for (const perception::MultichannelAudio& block : clock_.AdvanceTo(scene_, t_end_s, X_WM)) {
+  for (perception::MultichannelAudio& block : clock_.AdvanceTo(scene_, t_end_s, X_WM)) {
+    const double middle_s =
+        (static_cast<double>(frames_heard_) + 0.5 * static_cast<double>(block.frames)) /
+        block.sample_rate_hz;
+    frames_heard_ += block.frames;
+    if (link_down && link_down(middle_s))
+      std::fill(block.samples.begin(), block.samples.end(), 0.0f);
     if (keep_recording_) recorder_.Append(block);
     for (perception::SoundEvent& e : detector_.Push(block)) events.push_back(std::move(e));
   }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -100,8 +101,11 @@ class EpisodeAudio {
   /// source whose sound (from its arrival at the array to its end) covers the onset, the
   /// latest-arriving one when several do; otherwise the one whose arrival is nearest to the
   /// onset.
+  /// While `link_down` holds (at a block's middle) the array delivers nothing: the block reaches
+  /// the detector, and the recording, as silence (zeros), so that a sound made then is not heard.
   /// @pre t_end_s does not decrease from call to call.
-  std::vector<SoundEventRecord> Advance(double t_end_s, const Eigen::Isometry3d& X_WM);
+  std::vector<SoundEventRecord> Advance(double t_end_s, const Eigen::Isometry3d& X_WM,
+                                        const std::function<bool(double t_s)>& link_down = {});
 
   /// Ends the episode: the reports of the event still open, if any (both, when it had not been
   /// reported early yet).
@@ -128,6 +132,7 @@ class EpisodeAudio {
   /// (start time of a tick's audio [s], array pose during it), recent ticks only
   std::deque<std::pair<double, Eigen::Isometry3d>> poses_;
   double last_t_s_ = 0.0;
+  std::int64_t frames_heard_ = 0;  ///< frames fed to the detector so far
 };
 
 /// Full scale of the WAV files the simulator writes [Pa]: 20 Pa (120 dB SPL, a MEMS microphone's

@@ -123,6 +123,17 @@ TEST_F(EpisodeAudioTest, MugFallingOnTheCounterIsAnImpactFromItsDirection) {
             10.0);
 }
 
+// A microphone array whose link is down (sensor_off) delivers silence: the mug's fall while it is
+// off is not heard; with the link back before the fall it is.
+TEST_F(EpisodeAudioTest, AMicrophoneArrayThatIsOffHearsNothing) {
+  const std::string off = "  - sensor_off: {sensor: head_mics, from: 0.0, to: 1.5}\n";
+  const std::string csv = Run(Write("deaf.yaml", MugOnCounter(Kitchen()) + off));
+  EXPECT_FALSE(SoundRows(csv, "impact").empty()) << "the mug did strike the counter";
+  EXPECT_TRUE(SoundRows(csv).empty()) << csv;
+  const std::string back = "  - sensor_off: {sensor: head_mics, from: 0.0, to: 0.2}\n";
+  EXPECT_FALSE(SoundRows(Run(Write("back.yaml", MugOnCounter(Kitchen()) + back))).empty());
+}
+
 // What the listener gets from the pipeline, tick by tick (kEarlyAndFinal): a mug striking the
 // counter and the scenario's alarm are each reported early, one event_id, in the tick that
 // completes the 64 ms early window (within 120 ms of the sound's arrival) with the early class,
