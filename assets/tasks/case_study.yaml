@@ -81,6 +81,12 @@ transitions:
   - {name: palm_free, from: [move_vertical], to: [approach_hand], guard: leave}
   - {name: grasped, from: [grasp], to: [transport], guard: leave,
      effects: [{effect: carrying, value: true}]}
+  # the object slipped out of the hand and the listener did not take it up (a sound it did not
+  # hear, or heard as another class): localise it again where it fell
+  - {name: dropped, from: [transport], to: [localise_object],
+     guard: {condition: hand_empty, min_held_s: 1.0},
+     effects: [{effect: carrying, value: false}, target_dropped_object,
+               {effect: note, text: "the object slipped out of the hand; localising it again"}]}
   - {name: at_place_seen, from: [transport], to: [place_seen], guard: leave}
   - {name: at_place_felt, from: [transport], to: [place_felt], guard: leave}
   - {name: put_down_seen, from: [place_seen], to: [retreat], guard: leave,

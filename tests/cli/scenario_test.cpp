@@ -236,6 +236,27 @@ TEST(ScenarioTest, CarriedObjectFellIsGraspedAgain) {
   EXPECT_TRUE(head || hand) << Joined(fired);
 }
 
+// The carried can slips out while the microphones are off: no sound reaches the listener, so
+// no search takes the drop up; the transport feels the hand empty, and after 1 s the task
+// localises the can again where it fell and carries it to B (without this the transport waited
+// for the time limit, as it did when the listener took the landing for an alarm: seed 7).
+TEST(ScenarioTest, ACarriedObjectDroppedUnheardIsLocalisedAgain) {
+  const fs::path dir = TestDir();
+  std::string scenario = Relocated("04_carried_object_fell.yaml");
+  const std::string fault = "  - sensor_off: {sensor: gripper, from: 5.0, to: 5.3}\n";
+  ASSERT_NE(scenario.find(fault), std::string::npos);
+  scenario.insert(scenario.find(fault) + fault.size(),
+                  "  - sensor_off: {sensor: head_mics, from: 0.0, to: 40.0}\n");
+  WriteFileAtomically(dir / "deaf.yaml", scenario);
+  std::string out;
+  ASSERT_EQ(RunCli({"run", (dir / "deaf.yaml").string(), "--out", (dir / "run").string()}, &out), 0)
+      << out;
+  const auto fired = Transitions(dir / "run" / "events.csv");
+  EXPECT_EQ(Count(fired, "sound_heard"), 0) << Joined(fired);
+  EXPECT_TRUE(InOrder(fired, {"grasped", "dropped", "grasped", "at_place_felt", "retreated"}))
+      << Joined(fired);
+}
+
 // T2: another can falls within reach; the first is placed, then the second is picked and placed
 // beside it (the outcome checks both places within 3 cm).
 TEST(ScenarioTest, OtherObjectFellIsPickedAfterTheFirst) {

@@ -141,6 +141,12 @@ void RegisterHandConditions(Vocabulary& v) {
       [](const Parameters& p, const TickContext& tick, const PlaceContext& place) {
         return tick.gripper.holding() && Held(tick, place) > p.min_held_s;
       });
+  Add(v, "hand_empty",
+      "the gripper holds nothing (it lost what it held, or closed on nothing) and the skill has "
+      "run this long",
+      MinHeld(1.0), [](const Parameters& p, const TickContext& tick, const PlaceContext& place) {
+        return !tick.gripper.holding() && Held(tick, place) > p.min_held_s;
+      });
   Schema<Parameters> at_place;
   at_place.Number("tolerance_m", "", "m", 0.0, 1.0,
                   "the tcp is this near the carrying height above the place",

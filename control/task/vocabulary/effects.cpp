@@ -87,6 +87,16 @@ void RegisterEffects(Vocabulary& v) {
         b.places.pop_back();
         b.p_W_place.head<2>() -= tick.model.spec().place_step_W;
       });
+  Add(v, "target_dropped_object",
+      "the object slipped out of the hand: it is expected below the tcp, standing on the "
+      "support, and the target starts again from the next measurement",
+      {}, [](const Parameters&, TickContext& tick) {
+        TaskBelief& b = tick.belief;
+        Eigen::Vector3d p_W = tick.p_WE();
+        p_W.z() = tick.model.spec().surface_z_m + 0.5 * tick.model.spec().object_height_m;
+        b.p_W_search = p_W;
+        b.target.Reset(p_W);
+      });
   Add(v, "target_touched_object",
       "the object a touch search found is the target: where the tcp closed on it, standing on "
       "the support",

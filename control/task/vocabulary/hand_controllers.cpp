@@ -233,7 +233,10 @@ void RegisterHandControllers(Vocabulary& v) {
   grasp.Number("grip_force_n", "gains", "N", 0.1, 1000.0, "the pads squeeze with at most this",
                &GraspParameters::grip_force_n);
   v.Register<Grasp, MotionController>(
-      "grasp", "close the gripper where the hand is, until the pads hold the object", grasp, "E");
+      "grasp",
+      "close the gripper at the target's grasp pose (where the hand is while none is known), "
+      "until the pads hold the object",
+      grasp, "E");
   v.Register<Touch, MotionController>(
       "touch_probe",
       "find the object by closing the open hand over a grid of points around where it is "
