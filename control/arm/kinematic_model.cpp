@@ -277,7 +277,11 @@ Jacobian KinematicModel::FrameJacobian(const Eigen::VectorXd& q, int link) const
 
 Jacobian KinematicModel::RelativeJacobian(const Eigen::VectorXd& q, int frame_a,
                                           int frame_f) const {
-  const std::vector<Eigen::Isometry3d> X_BL = ForwardKinematics(q);
+  return RelativeJacobianFromPoses(ForwardKinematics(q), frame_a, frame_f);
+}
+
+Jacobian KinematicModel::RelativeJacobianFromPoses(const std::vector<Eigen::Isometry3d>& X_BL,
+                                                   int frame_a, int frame_f) const {
   const Jacobian J_F = FrameJacobianFromPoses(X_BL, frame_f);
   if (frame_a == 0) return J_F;
   const Jacobian J_A = FrameJacobianFromPoses(X_BL, frame_a);

@@ -130,10 +130,14 @@ class KinematicModel {
   /// the root and A contribute through A's motion (this is the Jacobian of X_AF, not of X_BF).
   Jacobian RelativeJacobian(const Eigen::VectorXd& q, int frame_a, int frame_f) const;
 
+  // The same from the poses ForwardKinematics(q) gave, for a caller that needs poses and
+  // Jacobians of one configuration (one forward pass instead of one per quantity).
+  Jacobian FrameJacobianFromPoses(const std::vector<Eigen::Isometry3d>& X_BL, int link) const;
+  Jacobian RelativeJacobianFromPoses(const std::vector<Eigen::Isometry3d>& X_BL, int frame_a,
+                                     int frame_f) const;
+
  private:
   void CheckSize(const Eigen::VectorXd& q) const;
-  // Jacobian of F in B given the forward kinematics.
-  Jacobian FrameJacobianFromPoses(const std::vector<Eigen::Isometry3d>& X_BL, int link) const;
 
   std::string name_;
   std::vector<KinematicLink> links_;

@@ -42,7 +42,8 @@ LookAtResult LookAtController::Solve(const Eigen::VectorXd& q_start, const Eigen
   LookAtResult result;
   result.q = model_.ClampToLimits(q_start);
   for (int iteration = 0;; ++iteration) {
-    const Eigen::Isometry3d X_BC = model_.FramePose(result.q, camera_link_);
+    const std::vector<Eigen::Isometry3d> X_BL = model_.ForwardKinematics(result.q);
+    const Eigen::Isometry3d& X_BC = X_BL[camera_link_];
     const Eigen::Vector3d z = X_BC.linear().col(2);
     const Eigen::Vector3d d =
         (p_BT ? Eigen::Vector3d(*p_BT - X_BC.translation()) : *direction_B).normalized();
@@ -60,7 +61,7 @@ LookAtResult LookAtController::Solve(const Eigen::VectorXd& q_start, const Eigen
         axis.norm() > 1e-9 ? Eigen::Vector3d(axis.normalized()) : X_BC.linear().col(0);
     const Eigen::Vector3d omega = result.angle_error * rotation_axis;
     // omega needs only its components perpendicular to z: rotation about z leaves the axis
-    const Jacobian J = model_.FrameJacobian(result.q, camera_link_);
+    const Jacobian J = model_.FrameJacobianFromPoses(X_BL, camera_link_);
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - z * z.transpose();
     Eigen::MatrixXd A(3, n);
     for (int k = 0; k < n; ++k) A.col(k) = P * J.block<3, 1>(0, idx[k]);

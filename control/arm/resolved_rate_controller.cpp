@@ -1,6 +1,6 @@
 #include "control/arm/resolved_rate_controller.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -41,7 +41,9 @@ Eigen::VectorXd ResolvedRateController::Step(const Eigen::VectorXd& q,
   const int n = static_cast<int>(idx.size());
 
   // commanded tip twist: feed-forward plus proportional pose error, capped in speed
-  const Vector6d error = PoseError(model_.RelativePose(q, chain_.base_link, chain_.tip_link), X_AD);
+  const std::vector<Eigen::Isometry3d> X_BL = model_.ForwardKinematics(q);
+  const Eigen::Isometry3d X_AE = X_BL[chain_.base_link].inverse() * X_BL[chain_.tip_link];
+  const Vector6d error = PoseError(X_AE, X_AD);
   Vector6d V = V_AD_ff;
   V.head<3>() += options_.orientation_gain * error.head<3>();
   V.tail<3>() += options_.position_gain * error.tail<3>();
@@ -51,35 +53,43 @@ Eigen::VectorXd ResolvedRateController::Step(const Eigen::VectorXd& q,
   if (v > options_.max_linear_speed) V.tail<3>() *= options_.max_linear_speed / v;
 
   // damped least squares through the SVD, with damping only near singularities
-  const Jacobian J_full = model_.RelativeJacobian(q, chain_.base_link, chain_.tip_link);
+  const Jacobian J_full = model_.RelativeJacobianFromPoses(X_BL, chain_.base_link, chain_.tip_link);
   Eigen::MatrixXd J(6, n);
   for (int k = 0; k < n; ++k) J.col(k) = J_full.col(idx[k]);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::VectorXd& sigma = svd.singularValues();
-  const int rank = static_cast<int>(sigma.size());
-  const double sigma_min = rank < 6 ? 0.0 : sigma[rank - 1];
+  // the damped least-squares step through the eigen decomposition of J J^T (6 x 6, fixed size):
+  // its eigenvalues are the squared singular values sigma_s^2 of J, its eigenvectors the left
+  // singular vectors u_s, and v_s = J^T u_s / sigma_s, so that
+  //   dq = sum_s v_s sigma_s / (sigma_s^2 + lambda^2) u_s^T V = J^T sum_s u_s u_s^T V / (sigma_s^2
+  //   + lambda^2)
+  // with damping only near singularities
+  const Eigen::Matrix<double, 6, 6> JJt = (J * J.transpose()).eval();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(JJt);
+  const Vector6d sigma2 = eigen.eigenvalues().cwiseMax(0.0);  // ascending
+  const Eigen::Matrix<double, 6, 6>& U = eigen.eigenvectors();
+  const double sigma_min = n < 6 ? 0.0 : std::sqrt(sigma2[0]);
   const double eps = options_.singular_threshold;
   const double lambda2 = sigma_min >= eps ? 0.0
                                           : options_.max_damping * options_.max_damping *
                                                 (1.0 - std::pow(sigma_min / eps, 2));
   last_damping_ = std::sqrt(lambda2);
-  Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
-  const Eigen::VectorXd uV = svd.matrixU().transpose() * V;
-  for (int s = 0; s < rank; ++s) {
-    const double denominator = sigma[s] * sigma[s] + lambda2;
-    if (denominator > 1e-12) dq += svd.matrixV().col(s) * (sigma[s] / denominator * uV[s]);
+  const Vector6d uV = U.transpose() * V;
+  Vector6d weights = Vector6d::Zero();  // the step in the basis of the u_s
+  for (int s = 0; s < 6; ++s) {
+    const double denominator = sigma2[s] + lambda2;
+    if (denominator > 1e-12) weights[s] = uV[s] / denominator;
   }
+  Eigen::VectorXd dq = J.transpose() * (U * weights);
 
-  // posture in the nullspace of the task
+  // posture in the nullspace of the task: N = I - sum over sigma_s > 1e-6 of v_s v_s^T
   if (options_.posture_gain > 0.0) {
-    Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
-    for (int s = 0; s < rank; ++s) {
-      if (sigma[s] > 1e-6) N -= svd.matrixV().col(s) * svd.matrixV().col(s).transpose();
+    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+    for (int s = 0; s < 6; ++s) {
+      if (sigma2[s] > 1e-12) M += U.col(s) * U.col(s).transpose() / sigma2[s];
     }
     Eigen::VectorXd pull(n);
     for (int k = 0; k < n; ++k)
       pull[k] = options_.posture_gain * (options_.posture[idx[k]] - q[idx[k]]);
-    dq += N * pull;
+    dq += pull - J.transpose() * (M * (J * pull));
   }
 
   // one common scale for each limit keeps the tip moving in the commanded direction

@@ -493,7 +493,14 @@ TaskCommand TaskExecutive::Move(TickContext& tick) {
   arm_.set_gains(motion.position_gain, motion.orientation_gain);
   const Eigen::VectorXd qdot_arm = arm_.Step(o.q, X_BW * X_WC, Vector6d::Zero(), tick.dt);
   head_.set_rate_gain(motion.head_gain > 0.0 ? motion.head_gain : model_.robot_names().head_gain);
-  const LookAtResult look = head_.PointAt(o.q, X_BW * belief_.p_W_look);
+  // from the last solution: the point looked at moves little between ticks (one forward pass
+  // to confirm it, where starting from the head's joints takes three or four iterations)
+  Eigen::VectorXd q_look = o.q;
+  if (look_q_.size() == o.q.size()) {
+    for (const int i : head_.chain().position_indices) q_look[i] = look_q_[i];
+  }
+  const LookAtResult look = head_.PointAt(q_look, X_BW * belief_.p_W_look);
+  look_q_ = look.q;
   const Eigen::VectorXd qdot_head = head_.Rate(o.q, look.q);
   cmd.v = qdot_arm + qdot_head;
   cmd.q = kinematics.ClampToLimits(o.q + cmd.v * tick.dt);

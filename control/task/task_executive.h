@@ -126,6 +126,7 @@ class TaskExecutive {
   std::vector<PlaceRun> runs_;  // per place
   ResolvedRateController arm_;
   LookAtController head_;
+  Eigen::VectorXd look_q_;  // the head's last look-at solution: the next one starts there
   GripperLogic gripper_;
   std::vector<Fired> fired_;
   std::vector<decision::DecisionRecord> decisions_;
