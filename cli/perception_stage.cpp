@@ -449,6 +449,7 @@ control::TaskObservation PerceptionStage::Perceive(const sim::SensorSample& samp
   o.microphones_up = sample.microphones_up;
   o.gripper_width_m = sample.gripper_width_m;
   o.pad_force_N = sample.pad_force_N;
+  o.pad_touch_N = sample.pad_touch_N;
   o.slip_mps = sample.slip_mps;
   o.f_W = sample.f_W;
   o.force_torque_up = sample.force_torque_up;

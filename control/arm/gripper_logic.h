@@ -67,6 +67,7 @@ class GripperLogic {
   GripperCommand Update(const GripperReading& reading);
 
   GripperState state() const { return state_; }
+  const GripperOptions& options() const { return options_; }
   /// Whether an object is between the pads (holding).
   bool holding() const { return state_ == GripperState::kHolding; }
   /// The width at which contact was detected, m (meaningful while holding or lost).

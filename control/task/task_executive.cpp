@@ -186,6 +186,11 @@ void TaskExecutive::RecordHand(const TaskObservation& o, const Eigen::Vector3d& 
       break;
     }
   }
+  // an open hand whose pad feels a contact touches something too (an approach landing a finger
+  // on the object): what it hits there is the robot's own sound
+  const GripperState gripper = gripper_.state();
+  const bool open_hand = gripper != GripperState::kClosing && gripper != GripperState::kHolding;
+  if (open_hand && o.pad_touch_N >= gripper_.options().contact_force) touching = true;
   hand_history_.push_back({o.time_s, p_WE, touching});
   while (hand_history_.size() > 1 &&
          hand_history_.front().time_s < o.time_s - model_.definition().hearing().hand_history_s) {
@@ -215,7 +220,15 @@ bool TaskExecutive::OwnContact(const HeardSound& sound) const {
   const bool blunt = sound.peak_sharpness < h.blunt_sharpness;
   const bool put_down = sound.time_s > belief_.last_contact_s - h.contact_before_s &&
                         sound.time_s < belief_.last_contact_s + h.contact_after_s;
-  const bool touching = then.touching || put_down;
+  // a contact that begins within a tick is felt at the pads by the next one
+  bool felt_next = false;
+  for (const HandSample& s : hand_history_) {
+    if (s.time_s > sound.time_s) {
+      felt_next = s.touching;
+      break;
+    }
+  }
+  const bool touching = then.touching || felt_next || put_down;
   const double match_deg =
       h.match_deg * (1.0 + std::max(0.0, h.sharp_peak - sound.peak_sharpness) / h.sharp_peak);
   return touching && !dropped && (blunt || angle_deg < match_deg);

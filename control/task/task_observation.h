@@ -85,8 +85,9 @@ struct TaskObservation {
   std::vector<HeardSound> sounds;  ///< completed this tick
   bool microphones_up = true;
   double gripper_width_m = 0.0;
-  double pad_force_N = 0.0;                       ///< the smaller of the two pads' normal forces
-  double slip_mps = 0.0;                          ///< the larger of the two pads' slip speeds
+  double pad_force_N = 0.0;  ///< the smaller of the two pads' normal forces
+  double pad_touch_N = 0.0;  ///< the larger of the two: one pad touching anything [N]
+  double slip_mps = 0.0;     ///< the larger of the two pads' slip speeds
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame [N]
   bool force_torque_up = true;
 };

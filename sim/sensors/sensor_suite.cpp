@@ -70,6 +70,7 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
   s.pad_force_N = pads.empty() ? 0.0 : 1e300;
   for (const PadReading& p : pads) {
     s.pad_force_N = std::min(s.pad_force_N, p.normal_force_N);
+    s.pad_touch_N = std::max(s.pad_touch_N, p.normal_force_N);
     s.slip_mps = std::max(s.slip_mps, p.slip_mps);
   }
   const Wrench wrench = robot_.ForceTorque();

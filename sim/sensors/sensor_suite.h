@@ -36,8 +36,9 @@ struct SensorSample {
   Eigen::VectorXd q;            ///< joint positions in the articulation's order [rad or m]
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< the robot base
   double gripper_width_m = 0.0;
-  double pad_force_N = 0.0;                       ///< the smaller of the pads' normal forces [N]
-  double slip_mps = 0.0;                          ///< the larger of the pads' slip speeds [m/s]
+  double pad_force_N = 0.0;  ///< the smaller of the pads' normal forces [N]
+  double pad_touch_N = 0.0;  ///< the larger of the pads' normal forces: a pad touching anything [N]
+  double slip_mps = 0.0;     ///< the larger of the pads' slip speeds [m/s]
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame, with
                                                   ///< the sensor's noise [N]
   bool force_torque_up = true;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "common/input_error.h"
@@ -132,6 +133,50 @@ TEST(TaskExecutiveTest, TheGraspClosesAtTheTargetsGraspPose) {
   ASSERT_EQ(grasp_ticks, 30) << "the approach did not reach the object";
   EXPECT_GT(at_entry_m, 0.002);
   EXPECT_LT(tcp_error_m(), 0.4 * at_entry_m);
+}
+
+// An approach that lands the open finger on the object: the knock is the robot's own (ranking
+// family seed 13594435550401395188, where it started a 9 s search and the task ran out of time).
+// The pad feels it only at the tick after the sound's onset; heard 60 ms later from the hand's
+// direction, the sound is taken for the robot's own contact. Without the pad's touch it is a
+// sound, and the listener takes it up.
+TEST(TaskExecutiveTest, ASoundWhenAnOpenFingerTouchesIsTheRobotsOwn) {
+  for (const bool touched : {true, false}) {
+    const Shipped s;
+    TaskExecutive executive = s.Executive();
+    TaskObservation o = s.Observation();
+    const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
+    o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
+    o.gripper_width_m = 0.08;
+    std::vector<std::string> fired;
+    const double onset_s = 1.003;
+    Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();
+    for (int tick = 0; tick < 120; ++tick) {
+      o.time_s = tick * 0.01;
+      o.pad_touch_N = touched && o.time_s > onset_s ? 200.0 : 0.0;
+      o.sounds.clear();
+      if (tick == 106) {
+        HeardSound sound;
+        sound.id = 1;
+        sound.time_s = onset_s;
+        sound.sound_class = "impact";
+        sound.confidence = 1.0;
+        sound.peak_sharpness = 1.0;
+        sound.p_WM = Eigen::Vector3d(0.1, 0.0, 1.5);
+        sound.u_W = (p_WE - sound.p_WM).normalized();
+        o.sounds.push_back(sound);
+      }
+      const TaskCommand cmd = executive.Tick(o, 0.01);
+      if (o.time_s <= onset_s) {
+        p_WE = s.kinematics->FramePose(o.q, s.model.robot().tcp_link).translation();
+      }
+      o.q = cmd.q;
+      for (const auto& f : executive.fired()) fired.push_back(f.name);
+    }
+    ASSERT_EQ(executive.process_skill(0).rfind("approach_", 0), 0u) << executive.process_skill(0);
+    EXPECT_EQ(std::count(fired.begin(), fired.end(), "sound_heard"), touched ? 0 : 1)
+        << "touched " << touched;
+  }
 }
 
 // A camera that saw the object and has missed it for three frames since, its link up.
