@@ -33,6 +33,10 @@ struct Shipped {
     return o;
   }
   TaskExecutive Executive() const { return TaskExecutive(model, local, 1); }
+  /// The tcp's position at the observation's joint positions [m, world: the base at the origin].
+  Eigen::Vector3d Tcp(const TaskObservation& o) const {
+    return kinematics->FramePose(o.q, model.robot().tcp_link).translation();
+  }
 };
 
 // A camera's sighting of the object at p_WO with the given range position and noise.
@@ -49,6 +53,17 @@ ObjectSighting Seen(const Eigen::Vector3d& p_WO, double range_normalized, double
   return s;
 }
 
+// The can on the counter in front of the robot [m, world].
+const Eigen::Vector3d kCan(0.7, 0.0, 0.96);
+
+// The start of an approach: the head stereo camera sees the can well, the gripper is open.
+TaskObservation HeadSeesTheCan(const Shipped& s) {
+  TaskObservation o = s.Observation();
+  o.sightings[s.head] = Seen(kCan, 0.4, 0.001);
+  o.gripper_width_m = 0.08;
+  return o;
+}
+
 TEST(TaskExecutiveTest, TheShippedTaskHasItsPoliciesAndFixedSensorBaselines) {
   const Shipped s;
   EXPECT_EQ(s.definition->policy_names(),
@@ -63,15 +78,12 @@ TEST(TaskExecutiveTest, TheShippedTaskHasItsPoliciesAndFixedSensorBaselines) {
 TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher) {
   const Shipped s;
   TaskExecutive executive = s.Executive();
-  TaskObservation o = s.Observation();
-  const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
-  o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
-  o.gripper_width_m = 0.08;
+  TaskObservation o = HeadSeesTheCan(s);
   const double dt = 0.01;
   std::vector<std::string> fired;
   for (int tick = 0; tick < 60; ++tick) {
     o.time_s = tick * dt;
-    if (tick == 40) o.sightings[s.palm] = Seen(p_WO, 0.5, 0.001);
+    if (tick == 40) o.sightings[s.palm] = Seen(kCan, 0.5, 0.001);
     const TaskCommand cmd = executive.Tick(o, dt);
     ASSERT_EQ(cmd.q.size(), o.q.size());
     ASSERT_TRUE(cmd.q.allFinite());
@@ -89,13 +101,10 @@ TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher
 TEST(TaskExecutiveTest, ASwitchLowersTheMemoryFactorOfTheSkillItLeaves) {
   const Shipped s;
   TaskExecutive executive = s.Executive();
-  TaskObservation o = s.Observation();
-  const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
-  o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
-  o.gripper_width_m = 0.08;
+  TaskObservation o = HeadSeesTheCan(s);
   for (int tick = 0; tick < 60; ++tick) {
     o.time_s = tick * 0.01;
-    if (tick == 40) o.sightings[s.palm] = Seen(p_WO, 0.5, 0.001);
+    if (tick == 40) o.sightings[s.palm] = Seen(kCan, 0.5, 0.001);
     executive.Tick(o, 0.01);
   }
   const SkillLibrary& library = s.model.library();
@@ -114,14 +123,9 @@ TEST(TaskExecutiveTest, ASwitchLowersTheMemoryFactorOfTheSkillItLeaves) {
 TEST(TaskExecutiveTest, TheGraspClosesAtTheTargetsGraspPose) {
   const Shipped s;
   TaskExecutive executive = s.Executive();
-  TaskObservation o = s.Observation();
-  const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
-  o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
-  o.gripper_width_m = 0.08;
-  const Eigen::Vector3d p_WG = s.model.GraspPose(p_WO).translation();
-  auto tcp_error_m = [&] {
-    return (s.kinematics->FramePose(o.q, s.model.robot().tcp_link).translation() - p_WG).norm();
-  };
+  TaskObservation o = HeadSeesTheCan(s);
+  const Eigen::Vector3d p_WG = s.model.GraspPose(kCan).translation();
+  auto tcp_error_m = [&] { return (s.Tcp(o) - p_WG).norm(); };
   double at_entry_m = -1.0;
   int grasp_ticks = 0;
   for (int tick = 0; tick < 2000 && grasp_ticks < 30; ++tick) {
@@ -144,10 +148,7 @@ TEST(TaskExecutiveTest, ASoundWhenAnOpenFingerTouchesIsTheRobotsOwn) {
   for (const bool touched : {true, false}) {
     const Shipped s;
     TaskExecutive executive = s.Executive();
-    TaskObservation o = s.Observation();
-    const Eigen::Vector3d p_WO(0.7, 0.0, 0.96);
-    o.sightings[s.head] = Seen(p_WO, 0.4, 0.001);
-    o.gripper_width_m = 0.08;
+    TaskObservation o = HeadSeesTheCan(s);
     std::vector<std::string> fired;
     const double onset_s = 1.003;
     Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();
@@ -168,7 +169,7 @@ TEST(TaskExecutiveTest, ASoundWhenAnOpenFingerTouchesIsTheRobotsOwn) {
       }
       const TaskCommand cmd = executive.Tick(o, 0.01);
       if (o.time_s <= onset_s) {
-        p_WE = s.kinematics->FramePose(o.q, s.model.robot().tcp_link).translation();
+        p_WE = s.Tcp(o);
       }
       o.q = cmd.q;
       for (const auto& f : executive.fired()) fired.push_back(f.name);
