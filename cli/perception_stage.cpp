@@ -451,6 +451,8 @@ control::TaskObservation PerceptionStage::Perceive(const sim::SensorSample& samp
   o.pad_force_N = sample.pad_force_N;
   o.pad_touch_N = sample.pad_touch_N;
   o.slip_mps = sample.slip_mps;
+  o.p_W_pressure = sample.p_W_pressure;
+  o.pressure_accuracy_m = sample.pressure_accuracy_m;
   o.f_W = sample.f_W;
   o.force_torque_up = sample.force_torque_up;
   return o;

@@ -68,6 +68,9 @@ sim::SensorSuiteSpec TaskEpisode::SensorsFor(const Scenario& scenario) {
   }
   spec.force_torque = SensorOf(model, control::ResourceKind::kForceTorque);
   spec.microphones = SensorOf(model, control::ResourceKind::kMicrophoneArray);
+  if (!scenario.scene->robots().empty()) {
+    spec.tactile = scenario.scene->robots().front().sensors.tactile_array;
+  }
   return spec;
 }
 

@@ -57,6 +57,9 @@ void TaskRecorder::DeclareColumns(TraceRecorder& trace) {
   trace.AddColumn("target_true_z_m");
   c_gripper_state_ = trace.AddColumn("gripper_state");
   c_force_ = trace.AddColumn("wrist_force_z_N");
+  // where the held object sits in the hand, tcp frame E (control::HeldObjectEstimate)
+  c_held_ = trace.AddColumn("held_E_x_m");
+  trace.AddColumn("held_E_y_m");
 }
 
 void TaskRecorder::RecordEvents(double t_s, const control::TaskExecutive& executive,
@@ -168,6 +171,11 @@ void TaskRecorder::Record(double t_s, const control::TaskExecutive& executive,
   }
   trace.Set(c_gripper_state_, control::GripperStateName(executive.gripper().state()));
   trace.Set(c_force_, observation.f_W.z());
+  if (executive.belief().held.holding()) {
+    const Eigen::Vector3d p_E = executive.belief().held.p_E();
+    trace.Set(c_held_, p_E.x());
+    trace.Set(c_held_ + 1, p_E.y());
+  }
   counts_.objects_placed = executive.objects_placed();
   counts_.placed_error_m = PlaceError(executive, world);
 }

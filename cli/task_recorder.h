@@ -60,7 +60,8 @@ class TaskRecorder {
   std::vector<int> recorded_resources_;  // resources with trace columns
   std::vector<int> camera_resources_;
   int c_first_process_ = -1, c_first_skill_ = -1, c_first_resource_ = -1, c_occluded_ = -1,
-      c_estimates_ = -1, c_target_ = -1, c_truth_ = -1, c_gripper_state_ = -1, c_force_ = -1;
+      c_estimates_ = -1, c_target_ = -1, c_truth_ = -1, c_gripper_state_ = -1, c_force_ = -1,
+      c_held_ = -1;
 };
 
 }  // namespace kitchensim::cli

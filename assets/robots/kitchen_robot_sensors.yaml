@@ -21,4 +21,10 @@ microphone_array: {link: head_mics, geometry: head_mics.yaml}
 # the fixed joint between the flange and the hand measures the wrench, expressed at wrist_ft
 force_torque: {link: hand, frame: wrist_ft}
 tactile_pads: [left_pad, right_pad]
+# each 18 x 30 mm pad carries a taxel array (sim/sensors/tactile_array_spec.h): 5 x 8 cells of
+# 3.4 mm (DSA 9205-like) under a skin that spreads a load by 1 mm, 0.01 N of noise per cell; the
+# centre of pressure of a grasp's contact line is good to 0.3 mm (0.13 mm from the taxels,
+# TactileArrayTest; up to 0.32 mm on a held cup, GraspTest)
+tactile_array: {taxels: [5, 8], pitch_m: 0.0034, spread_m: 0.001, noise_N: 0.01, min_force_N: 0.5,
+                accuracy_m: 0.0003}
 gripper: {name: gripper, finger_joints: [left_finger_joint, right_finger_joint]}

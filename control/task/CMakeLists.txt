@@ -8,6 +8,7 @@ target_sources(kitchensim_control PRIVATE
   task_executive.cpp
   task_model.cpp
   start_posture.cpp
+  held_object_estimate.cpp
   target_estimate.cpp
   task_resources.cpp
   touch_probe.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/task/held_object_estimate.h"
 #include "control/task/target_estimate.h"
 #include "control/task/task_observation.h"
 
@@ -57,6 +58,7 @@ struct TaskBelief {
   int objects_placed = 0;
   std::vector<Eigen::Vector3d> pending;  ///< fallen objects to pick after this one (T2)
   bool carrying = false;                 ///< grasped and not yet put down
+  HeldObjectEstimate held;               ///< where what the hand holds sits in it
   /// The last consistent sighting of a fallen object (a search's finding).
   Eigen::Vector3d p_W_fallen = Eigen::Vector3d::Zero();
   SearchEvidence search;

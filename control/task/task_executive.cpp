@@ -175,6 +175,18 @@ void TaskExecutive::BuildReadings(const TaskObservation& o) {
   }
 }
 
+// where the held object sits in the hand: the target the grasp closed on, then the pads
+void TaskExecutive::FeelHeldObject(const TaskObservation& o, const Eigen::Isometry3d& X_WE) {
+  if (!gripper_.holding()) {
+    belief_.held.Reset();
+    return;
+  }
+  if (!belief_.held.holding()) {
+    belief_.held.Begin(X_WE, belief_.target.p_W(), std::sqrt(belief_.target.variance_m2()));
+  }
+  if (o.p_W_pressure) belief_.held.AddPressure(X_WE, *o.p_W_pressure, o.pressure_accuracy_m);
+}
+
 // --- hearing: foreign sounds are events, the robot's own contacts are not --------------------
 
 void TaskExecutive::RecordHand(const TaskObservation& o, const Eigen::Vector3d& p_WE) {
@@ -457,6 +469,7 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
   }
   BuildReadings(o);
   RecordHand(o, tick.p_WE());
+  FeelHeldObject(o, tick.X_WE);
   const std::vector<SkillUtility>& utilities = state_.Evaluate(readings_);
   Hear(o);
   for (PlaceRun& run : runs_) {

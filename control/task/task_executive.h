@@ -100,6 +100,7 @@ class TaskExecutive {
 
   TickContext Context(const TaskObservation& o, double dt);
   void BuildReadings(const TaskObservation& o);
+  void FeelHeldObject(const TaskObservation& o, const Eigen::Isometry3d& X_WE);
   void RecordHand(const TaskObservation& o, const Eigen::Vector3d& p_WE);
   void Hear(const TaskObservation& o);
   bool OwnContact(const HeardSound& sound) const;

@@ -88,6 +88,10 @@ struct TaskObservation {
   double pad_force_N = 0.0;  ///< the smaller of the two pads' normal forces
   double pad_touch_N = 0.0;  ///< the larger of the two: one pad touching anything [N]
   double slip_mps = 0.0;     ///< the larger of the two pads' slip speeds
+  /// Where the object between the pads sits by their tactile arrays (the midpoint of their
+  /// centres of pressure), world frame; none without arrays or unless both pads feel it.
+  std::optional<Eigen::Vector3d> p_W_pressure;
+  double pressure_accuracy_m = 0.0;               ///< its 1-sigma error per axis [m]
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame [N]
   bool force_torque_up = true;
 };

@@ -518,6 +518,8 @@ std::vector<PadReading> RobotArticulation::Pads() const {
       } else {
         continue;
       }
+      const auto* pad_collider = btMultiBodyLinkCollider::upcast(pad);
+      out[p].X_WP = MultiBodyLinkPose(*pad_collider->m_multiBody, pad_collider->m_link);
       for (int c = 0; c < manifold->getNumContacts(); ++c) {
         const btManifoldPoint& pt = manifold->getContactPoint(c);
         const double f = pt.getAppliedImpulse() / dt;
@@ -528,6 +530,7 @@ std::vector<PadReading> RobotArticulation::Pads() const {
         const Eigen::Vector3d dv = m.PointVelocity(other, x) - m.PointVelocity(pad, x);
         const Eigen::Vector3d tangential = dv - dv.dot(n) * n;
         out[p].normal_force_N += f;
+        out[p].contacts.push_back({out[p].X_WP.inverse() * x, f});
         slip_weighted += f * tangential.norm();
         by_node[m.NodeOfCollider(other)] += f;
       }

@@ -37,11 +37,19 @@ struct Wrench {
   Eigen::Vector3d torque_S = Eigen::Vector3d::Zero();  ///< about the sensor origin [N m]
 };
 
+/// One point where a finger pad touches something, over the last step.
+struct PadContact {
+  Eigen::Vector3d p_P = Eigen::Vector3d::Zero();  ///< the point in the pad link's frame P [m]
+  double normal_force_N = 0.0;
+};
+
 /// What one finger pad feels.
 struct PadReading {
   double normal_force_N = 0.0;  ///< summed contact normal force on the pad
   double slip_mps = 0.0;        ///< tangential speed of the touched object relative to the pad
   std::string touching;         ///< node the pad touches most, empty when none
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< the pad link's pose
+  std::vector<PadContact> contacts;  ///< where it is touched (what a tactile array samples)
 };
 
 /// A contact of one of the robot's links with something that is not the robot, over the last

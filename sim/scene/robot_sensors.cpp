@@ -21,7 +21,7 @@ class SensorsReader {
 
   RobotSensors Read(const YamlNode& root) const {
     root.ExpectKeys({"cameras", "stereo_pairs", "microphone_array", "force_torque", "tactile_pads",
-                     "gripper", "description"});
+                     "tactile_array", "gripper", "description"});
     RobotSensors s;
     s.file = root.file();
     if (auto cameras = root.Find("cameras")) {
@@ -73,6 +73,7 @@ class SensorsReader {
     if (auto pads = root.Find("tactile_pads")) {
       for (const YamlNode& pad : pads->Elements()) s.tactile_pads.push_back(Link(pad));
     }
+    if (auto array = root.Find("tactile_array")) s.tactile_array = ReadTactileArray(*array);
     if (auto gripper = root.Find("gripper")) {
       gripper->ExpectKeys({"name", "finger_joints"});
       s.gripper = gripper->Get("name").AsString();
@@ -89,6 +90,29 @@ class SensorsReader {
   }
 
  private:
+  static TactileArraySpec ReadTactileArray(const YamlNode& node) {
+    node.ExpectKeys({"taxels", "pitch_m", "spread_m", "noise_N", "min_force_N", "accuracy_m"});
+    TactileArraySpec t;
+    if (auto taxels = node.Find("taxels")) {
+      const std::vector<YamlNode> n = taxels->Elements();
+      if (n.size() != 2) taxels->Fail("expected [columns, rows]");
+      for (const YamlNode& k : n) {
+        if (k.AsInt() < 1 || k.AsInt() > 1000) k.Fail("expected 1 to 1000 taxels");
+      }
+      t.columns = static_cast<int>(n[0].AsInt());
+      t.rows = static_cast<int>(n[1].AsInt());
+    }
+    auto read = [&](const char* key, double lo, double hi, const char* unit, double* out) {
+      if (auto v = node.Find(key)) *out = v->AsDoubleIn(lo, hi, unit);
+    };
+    read("pitch_m", 1e-4, 0.1, "m", &t.pitch_m);
+    read("spread_m", 1e-5, 0.05, "m", &t.spread_m);
+    read("noise_N", 0.0, 100.0, "N", &t.noise_N);
+    read("min_force_N", 1e-3, 1000.0, "N", &t.min_force_N);
+    read("accuracy_m", 1e-6, 0.1, "m", &t.accuracy_m);
+    return t;
+  }
+
   std::string Link(const YamlNode& node) const { return Link(node, node.AsString()); }
   std::string Link(const YamlNode& at, const std::string& name) const {
     if (std::find(links_.begin(), links_.end(), name) == links_.end()) {

@@ -8,6 +8,7 @@
 
 #include "common/robot_description.h"
 #include "common/yaml_node.h"
+#include "sim/sensors/tactile_array_spec.h"
 
 namespace kitchensim::sim {
 
@@ -24,6 +25,9 @@ namespace kitchensim::sim {
 ///   force_torque: {link: hand, frame: wrist_ft}           link whose fixed joint to its parent
 ///                                   measures the wrench, and the link it is expressed in
 ///   tactile_pads: [left_pad, right_pad]                   links that feel contact
+///   tactile_array: {taxels: [5, 8], pitch_m: 0.0034, ...}  the pads' taxel arrays
+///                                   (sim/sensors/tactile_array_spec.h); default: no array, the
+///                                   pads feel force and slip only
 ///   gripper: {name: gripper, finger_joints: [left_finger_joint, right_finger_joint]}
 ///
 /// The sensor names faults and task resources use are the camera names, the microphone array's
@@ -37,7 +41,8 @@ struct RobotSensors {
   std::string force_torque_link;                         ///< empty: none
   std::string force_torque_frame;
   std::vector<std::string> tactile_pads;
-  std::string gripper;  ///< empty: none
+  std::optional<TactileArraySpec> tactile_array;  ///< each pad's; none: force and slip only
+  std::string gripper;                            ///< empty: none
   std::vector<std::string> finger_joints;
 };
 

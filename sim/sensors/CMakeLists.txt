@@ -1,1 +1,1 @@
-target_sources(kitchensim_sim PRIVATE camera_calibration_error.cpp sensor_suite.cpp)
+target_sources(kitchensim_sim PRIVATE camera_calibration_error.cpp sensor_suite.cpp tactile_array.cpp)

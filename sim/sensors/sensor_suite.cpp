@@ -4,6 +4,7 @@
 
 #include "common/input_error.h"
 #include "sim/sensors/camera_calibration_error.h"
+#include "sim/sensors/tactile_array.h"
 
 namespace kitchensim::sim {
 
@@ -14,7 +15,8 @@ SensorSuite::SensorSuite(SensorSuiteSpec spec, const PhysicsWorld& world,
       robot_(robot),
       geometry_(std::make_shared<const RenderGeometry>(world.scene())),
       renderer_(geometry_),
-      force_noise_(DeriveSeed(seed, "force_torque")) {
+      force_noise_(DeriveSeed(seed, "force_torque")),
+      tactile_noise_(DeriveSeed(seed, "tactile")) {
   for (const CameraSpec& c : spec_.cameras) {
     const auto mount = world.scene().Find(c.mount);
     if (!mount) {
@@ -73,6 +75,11 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
     s.pad_touch_N = std::max(s.pad_touch_N, p.normal_force_N);
     s.slip_mps = std::max(s.slip_mps, p.slip_mps);
   }
+  if (spec_.tactile && pads.size() == 2) {
+    s.p_W_pressure = PressureCentre(pads);
+    // the two pads' errors are not independent (one object, one contact geometry)
+    s.pressure_accuracy_m = spec_.tactile->accuracy_m;
+  }
   const Wrench wrench = robot_.ForceTorque();
   const std::optional<Eigen::Isometry3d> X_WS = robot_.ForceTorqueFramePose();
   const Eigen::Matrix3d R_WS = X_WS ? Eigen::Matrix3d(X_WS->linear()) : Eigen::Matrix3d::Identity();
@@ -83,6 +90,27 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
   s.f_W = R_WS * (wrench.force_S + noise);
   s.microphones_up = spec_.microphones.empty() || !faults.IsDown(spec_.microphones, t_s);
   return s;
+}
+
+std::optional<Eigen::Vector3d> SensorSuite::PressureCentre(const std::vector<PadReading>& pads) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  bool both = true;
+  for (const PadReading& pad : pads) {
+    const TactileReading r = ReadTactileArray(*spec_.tactile, pad.contacts, tactile_noise_);
+    if (!r.centre_P) {
+      both = false;
+      continue;
+    }
+    // the centre lies on the pad's surface: the contacts' mean height over the pad frame
+    double z = 0.0, f = 0.0;
+    for (const PadContact& c : pad.contacts) {
+      z += c.normal_force_N * c.p_P.z();
+      f += c.normal_force_N;
+    }
+    sum += pad.X_WP * Eigen::Vector3d(r.centre_P->x(), r.centre_P->y(), f > 0 ? z / f : 0.0);
+  }
+  if (!both) return std::nullopt;
+  return 0.5 * sum;
 }
 
 bool SensorSuite::RenderAgain(int index, CameraFrame* frame, const cv::Rect& window) {

@@ -13,15 +13,17 @@
 #include "sim/render/camera_sensor.h"
 #include "sim/render/renderer.h"
 #include "sim/robot/robot_articulation.h"
+#include "sim/sensors/tactile_array_spec.h"
 
 namespace kitchensim::sim {
 
 /// Which sensors an episode samples, by the scenario's sensor names (the names faults use).
 struct SensorSuiteSpec {
-  std::vector<CameraSpec> cameras;  ///< each renders at its own rate
-  std::string force_torque;         ///< the wrist force-torque sensor; empty: none
-  double force_noise_N = 0.2;       ///< its 1-sigma noise per axis [N]
-  std::string microphones;          ///< the microphone array; empty: none
+  std::vector<CameraSpec> cameras;          ///< each renders at its own rate
+  std::string force_torque;                 ///< the wrist force-torque sensor; empty: none
+  double force_noise_N = 0.2;               ///< its 1-sigma noise per axis [N]
+  std::string microphones;                  ///< the microphone array; empty: none
+  std::optional<TactileArraySpec> tactile;  ///< the pads' taxel arrays; none: force and slip only
 };
 
 /// What the sensors delivered at one control tick: raw data, the sense stage's output.
@@ -39,6 +41,12 @@ struct SensorSample {
   double pad_force_N = 0.0;  ///< the smaller of the pads' normal forces [N]
   double pad_touch_N = 0.0;  ///< the larger of the pads' normal forces: a pad touching anything [N]
   double slip_mps = 0.0;     ///< the larger of the pads' slip speeds [m/s]
+  /// Where the object between the pads sits: the midpoint of the two pads' centres of pressure
+  /// (their taxel arrays), world frame, through the robot's kinematics; none unless both pads'
+  /// arrays report a centre. Its 1-sigma error per axis: `pressure_accuracy_m` (the arrays'
+  /// accuracy_m).
+  std::optional<Eigen::Vector3d> p_W_pressure;
+  double pressure_accuracy_m = 0.0;
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame, with
                                                   ///< the sensor's noise [N]
   bool force_torque_up = true;
@@ -52,7 +60,7 @@ struct SensorSample {
 class SensorSuite {
  public:
   /// @param seed the episode seed: camera noise derives from it by camera name and frame, the
-  ///        force-torque noise from the stream "force_torque".
+  ///        force-torque noise from the stream "force_torque", the taxels' from "tactile".
   SensorSuite(SensorSuiteSpec spec, const PhysicsWorld& world, const RobotArticulation& robot,
               std::uint64_t seed);
   ~SensorSuite();
@@ -83,6 +91,8 @@ class SensorSuite {
   std::uint64_t frames_rendered_again() const;
 
  private:
+  std::optional<Eigen::Vector3d> PressureCentre(const std::vector<PadReading>& pads);
+
   SensorSuiteSpec spec_;
   const PhysicsWorld& world_;
   const RobotArticulation& robot_;
@@ -94,6 +104,7 @@ class SensorSuite {
   // per camera: the index of the newest frame taken at the latest Sample(), -1 for none
   std::vector<long long> taken_now_;
   RandomStream force_noise_;
+  RandomStream tactile_noise_;
   long rays_cast_ = 0;
 };
 

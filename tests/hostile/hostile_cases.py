@@ -404,6 +404,10 @@ sensors("duplicate_key", "tactile_pads: [a]\ntactile_pads: [a]\n", 2, "duplicate
 sensors("unknown_key", "tactile_pads: [a]\nnose: [a]\n", 2, "unknown key")
 sensors("stereo_same_camera", "cameras:\n  a: {}\nstereo_pairs: [[a, a]]\n", 3, "two different")
 sensors("stereo_unknown_camera", "cameras:\n  a: {}\nstereo_pairs: [[a, b]]\n", 3, "'b'")
+sensors("tactile_no_taxels", "tactile_array: {taxels: [0, 8]}\n", 1, "1 to 1000 taxels")
+sensors("tactile_one_dimension", "tactile_array: {taxels: [5]}\n", 1, "[columns, rows]")
+sensors("tactile_pitch_km", "tactile_array: {pitch_m: 1000}\n", 1, "pitch_m")
+sensors("tactile_unknown_key", "tactile_array: {pitch: 0.003}\n", 1, "unknown key")
 sensors("finger_not_a_joint", "gripper: {name: g, finger_joints: [a]}\n", 1, "joint")
 sensors("deep", "cameras: " + "[" * 5000 + "\n", 1, "nesting")
 case("scene_too_large", "scene", scene_command(), files={"scene.yaml": FLOOR + "#" * (17 << 20)},

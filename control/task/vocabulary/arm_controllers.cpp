@@ -240,11 +240,13 @@ class TransportRun : public MotionRun {
     c.X_WD = b.X_WE_hold;
     c.X_WD.linear() = TopDownGraspRotation();
     const double carry_z = spec.surface_z_m + spec.carry_height_m;
+    // the tcp above B such that the object, as it sits in the hand, is above B
+    const Eigen::Vector3d p_W_tcp = b.held.TcpFor(b.p_W_place, c.X_WD.linear());
     if (p_WE.z() < carry_z - p_.lift_tolerance_m &&
-        (p_WE - b.p_W_place).head<2>().norm() > p_.place_radius_m) {
+        (p_WE - p_W_tcp).head<2>().norm() > p_.place_radius_m) {
       c.X_WD.translation() = Eigen::Vector3d(p_WE.x(), p_WE.y(), carry_z);  // lift first
     } else {
-      c.X_WD.translation() = Eigen::Vector3d(b.p_W_place.x(), b.p_W_place.y(), carry_z);
+      c.X_WD.translation() = Eigen::Vector3d(p_W_tcp.x(), p_W_tcp.y(), carry_z);
     }
     c.look_at = b.p_W_place;
     c.speed_fraction = p_.speed_fraction;

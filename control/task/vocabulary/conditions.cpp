@@ -149,7 +149,7 @@ void RegisterHandConditions(Vocabulary& v) {
       });
   Schema<Parameters> at_place;
   at_place.Number("tolerance_m", "", "m", 0.0, 1.0,
-                  "the tcp is this near the carrying height above the place",
+                  "the held object is this near the carrying height above the place",
                   &Parameters::tolerance_m);
   Add(v, "at_place", "the held object is above the place at the carrying height", at_place,
       [](const Parameters& p, const TickContext& tick, const PlaceContext&) {
@@ -157,7 +157,8 @@ void RegisterHandConditions(Vocabulary& v) {
         const TaskSpec& spec = tick.model.spec();
         const Eigen::Vector3d above(tick.belief.p_W_place.x(), tick.belief.p_W_place.y(),
                                     spec.surface_z_m + spec.carry_height_m);
-        return (tick.p_WE() - above).norm() < p.tolerance_m;
+        const Eigen::Vector3d p_W_tcp = tick.belief.held.TcpFor(above, TopDownGraspRotation());
+        return (tick.p_WE() - p_W_tcp).norm() < p.tolerance_m;
       });
   Add(v, "released", "a put-down has let go of the object and the gripper is open", {},
       [](const Parameters&, const TickContext& tick, const PlaceContext&) {

@@ -188,8 +188,10 @@ class PutDownRun : public MotionRun {
     if (b.released) {
       c.X_WD = b.X_WE_hold;
     } else {
+      // the tcp where the object, as it sits in the hand, comes down on B
+      const Eigen::Vector3d p_W_tcp = b.held.TcpFor(b.p_W_place, c.X_WD.linear());
       c.X_WD.translation() = Eigen::Vector3d(
-          b.p_W_place.x(), b.p_W_place.y(),
+          p_W_tcp.x(), p_W_tcp.y(),
           std::max(put_z - p_.undershoot_m, p_WE.z() - p_.approach_speed_mps * p_.lead_s));
     }
     c.look_at = b.p_W_place;

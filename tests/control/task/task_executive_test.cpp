@@ -139,6 +139,48 @@ TEST(TaskExecutiveTest, TheGraspClosesAtTheTargetsGraspPose) {
   EXPECT_LT(tcp_error_m(), 0.4 * at_entry_m);
 }
 
+// The pads feel the can 5 mm along them from where the grasp believed it (a head camera's
+// calibration error): the transport carries the tcp 5 mm the other way, so that the can, not
+// the tcp, comes over B (and the put-down lowers it there: the same HeldObjectEstimate::TcpFor).
+// The gripper and pads are emulated: the fingers stop on the can when told to close and the
+// pads report their centre of pressure (0.3 mm) where the can sits in the hand.
+TEST(TaskExecutiveTest, TheCanIsCarriedOverBWhereThePadsFeelItInTheHand) {
+  const Eigen::Vector3d along_W = TopDownGraspRotation().col(0);
+  std::vector<Eigen::Vector3d> carried_tcp;
+  double vision_var = 0.0;  // the target estimate's variance when the fingers closed [m^2]
+  for (const double offset_m : {0.0, 0.005}) {
+    const Shipped s;
+    TaskExecutive executive = s.Executive();
+    TaskObservation o = HeadSeesTheCan(s);
+    double carrying_s = 0.0;
+    for (int tick = 0; tick < 2000 && carrying_s < 4.0; ++tick) {
+      o.time_s = tick * 0.01;
+      const TaskCommand cmd = executive.Tick(o, 0.01);
+      o.q = cmd.q;
+      const bool closed = cmd.gripper_width_m < 0.05;
+      o.gripper_width_m = closed ? s.model.spec().object_width_m : 0.08;
+      o.pad_force_N = o.pad_touch_N = closed ? cmd.gripper_force_N : 0.0;
+      o.p_W_pressure.reset();
+      if (closed) o.p_W_pressure = s.Tcp(o) + offset_m * along_W;
+      o.pressure_accuracy_m = 0.0003;
+      if (executive.process_skill(0) == "transport") carrying_s += 0.01;
+      if (executive.process_skill(0) == "grasp_tactile") {
+        vision_var = executive.belief().target.variance_m2();
+      }
+    }
+    ASSERT_GE(carrying_s, 4.0) << "offset " << offset_m << ": the transport did not begin";
+    EXPECT_NEAR(s.Tcp(o).z(), s.model.spec().surface_z_m + s.model.spec().carry_height_m, 1e-3);
+    carried_tcp.push_back(s.Tcp(o));
+  }
+  const Eigen::Vector3d shift = carried_tcp[1] - carried_tcp[0];
+  // the can's 5 mm, less the head camera's share in the fusion (its estimate, 0.6 mm here,
+  // against the pads' 0.3 mm)
+  const double pads_share = vision_var / (vision_var + 0.0003 * 0.0003);
+  EXPECT_GT(pads_share, 0.5);
+  EXPECT_NEAR(shift.dot(-along_W), 0.005 * pads_share, 0.0003);
+  EXPECT_NEAR((shift + shift.dot(-along_W) * along_W).head<2>().norm(), 0.0, 0.0005);
+}
+
 // An approach that lands the open finger on the object: the knock is the robot's own (ranking
 // family seed 13594435550401395188, where it started a 9 s search and the task ran out of time).
 // The pad feels it only at the tick after the sound's onset; heard 60 ms later from the hand's
