@@ -134,15 +134,33 @@ std::vector<std::int64_t> PendingEpisodes(const SweepSpec& spec, const SweepOpti
   return pending;
 }
 
-}  // namespace
-
-SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
+// --shard K/N: this shard runs episodes K, K + N, ...
+void CheckShard(const SweepOptions& options) {
   if (options.shard_count < 1 || options.shard_index < 0 ||
       options.shard_index >= options.shard_count) {
     throw InputError("<command line>", 0, "--shard",
                      "expected K/N with 0 <= K < N, found " + std::to_string(options.shard_index) +
                          "/" + std::to_string(options.shard_count));
   }
+}
+
+// An episode's scenario with its draws, or why its draws make no valid scenario (the episode
+// then fails with that reason and the sweep goes on).
+std::optional<Scenario> InstantiateEpisode(const ScenarioTemplate& scenario_template,
+                                           const SweepSpec& spec, const EpisodeDraw& draw,
+                                           sim::MeshCache& meshes, std::string* invalid) {
+  try {
+    return scenario_template.Instantiate(spec, draw.values, meshes);
+  } catch (const InputError& e) {
+    *invalid = std::string("invalid scenario: ") + e.what();
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
+  CheckShard(options);
   // the base scenario, loaded once; its scene is shared read-only by every episode
   sim::MeshCache meshes;
   const ScenarioTemplate scenario_template(spec.scenario, meshes);
@@ -177,13 +195,9 @@ SweepReport RunSweep(const SweepSpec& spec, const SweepOptions& options) {
       for (std::size_t i = next++; i < pending.size() && !stop; i = next++) {
         const EpisodeDraw draw = DrawEpisode(spec, pending[i]);
         // one scenario per episode, shared by its policies: paired on the same draws
-        std::optional<Scenario> scenario;
         std::string invalid;
-        try {
-          scenario = scenario_template.Instantiate(spec, draw.values, meshes);
-        } catch (const InputError& e) {
-          invalid = std::string("invalid scenario: ") + e.what();
-        }
+        const std::optional<Scenario> scenario =
+            InstantiateEpisode(scenario_template, spec, draw, meshes, &invalid);
         for (const std::string& policy : spec.policies) {
           if (stop) break;
           if (done.count({draw.index, policy})) continue;

@@ -33,6 +33,35 @@ void ResolvedRateController::Reset(const Eigen::VectorXd& qdot) {
   previous_ = qdot;
 }
 
+void ResolvedRateController::ApplyLimits(const Eigen::VectorXd& q, double dt,
+                                         Eigen::VectorXd& dq) const {
+  const std::vector<int>& idx = chain_.position_indices;
+  const int n = static_cast<int>(idx.size());
+  // one common scale for each limit keeps the tip moving in the commanded direction
+  double scale = 1.0;
+  for (int k = 0; k < n; ++k) {
+    const double limit = options_.velocity_limits[idx[k]];
+    if (std::abs(dq[k]) * scale > limit) scale = limit / std::abs(dq[k]);
+  }
+  dq *= scale;
+  Eigen::VectorXd previous(n);
+  for (int k = 0; k < n; ++k) previous[k] = previous_[idx[k]];
+  Eigen::VectorXd change = dq - previous;
+  double change_scale = 1.0;
+  for (int k = 0; k < n; ++k) {
+    const double limit = options_.acceleration_limits[idx[k]] * dt;
+    if (std::abs(change[k]) * change_scale > limit) change_scale = limit / std::abs(change[k]);
+  }
+  dq = previous + change_scale * change;
+  // never step past a position limit within this tick
+  const Eigen::VectorXd& lower = model_.lower_limits();
+  const Eigen::VectorXd& upper = model_.upper_limits();
+  for (int k = 0; k < n; ++k) {
+    const int i = idx[k];
+    dq[k] = std::clamp(dq[k], (lower[i] - q[i]) / dt, (upper[i] - q[i]) / dt);
+  }
+}
+
 Eigen::VectorXd ResolvedRateController::Step(const Eigen::VectorXd& q,
                                              const Eigen::Isometry3d& X_AD, const Vector6d& V_AD_ff,
                                              double dt) {
@@ -92,29 +121,7 @@ Eigen::VectorXd ResolvedRateController::Step(const Eigen::VectorXd& q,
     dq += pull - J.transpose() * (M * (J * pull));
   }
 
-  // one common scale for each limit keeps the tip moving in the commanded direction
-  double scale = 1.0;
-  for (int k = 0; k < n; ++k) {
-    const double limit = options_.velocity_limits[idx[k]];
-    if (std::abs(dq[k]) * scale > limit) scale = limit / std::abs(dq[k]);
-  }
-  dq *= scale;
-  Eigen::VectorXd previous(n);
-  for (int k = 0; k < n; ++k) previous[k] = previous_[idx[k]];
-  Eigen::VectorXd change = dq - previous;
-  double change_scale = 1.0;
-  for (int k = 0; k < n; ++k) {
-    const double limit = options_.acceleration_limits[idx[k]] * dt;
-    if (std::abs(change[k]) * change_scale > limit) change_scale = limit / std::abs(change[k]);
-  }
-  dq = previous + change_scale * change;
-  // never step past a position limit within this tick
-  const Eigen::VectorXd& lower = model_.lower_limits();
-  const Eigen::VectorXd& upper = model_.upper_limits();
-  for (int k = 0; k < n; ++k) {
-    const int i = idx[k];
-    dq[k] = std::clamp(dq[k], (lower[i] - q[i]) / dt, (upper[i] - q[i]) / dt);
-  }
+  ApplyLimits(q, dt, dq);
 
   Eigen::VectorXd qdot = Eigen::VectorXd::Zero(model_.num_positions());
   for (int k = 0; k < n; ++k) qdot[idx[k]] = dq[k];

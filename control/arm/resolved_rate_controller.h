@@ -65,6 +65,10 @@ class ResolvedRateController {
   const KinematicChain& chain() const { return chain_; }
 
  private:
+  /// The chain's step dq within the joints' velocity limits (one common scale, so that the tip
+  /// keeps the commanded direction), their acceleration limits from the last step, and short of
+  /// their position limits within dt.
+  void ApplyLimits(const Eigen::VectorXd& q, double dt, Eigen::VectorXd& dq) const;
   const KinematicModel& model_;
   KinematicChain chain_;
   ResolvedRateOptions options_;
