@@ -453,6 +453,7 @@ control::TaskObservation PerceptionStage::Perceive(const sim::SensorSample& samp
   o.slip_mps = sample.slip_mps;
   o.p_W_pressure = sample.p_W_pressure;
   o.pressure_accuracy_m = sample.pressure_accuracy_m;
+  o.p_W_touch = sample.p_W_touch;
   o.f_W = sample.f_W;
   o.force_torque_up = sample.force_torque_up;
   return o;

@@ -16,8 +16,11 @@ hybrid_motion:
   controller: cartesian_servo
   control_frame: W
   # a funnel over the object: the tcp descends from hover_m as it comes within
-  # funnel_width_m + funnel_start_m of the object's axis
-  set_points: {hover_m: 0.25, funnel_start_m: 0.005, funnel_width_m: 0.03}
+  # funnel_width_m + funnel_start_m of the object's axis; an open finger whose pad feels 8 N
+  # (the gripper's contact force) has come down on the object's rim: the tcp rises 1 cm until
+  # it is free and the target moves 3 mm toward that finger
+  set_points: {hover_m: 0.25, funnel_start_m: 0.005, funnel_width_m: 0.03,
+               finger_guard_n: 8.0, finger_step_m: 0.003, finger_lift_m: 0.01}
   # v = max(E, min_speed_fraction) * max_speed_mps: slower when the measurement is poor
   # the target is every fresh estimate fused by its spread (control/task/target_estimate.h):
   # the object may creep target_drift_mps; target_restart_count measurements in a row

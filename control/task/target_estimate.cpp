@@ -17,6 +17,7 @@ double TargetEstimate::variance_m2() const {
 
 void TargetEstimate::Reset(const Eigen::Vector3d& p_W) {
   p_W_ = p_W;
+  felt_W_.setZero();
   known_ = false;
   time_s_ = -std::numeric_limits<double>::infinity();
   fused_s_.clear();
@@ -25,6 +26,7 @@ void TargetEstimate::Reset(const Eigen::Vector3d& p_W) {
 
 void TargetEstimate::Restart(int camera, const Eigen::Vector3d& p_WO, double r, double s) {
   p_W_ = p_WO;
+  felt_W_.setZero();
   known_ = true;
   random_m2_ = r;
   std::fill(systematic_m_.begin(), systematic_m_.end(), 0.0);

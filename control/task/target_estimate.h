@@ -48,8 +48,9 @@ class TargetEstimate {
  public:
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-  /// Where the target is, NaN while unknown [m, world].
-  const Eigen::Vector3d& p_W() const { return p_W_; }
+  /// Where the target is, NaN while unknown [m, world]: the measurements' estimate moved by
+  /// what touch has felt (Shift).
+  Eigen::Vector3d p_W() const { return p_W_ + felt_W_; }
   /// The estimate's variance per axis, V [m^2]; infinite for a prior that any measurement
   /// replaces.
   double variance_m2() const;
@@ -65,14 +66,19 @@ class TargetEstimate {
   /// arrives). Returns whether it was fused.
   bool Fuse(int camera, const Eigen::Vector3d& p_WO, double sigma_m, double systematic_m,
             double time_s, const TargetFusion& fusion);
+  /// Touch found the target off (an open finger that landed on it): p_W() moves by d_W. The
+  /// measurements go on being fused and gated as they come, since the shift corrects the error
+  /// they share; it ends when the estimate restarts or is reset.
+  void Shift(const Eigen::Vector3d& d_W) { felt_W_ += d_W; }
 
  private:
   /// Replace the estimate by camera `camera`'s measurement (errors: r random variance, s
   /// systematic 1-sigma): the object moved, or nothing was known.
   void Restart(int camera, const Eigen::Vector3d& p_WO, double r, double s);
 
-  Eigen::Vector3d p_W_ = Eigen::Vector3d::Constant(kNaN);
-  bool known_ = false;      ///< whether p_W_ comes from measurements
+  Eigen::Vector3d p_W_ = Eigen::Vector3d::Constant(kNaN);  ///< the measurements' estimate
+  Eigen::Vector3d felt_W_ = Eigen::Vector3d::Zero();       ///< touch's correction of it
+  bool known_ = false;                                     ///< whether p_W_ comes from measurements
   double random_m2_ = 0.0;  ///< R: the random share of the variance, the drift's included [m^2]
   std::vector<double> systematic_m_;  ///< A_c per camera [m]
   double time_s_ = -std::numeric_limits<double>::infinity();

@@ -91,7 +91,10 @@ struct TaskObservation {
   /// Where the object between the pads sits by their tactile arrays (the midpoint of their
   /// centres of pressure), world frame; none without arrays or unless both pads feel it.
   std::optional<Eigen::Vector3d> p_W_pressure;
-  double pressure_accuracy_m = 0.0;               ///< its 1-sigma error per axis [m]
+  double pressure_accuracy_m = 0.0;  ///< its 1-sigma error per axis [m]
+  /// Where the pad pressed hardest feels its contact (its array's centre of pressure), world
+  /// frame; none without arrays or contact.
+  std::optional<Eigen::Vector3d> p_W_touch;
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame [N]
   bool force_torque_up = true;
 };

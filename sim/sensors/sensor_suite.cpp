@@ -76,9 +76,7 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
     s.slip_mps = std::max(s.slip_mps, p.slip_mps);
   }
   if (spec_.tactile && pads.size() == 2) {
-    s.p_W_pressure = PressureCentre(pads);
-    // the two pads' errors are not independent (one object, one contact geometry)
-    s.pressure_accuracy_m = spec_.tactile->accuracy_m;
+    ReadTaxels(pads, s);
   }
   const Wrench wrench = robot_.ForceTorque();
   const std::optional<Eigen::Isometry3d> X_WS = robot_.ForceTorqueFramePose();
@@ -92,9 +90,10 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
   return s;
 }
 
-std::optional<Eigen::Vector3d> SensorSuite::PressureCentre(const std::vector<PadReading>& pads) {
+void SensorSuite::ReadTaxels(const std::vector<PadReading>& pads, SensorSample& s) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   bool both = true;
+  double hardest_N = 0.0;
   for (const PadReading& pad : pads) {
     const TactileReading r = ReadTactileArray(*spec_.tactile, pad.contacts, tactile_noise_);
     if (!r.centre_P) {
@@ -107,10 +106,17 @@ std::optional<Eigen::Vector3d> SensorSuite::PressureCentre(const std::vector<Pad
       z += c.normal_force_N * c.p_P.z();
       f += c.normal_force_N;
     }
-    sum += pad.X_WP * Eigen::Vector3d(r.centre_P->x(), r.centre_P->y(), f > 0 ? z / f : 0.0);
+    const Eigen::Vector3d p_W =
+        pad.X_WP * Eigen::Vector3d(r.centre_P->x(), r.centre_P->y(), f > 0 ? z / f : 0.0);
+    sum += p_W;
+    if (r.total_N > hardest_N) {
+      hardest_N = r.total_N;
+      s.p_W_touch = p_W;
+    }
   }
-  if (!both) return std::nullopt;
-  return 0.5 * sum;
+  if (both) s.p_W_pressure = 0.5 * sum;
+  // the two pads' errors are not independent (one object, one contact geometry)
+  s.pressure_accuracy_m = spec_.tactile->accuracy_m;
 }
 
 bool SensorSuite::RenderAgain(int index, CameraFrame* frame, const cv::Rect& window) {

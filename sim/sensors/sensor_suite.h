@@ -47,6 +47,9 @@ struct SensorSample {
   /// accuracy_m).
   std::optional<Eigen::Vector3d> p_W_pressure;
   double pressure_accuracy_m = 0.0;
+  /// The centre of pressure of the pad pressed hardest, world frame (a finger that lands on
+  /// something tells where); none without arrays or when no pad reports a centre.
+  std::optional<Eigen::Vector3d> p_W_touch;
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< wrist force on the tool, world frame, with
                                                   ///< the sensor's noise [N]
   bool force_torque_up = true;
@@ -91,7 +94,8 @@ class SensorSuite {
   std::uint64_t frames_rendered_again() const;
 
  private:
-  std::optional<Eigen::Vector3d> PressureCentre(const std::vector<PadReading>& pads);
+  // the pads' taxel arrays: p_W_pressure, p_W_touch and their accuracy
+  void ReadTaxels(const std::vector<PadReading>& pads, SensorSample& s);
 
   SensorSuiteSpec spec_;
   const PhysicsWorld& world_;

@@ -32,6 +32,9 @@ struct ServoParameters {
   double target_drift_mps = TargetFusion{}.drift_mps;
   double target_gate_sigma = TargetFusion{}.gate_sigma;
   int target_restart_count = TargetFusion{}.restart_count;
+  double finger_guard_n = 8.0;
+  double finger_step_m = 0.003;
+  double finger_lift_m = 0.01;
 };
 
 Schema<ServoParameters> ServoSchema() {
@@ -55,7 +58,18 @@ Schema<ServoParameters> ServoSchema() {
       .Number("funnel_width_m", "set_points", "m", 1e-4, 2.0,
               "... and is at the full hover height this much farther out (a funnel: the fingers "
               "never sweep into the object from the side)",
-              &ServoParameters::funnel_width_m);
+              &ServoParameters::funnel_width_m)
+      .Number("finger_guard_n", "set_points", "N", 0.01, 1000.0,
+              "an open finger's pad pressed this hard has landed on the object: the tcp stops "
+              "descending",
+              &ServoParameters::finger_guard_n)
+      .Number("finger_step_m", "set_points", "m", 0.0, 0.05,
+              "... and the target moves this far toward that finger (the object is on its side "
+              "of where it was believed)",
+              &ServoParameters::finger_step_m)
+      .Number("finger_lift_m", "set_points", "m", 0.0, 0.1,
+              "... while the tcp rises this far above where it is until the finger is free",
+              &ServoParameters::finger_lift_m);
   internal::AddTargetFusionKeys(s);
   return s;
 }
@@ -70,7 +84,8 @@ class ServoRun : public MotionRun {
     c.position_gain = p_.position_gain;
     c.orientation_gain = p_.orientation_gain;
     internal::FuseSkillSighting(tick, place, internal::FusionOf(p_));
-    const Eigen::Vector3d& p_W_target = b.target.p_W();
+    const bool landed = FingerLanded(tick);
+    const Eigen::Vector3d p_W_target = b.target.p_W();
     if (IsFinite(p_W_target)) {
       const Eigen::Isometry3d X_WG = tick.model.GraspPose(p_W_target);
       const double e_xy = (tick.p_WE() - X_WG.translation()).head<2>().norm();
@@ -81,6 +96,10 @@ class ServoRun : public MotionRun {
       if (tick.gripper.state() != GripperState::kOpen) {
         c.X_WD.translation().z() = X_WG.translation().z() + p_.hover_m;
       }
+      if (landed) {
+        c.X_WD.translation().z() =
+            std::max(c.X_WD.translation().z(), tick.p_WE().z() + p_.finger_lift_m);
+      }
       c.look_at = p_W_target;
     }
     const double E = SkillEfficiency(tick, place);
@@ -90,7 +109,24 @@ class ServoRun : public MotionRun {
   }
 
  private:
+  // Whether an open finger presses on something (the approach came down on the object's rim: the
+  // target is off by more than the fingers' clearance). As it lands, the target moves toward
+  // that finger's side by finger_step_m, once per landing.
+  bool FingerLanded(TickContext& tick) {
+    const TaskObservation& o = tick.observation;
+    const bool landed = tick.gripper.state() == GripperState::kOpen &&
+                        o.pad_touch_N >= p_.finger_guard_n && o.p_W_touch.has_value();
+    if (landed && !landed_ && IsFinite(tick.belief.target.p_W())) {
+      Eigen::Vector3d d = *o.p_W_touch - tick.p_WE();
+      d.z() = 0.0;
+      if (d.norm() > 1e-6) tick.belief.target.Shift(p_.finger_step_m * d.normalized());
+    }
+    landed_ = landed;
+    return landed;
+  }
+
   ServoParameters p_;
+  bool landed_ = false;
 };
 
 class Servo : public MotionController {

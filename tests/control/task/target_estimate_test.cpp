@@ -180,5 +180,26 @@ TEST(TargetEstimateTest, APriorGivesWayToTheFirstMeasurement) {
   EXPECT_FALSE(t.Fuse(-1, p, 0.001, 0.0, 4.0, kNoDrift));
 }
 
+// Touch's correction (a finger that landed on the object) moves the estimate and stays while
+// the same camera goes on measuring with its bias; the object moving (a restart) or a reset
+// ends it.
+TEST(TargetEstimateTest, ATouchShiftOutlastsTheCamerasFramesUntilTheTargetRestarts) {
+  TargetEstimate t;
+  const Eigen::Vector3d seen(0.720, 0.089, 0.961);
+  ASSERT_TRUE(t.Fuse(kHead, seen, 0.001, 0.003, 1.0, kNoDrift));
+  t.Shift(Eigen::Vector3d(0.0, -0.003, 0.0));
+  EXPECT_NEAR(t.p_W().y(), 0.086, 1e-12);
+  for (int i = 1; i <= 10; ++i)
+    ASSERT_TRUE(t.Fuse(kHead, seen, 0.001, 0.003, 1.0 + 0.1 * i, kNoDrift));
+  EXPECT_NEAR(t.p_W().y(), 0.086, 1e-9);
+  // the object moved 5 cm: three measurements there restart the estimate, without the shift
+  const Eigen::Vector3d moved = seen + Eigen::Vector3d(0.05, 0.0, 0.0);
+  for (int i = 1; i <= 3; ++i) t.Fuse(kHead, moved, 0.001, 0.003, 3.0 + 0.1 * i, kNoDrift);
+  EXPECT_NEAR((t.p_W() - moved).norm(), 0.0, 1e-9);
+  t.Shift(Eigen::Vector3d(0.0, -0.003, 0.0));
+  t.Reset(seen);
+  EXPECT_NEAR((t.p_W() - seen).norm(), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace kitchensim::control

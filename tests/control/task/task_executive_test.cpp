@@ -181,6 +181,49 @@ TEST(TaskExecutiveTest, TheCanIsCarriedOverBWhereThePadsFeelItInTheHand) {
   EXPECT_NEAR((shift + shift.dot(-along_W) * along_W).head<2>().norm(), 0.0, 0.0005);
 }
 
+// The head camera's estimate is 9 mm off across the pads, more than the open fingers' 7 mm of
+// clearance: the finger on the can's side comes down on its rim (ranking family seed
+// 17846734347189887901 under head-only, where it was pushed 5 mm through its stop at 370 N).
+// Emulated: that finger's pad feels 30 N wherever the tcp is low enough and that far off. The
+// approach stops descending while it presses, moves the target 3 mm toward that finger per
+// landing, and grasps once the finger is clear.
+TEST(TaskExecutiveTest, AFingerThatLandsOnTheObjectsRimStopsTheDescentAndMovesTheTarget) {
+  const Shipped s;
+  TaskExecutive executive = s.Executive();
+  const Eigen::Vector3d seen = kCan + Eigen::Vector3d(0.0, 0.009, 0.0);
+  TaskObservation o = HeadSeesTheCan(s);
+  o.sightings[s.head] = Seen(seen, 0.4, 0.001);
+  const double rim_z = s.model.GraspPose(kCan).translation().z() + 0.03;
+  int landings = 0;
+  bool was_touching = false, grasped = false;
+  double z_at_landing = 0.0, lowest_while_touching = 1e9;
+  for (int tick = 0; tick < 2000 && !grasped; ++tick) {
+    o.time_s = tick * 0.01;
+    o.q = executive.Tick(o, 0.01).q;
+    const Eigen::Vector3d tcp = s.Tcp(o);
+    // the -y finger's inner face 4 cm beside the tcp, the can's side 3.3 cm beside its axis
+    const bool touching = tcp.z() < rim_z && tcp.y() - 0.04 > kCan.y() - 0.033;
+    o.pad_touch_N = touching ? 30.0 : 0.0;
+    o.p_W_touch.reset();
+    if (touching) o.p_W_touch = tcp - Eigen::Vector3d(0.0, 0.04, 0.0);
+    if (touching && !was_touching) {
+      ++landings;
+      z_at_landing = tcp.z();
+    }
+    if (touching) lowest_while_touching = std::min(lowest_while_touching, tcp.z());
+    was_touching = touching;
+    grasped = executive.process_skill(0) == "grasp_tactile";
+  }
+  ASSERT_TRUE(grasped) << "the approach did not reach the can";
+  EXPECT_GE(landings, 1);
+  // the tcp comes to a stop within a tick or two of the landing (its speed, 1 to 5 cm/s here)
+  EXPECT_GT(lowest_while_touching, z_at_landing - 0.002);
+  // 3 mm per landing, toward the finger: the target within the clearance of the can
+  const double target_y = executive.belief().target.p_W().y();
+  EXPECT_NEAR(target_y, seen.y() - 0.003 * landings, 1e-9);
+  EXPECT_LT(target_y - kCan.y(), 0.007);
+}
+
 // An approach that lands the open finger on the object: the knock is the robot's own (ranking
 // family seed 13594435550401395188, where it started a 9 s search and the task ran out of time).
 // The pad feels it only at the tick after the sound's onset; heard 60 ms later from the hand's
