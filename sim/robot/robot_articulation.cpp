@@ -520,6 +520,7 @@ std::vector<PadReading> RobotArticulation::Pads() const {
       }
       const auto* pad_collider = btMultiBodyLinkCollider::upcast(pad);
       out[p].X_WP = MultiBodyLinkPose(*pad_collider->m_multiBody, pad_collider->m_link);
+      const Eigen::Isometry3d X_PW = out[p].X_WP.inverse();
       for (int c = 0; c < manifold->getNumContacts(); ++c) {
         const btManifoldPoint& pt = manifold->getContactPoint(c);
         const double f = pt.getAppliedImpulse() / dt;
@@ -530,7 +531,7 @@ std::vector<PadReading> RobotArticulation::Pads() const {
         const Eigen::Vector3d dv = m.PointVelocity(other, x) - m.PointVelocity(pad, x);
         const Eigen::Vector3d tangential = dv - dv.dot(n) * n;
         out[p].normal_force_N += f;
-        out[p].contacts.push_back({out[p].X_WP.inverse() * x, f});
+        out[p].contacts.push_back({X_PW * x, f});
         slip_weighted += f * tangential.norm();
         by_node[m.NodeOfCollider(other)] += f;
       }
