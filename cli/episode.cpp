@@ -166,6 +166,7 @@ class Episode {
   long window_frames() const { return task_ ? task_->perception().window_frames() : 0; }
   long window_fallbacks() const { return task_ ? task_->perception().window_fallbacks() : 0; }
   long cone_windows() const { return task_ ? task_->perception().cone_windows() : 0; }
+  long partial_rights() const { return task_ ? task_->perception().partial_rights() : 0; }
 
   /// Physics substeps up to t: disturbances fire, contacts become impacts (and sounds), the
   /// robot's collisions are watched. False when the physics monitor found a fault (the episode
@@ -459,6 +460,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     profile->window_frames += episode.window_frames();
     profile->window_fallbacks += episode.window_fallbacks();
     profile->cone_windows += episode.cone_windows();
+    profile->partial_rights += episode.partial_rights();
   }
   return episode.summary();
 }

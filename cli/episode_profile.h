@@ -31,6 +31,8 @@ struct EpisodeProfile {
   /// expectation had an infinite radius), fallbacks included.
   long search_rays = 0;
   long cone_windows = 0;  ///< windows requested of searching cameras from that cone
+  /// whole left stereo frames whose right image was rendered in bands or not at all
+  long partial_rights = 0;
 };
 
 /// Adds the CPU time of its scope to `*seconds`; does nothing when `seconds` is null.

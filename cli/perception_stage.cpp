@@ -177,8 +177,13 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
     s.rendering = true;
     const Eigen::Vector3d p_C_expected = first->X_WC.inverse() * (expected.p_W - r.p_PO_W);
     const int left = r.cameras.front(), right = r.cameras.back();
-    const bool parts = first->window.size() != sensors_.spec().cameras[left].model.size() ||
-                       first->deferred || second->deferred;
+    const bool whole_left =
+        first->rendered &&
+        first->window == cv::Rect({0, 0}, sensors_.spec().cameras[left].model.size());
+    // a whole left image and a right one deferred: the right renders only the bands where
+    // partners of the left's detections can lie (RequestWindows)
+    const bool right_on_demand = r.stereo && right != left && whole_left && second->deferred;
+    const bool parts = !right_on_demand && (!whole_left || first->deferred || second->deferred);
     std::optional<perception::VisualEstimate> windowed;
     if (parts) {
       const std::optional<perception::ColourRange> colour =
@@ -196,11 +201,25 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
     // a whole frame always knows its colour range (a reference region clipped to the image)
     const perception::ColourRange colour =
         windowed ? perception::ColourRange{} : FrameColour(r, *first).value();
+    // the right image's parts that pairing reads, rendered in this tick
+    const cv::Size size = sensors_.spec().cameras[right].model.size();
+    const auto right_raw = [&](const cv::Rect& raw) {
+      if (!sensors_.RenderAgain(right, &*second, raw)) {
+        throw std::logic_error("PerceptionStage: the deferred frame of " + second->camera +
+                               " is not of the latest sample");
+      }
+      return perception::ImagePart{second->bgr, second->window.tl(), size};
+    };
     perception::VisualEstimate e =
         windowed ? *windowed
+        : right_on_demand
+            ? r.stereo->LocateInBands(first->bgr, right_raw, colour, first->time_s, p_C_expected)
         : r.stereo
             ? r.stereo->Locate(first->bgr, second->bgr, colour, first->time_s, p_C_expected)
             : r.mono->Locate(first->bgr, colour, object_.size_m, first->time_s, p_C_expected);
+    if (right_on_demand && (!second->rendered || second->window.size() != size)) {
+      ++partial_rights_;
+    }
     e.camera = id;
     const perception::CameraModel& model = r.stereo ? r.stereo->model().left : r.mono->model();
     Update(s, e, r.quality, link_up, first->X_WC, &model, expected, r.CalibrationSigma(e.p_CO),
@@ -406,7 +425,17 @@ void PerceptionStage::RequestWindows(const std::vector<char>& read,
       window = ConeWindow(*c, expected, pixel);
       if (window) ++cone_windows_;
     }
-    if (!window || window->empty()) continue;
+    // a whole frame: a pair's right image only if the left one has a detection to pair
+    const auto whole = [&] {
+      c->rectified_window = cv::Rect();
+      if (c->cameras.back() != left) {
+        sensors_.RequestFrame(c->cameras.back(), sim::FrameRequest::Deferred());
+      }
+    };
+    if (!window || window->empty()) {
+      whole();
+      continue;
+    }
     cv::Rect raw = *window;
     if (c->stereo) {
       c->rectified_window = *window;
@@ -414,7 +443,7 @@ void PerceptionStage::RequestWindows(const std::vector<char>& read,
     }
     // a window the size of the image is a full frame; an empty one finds nothing
     if (raw.empty() || raw == image) {
-      c->rectified_window = cv::Rect();
+      whole();
       continue;
     }
     c->raw_window = raw;

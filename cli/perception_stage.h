@@ -59,7 +59,10 @@ class PerceptionStage {
   /// illumination window touching an inner edge), the rest of the frame is rendered through the
   /// same path in the same tick and perceived whole: every measurement equals a full frame's,
   /// except features.illumination_image, which a window does not measure (NaN; control reads
-  /// illumination, the detection's surroundings, not it).
+  /// illumination, the detection's surroundings, not it). A stereo pair without a window
+  /// (searching, or no tracking window) takes its left image whole and defers its right one,
+  /// which renders only the epipolar bands of the left image's detections
+  /// (StereoLocalizer::LocateInBands: the same estimate as the whole images').
   /// @param read per resource of the task: its measurement may be read next tick.
   /// @param expected where the executive expects the object at its next tick.
   void RequestWindows(const std::vector<char>& read, const control::ExpectedObject& expected);
@@ -70,6 +73,9 @@ class PerceptionStage {
   long window_fallbacks() const { return window_fallbacks_; }
   /// Windows requested of searching cameras from the cone around a sound's direction.
   long cone_windows() const { return cone_windows_; }
+  /// Whole left frames of a stereo pair whose right image was rendered only in the epipolar
+  /// bands of the left detections, or not at all (the left had none).
+  long partial_rights() const { return partial_rights_; }
 
  private:
   struct CameraResource;
@@ -108,6 +114,7 @@ class PerceptionStage {
   long window_frames_ = 0;
   long window_fallbacks_ = 0;
   long cone_windows_ = 0;
+  long partial_rights_ = 0;
 };
 
 }  // namespace kitchensim::cli

@@ -88,6 +88,7 @@ void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::Sta
   state.counters["window_fallbacks"] = static_cast<double>(p.window_fallbacks);
   state.counters["search_rays"] = static_cast<double>(p.search_rays);
   state.counters["cone_windows"] = static_cast<double>(p.cone_windows);
+  state.counters["partial_rights"] = static_cast<double>(p.partial_rights);
 }
 
 // Runs `scenario` once per iteration and reports its stages.
@@ -205,6 +206,8 @@ int main(int argc, char** argv) {
               k("window_frames"), k("window_fallbacks"));
           std::printf("  %.2f M rays while searching after a sound, %.0f windows from its cone\n",
                       1e-6 * k("search_rays"), k("cone_windows"));
+          std::printf("  %.0f whole left stereo frames with the right one in epipolar bands only\n",
+                      k("partial_rights"));
         };
         std::printf(
             "\ndefault scenario, full sensing, one core, CPU time (medians of the "

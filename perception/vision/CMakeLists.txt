@@ -8,5 +8,6 @@ target_sources(kitchensim_perception PRIVATE
   palm_camera_localizer.cpp
   quality_monitor.cpp
   stereo_localizer.cpp
+  tile_bounds.cpp
   visual_estimate.cpp
 )

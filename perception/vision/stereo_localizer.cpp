@@ -48,6 +48,10 @@ StereoLocalizer::StereoLocalizer(StereoCameraModel model, StereoLocalizerOptions
                               model_.left.size(), CV_32FC1, map_left_x_, map_left_y_);
   cv::initUndistortRectifyMap(model_.right.K, model_.right.DistortionCoefficients(), R2, P2,
                               model_.right.size(), CV_32FC1, map_right_x_, map_right_y_);
+  bounds_[0] = TileBounds(map_left_x_);
+  bounds_[1] = TileBounds(map_left_y_);
+  bounds_[2] = TileBounds(map_right_x_);
+  bounds_[3] = TileBounds(map_right_y_);
 }
 
 cv::Mat StereoLocalizer::Rectify(const cv::Mat& image, int camera) const {
@@ -92,6 +96,13 @@ const Blob* StereoLocalizer::Partner(const Blob& l, const std::vector<Blob>& rig
 
 namespace {
 
+void CheckImage(const cv::Mat& image, const cv::Size& calibrated) {
+  if (image.type() != CV_8UC3 || image.size() != calibrated) {
+    throw std::invalid_argument(
+        "StereoLocalizer: expected 8-bit BGR images of the calibrated size");
+  }
+}
+
 // the illumination window of a detection: twice its bounding box, about its centre
 cv::Rect AroundBox(const cv::Rect& box) {
   return {box.x - box.width / 2, box.y - box.height / 2, 2 * box.width, 2 * box.height};
@@ -99,38 +110,82 @@ cv::Rect AroundBox(const cv::Rect& box) {
 
 }  // namespace
 
-VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right,
-                                       const ColourRange& colour, double time_s,
-                                       const std::optional<Eigen::Vector3d>& p_C_expected) const {
-  for (const cv::Mat* image : {&left, &right}) {
-    if (image->type() != CV_8UC3 || image->size() != model_.left.size()) {
-      throw std::invalid_argument(
-          "StereoLocalizer: expected 8-bit BGR images of the calibrated size");
-    }
-  }
+VisualEstimate StereoLocalizer::NotDetected(const cv::Mat& left, double time_s) const {
   VisualEstimate estimate;
   estimate.time_s = time_s;
   estimate.camera = "stereo";  // the caller names the pair
   estimate.features.illumination_image = MeanBrightness(left);
   estimate.features.illumination = estimate.features.illumination_image;
+  return estimate;
+}
 
+VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right,
+                                       const ColourRange& colour, double time_s,
+                                       const std::optional<Eigen::Vector3d>& p_C_expected) const {
+  CheckImage(left, model_.left.size());
+  CheckImage(right, model_.left.size());
+  const VisualEstimate none = NotDetected(left, time_s);
   const cv::Mat left_rect = Rectify(left, 0);
-  const cv::Mat right_rect = Rectify(right, 1);
   std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
   if (p_C_expected) {
     if (const auto px = RectifiedPixel(*p_C_expected)) OrderByDistanceTo(left_blobs, *px);
   }
-  const std::vector<Blob> right_blobs = detector_.Detect(right_rect, colour);
+  const std::vector<Blob> right_blobs = detector_.Detect(Rectify(right, 1), colour);
 
   // match: the first left blob (the largest, or the nearest the expected) with a partner
   for (const Blob& l : left_blobs) {
     if (const Blob* r = Partner(l, right_blobs)) {
       VisualEstimate e = Triangulate(l, *r, MeanBrightness(left_rect, AroundBox(l.bbox)), time_s);
-      e.features.illumination_image = estimate.features.illumination_image;
+      e.features.illumination_image = none.features.illumination_image;
       return e;
     }
   }
-  return estimate;
+  return none;
+}
+
+VisualEstimate StereoLocalizer::LocateInBands(
+    const cv::Mat& left, const std::function<ImagePart(const cv::Rect& raw)>& right_raw,
+    const ColourRange& colour, double time_s,
+    const std::optional<Eigen::Vector3d>& p_C_expected) const {
+  CheckImage(left, model_.left.size());
+  const VisualEstimate none = NotDetected(left, time_s);
+  const cv::Mat left_rect = Rectify(left, 0);
+  std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
+  if (p_C_expected) {
+    if (const auto px = RectifiedPixel(*p_C_expected)) OrderByDistanceTo(left_blobs, *px);
+  }
+  const cv::Size size = model_.left.size();
+  const auto estimate = [&](const Blob& l, const Blob& r) {
+    VisualEstimate e = Triangulate(l, r, MeanBrightness(left_rect, AroundBox(l.bbox)), time_s);
+    e.features.illumination_image = none.features.illumination_image;
+    return e;
+  };
+  // a left blob's partner lies in its band, so the band's blobs pair it as the whole image's
+  // do; a band that cannot tell (a region cut by its edge) widens to every row of its columns,
+  // and then to the whole right image, paired as Locate does
+  for (const Blob& l : left_blobs) {
+    LeftSighting band;
+    SetRightBand(l, size, &band);
+    if (band.right_band.empty()) continue;  // no column of positive disparity in the image
+    std::optional<std::vector<Blob>> right_blobs;
+    for (const cv::Rect& part : {band.right_band, band.right_columns}) {
+      const ImagePart raw = right_raw(RawWindowFor(part, 1));
+      right_blobs = detector_.DetectInPart(RectifyPart(raw, part, 1).bgr, part.tl(), size, colour);
+      if (right_blobs) break;
+    }
+    if (!right_blobs) {
+      const ImagePart whole = right_raw(cv::Rect({0, 0}, size));
+      if (!whole.whole()) throw std::logic_error("StereoLocalizer: the right image is not whole");
+      CheckImage(whole.bgr, size);
+      const std::vector<Blob> all = detector_.Detect(Rectify(whole.bgr, 1), colour);
+      for (const Blob& l2 : left_blobs) {
+        if (const Blob* r = Partner(l2, all)) return estimate(l2, *r);
+      }
+      return none;
+    }
+    if (const Blob* r = Partner(l, *right_blobs)) return estimate(l, *r);
+  }
+  return none;
 }
 
 VisualEstimate StereoLocalizer::Triangulate(const Blob& left, const Blob& right,
@@ -192,14 +247,12 @@ double StereoLocalizer::max_disparity_px() const {
 }
 
 cv::Rect StereoLocalizer::RawWindowFor(const cv::Rect& rectified, int camera) const {
-  const cv::Mat& mx = camera == 0 ? map_left_x_ : map_right_x_;
-  const cv::Mat& my = camera == 0 ? map_left_y_ : map_right_y_;
   const cv::Rect image({0, 0}, model_.left.size());
   const cv::Rect r = rectified & image;
   if (r.empty()) return {};
   double x_lo, x_hi, y_lo, y_hi;
-  cv::minMaxLoc(mx(r), &x_lo, &x_hi);
-  cv::minMaxLoc(my(r), &y_lo, &y_hi);
+  bounds_[camera == 0 ? 0 : 2].MinMax(r, &x_lo, &x_hi);
+  bounds_[camera == 0 ? 1 : 3].MinMax(r, &y_lo, &y_hi);
   // bilinear reads floor(x) and floor(x) + 1 after rounding x to 1/32 px: one more to spare
   const auto lo = [](double v) { return static_cast<int>(std::floor(std::max(v, -4.0))) - 1; };
   const auto hi = [](double v, int n) {
@@ -225,6 +278,23 @@ ImagePart StereoLocalizer::RectifyPart(const ImagePart& raw, const cv::Rect& rec
   return out;
 }
 
+void StereoLocalizer::SetRightBand(const Blob& l, const cv::Size& image_size,
+                                   LeftSighting* out) const {
+  // a partner's centroid is within max_row_difference_px of the blob's row and left of its
+  // centroid; a region beyond the band's rows or right edge has its centroid beyond them too
+  const int spare = static_cast<int>(std::ceil(options_.max_row_difference_px)) +
+                    l.bbox.height / 2 + 2 * std::max(0, options_.detector.open_radius_px) + 2;
+  const double max_disparity = max_disparity_px();
+  const int x0 = std::isfinite(max_disparity)
+                     ? static_cast<int>(std::floor(l.centroid_px.x - max_disparity)) - 1
+                     : 0;
+  const cv::Rect image({0, 0}, image_size);
+  const cv::Point tl(std::max(0, x0), l.bbox.y - spare);
+  const cv::Point br(l.bbox.br().x + l.bbox.width / 2 + spare, l.bbox.br().y + spare);
+  out->right_band = cv::Rect(tl, br) & image;
+  out->right_columns = cv::Rect(cv::Point(tl.x, 0), cv::Point(br.x, image.height)) & image;
+}
+
 std::optional<StereoLocalizer::LeftSighting> StereoLocalizer::LocateLeftInPart(
     const ImagePart& left_rect, const ColourRange& colour,
     const Eigen::Vector3d& p_C_expected) const {
@@ -241,19 +311,7 @@ std::optional<StereoLocalizer::LeftSighting> StereoLocalizer::LocateLeftInPart(
   LeftSighting out;
   out.blob = l;
   out.illumination = *illumination;
-  // a partner's centroid is within max_row_difference_px of the blob's row and left of its
-  // centroid; a region beyond the band's rows or right edge has its centroid beyond them too
-  const int spare = static_cast<int>(std::ceil(options_.max_row_difference_px)) +
-                    l.bbox.height / 2 + 2 * std::max(0, options_.detector.open_radius_px) + 2;
-  const double max_disparity = max_disparity_px();
-  const int x0 = std::isfinite(max_disparity)
-                     ? static_cast<int>(std::floor(l.centroid_px.x - max_disparity)) - 1
-                     : 0;
-  const cv::Rect image({0, 0}, left_rect.image_size);
-  const cv::Point tl(std::max(0, x0), l.bbox.y - spare);
-  const cv::Point br(l.bbox.br().x + l.bbox.width / 2 + spare, l.bbox.br().y + spare);
-  out.right_band = cv::Rect(tl, br) & image;
-  out.right_columns = cv::Rect(cv::Point(tl.x, 0), cv::Point(br.x, image.height)) & image;
+  SetRightBand(l, left_rect.image_size, &out);
   return out;
 }
 

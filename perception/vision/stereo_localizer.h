@@ -1,11 +1,13 @@
 #pragma once
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <optional>
 
 #include "perception/vision/camera_model.h"
 #include "perception/vision/colour_blob_detector.h"
 #include "perception/vision/image_part.h"
+#include "perception/vision/tile_bounds.h"
 #include "perception/vision/visual_estimate.h"
 
 namespace kitchensim::perception {
@@ -48,6 +50,16 @@ class StereoLocalizer {
   VisualEstimate Locate(const cv::Mat& left, const cv::Mat& right, const ColourRange& colour,
                         double time_s = 0.0,
                         const std::optional<Eigen::Vector3d>& p_C_expected = std::nullopt) const;
+  /// Locate on a whole left image and, of the right image, only what pairing can read: nothing
+  /// when the left image has no detection, else the epipolar band of each left detection in
+  /// Locate's order until one has a partner. `right_raw(rect)` returns a part of the raw right
+  /// image that holds `rect` (it may render it on demand). When a band cannot tell (a region cut
+  /// by its edge), the whole right image is asked for and paired as Locate does. The estimate is
+  /// Locate's on the whole images.
+  VisualEstimate LocateInBands(const cv::Mat& left,
+                               const std::function<ImagePart(const cv::Rect& raw)>& right_raw,
+                               const ColourRange& colour, double time_s,
+                               const std::optional<Eigen::Vector3d>& p_C_expected) const;
 
   /// The rectified image of the left (0) or right (1) camera.
   cv::Mat Rectify(const cv::Mat& image, int camera) const;
@@ -97,6 +109,9 @@ class StereoLocalizer {
   double max_disparity_px() const;
 
  private:
+  /// The rectified right pixels where a partner of left blob `l` must lie (LeftSighting).
+  void SetRightBand(const Blob& l, const cv::Size& image_size, LeftSighting* out) const;
+  VisualEstimate NotDetected(const cv::Mat& left, double time_s) const;
   StereoCameraModel model_;
   StereoLocalizerOptions options_;
   ColourBlobDetector detector_;
@@ -104,6 +119,8 @@ class StereoLocalizer {
   cv::Matx34d P1_, P2_;
   double baseline_m_ = 0.0;
   cv::Mat map_left_x_, map_left_y_, map_right_x_, map_right_y_;
+  // the maps' bounds over windows (RawWindowFor): x and y of the left, then of the right camera
+  TileBounds bounds_[4];
 
   const Blob* Partner(const Blob& left, const std::vector<Blob>& right_blobs) const;
   VisualEstimate Triangulate(const Blob& left, const Blob& right, double illumination,

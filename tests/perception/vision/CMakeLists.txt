@@ -12,6 +12,7 @@ kitchensim_add_test(perception_vision_test
     opencv_stereo_calibration.cpp
     stereo_localizer_test.cpp
     synthetic_images.cpp
+    tile_bounds_test.cpp
   LIBS kitchensim_perception)
 
 # `kitchensim locate` in-process through cli::RunCommandLine

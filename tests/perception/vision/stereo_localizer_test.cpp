@@ -238,19 +238,97 @@ namespace {
 
 // Two estimates alike in every field perception hands to control (illumination_image aside,
 // which a window does not measure).
-void ExpectSameEstimate(const VisualEstimate& part, const VisualEstimate& whole) {
+// equal, or both NaN (the fields of an estimate that detected nothing)
+#define EXPECT_SAME_VALUE(a, b) \
+  EXPECT_TRUE((a) == (b) || (std::isnan(a) && std::isnan(b))) << (a) << " vs " << (b)
+
+void ExpectSameEstimateFields(const VisualEstimate& part, const VisualEstimate& whole) {
   ASSERT_EQ(part.detected, whole.detected);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(part.p_CO[i], whole.p_CO[i]);
-    for (int j = 0; j < 3; ++j) EXPECT_EQ(part.covariance(i, j), whole.covariance(i, j));
+    EXPECT_SAME_VALUE(part.p_CO[i], whole.p_CO[i]);
+    for (int j = 0; j < 3; ++j) EXPECT_SAME_VALUE(part.covariance(i, j), whole.covariance(i, j));
   }
-  EXPECT_EQ(part.disparity_px, whole.disparity_px);
-  EXPECT_EQ(part.row_residual_px, whole.row_residual_px);
+  EXPECT_SAME_VALUE(part.disparity_px, whole.disparity_px);
+  EXPECT_SAME_VALUE(part.row_residual_px, whole.row_residual_px);
   EXPECT_EQ(part.box_px, whole.box_px);
-  EXPECT_EQ(part.features.illumination, whole.features.illumination);
-  EXPECT_EQ(part.features.noise_m, whole.features.noise_m);
-  EXPECT_EQ(part.features.range_normalized, whole.features.range_normalized);
+  EXPECT_SAME_VALUE(part.features.illumination, whole.features.illumination);
+  EXPECT_SAME_VALUE(part.features.noise_m, whole.features.noise_m);
+  EXPECT_SAME_VALUE(part.features.range_normalized, whole.features.range_normalized);
+}
+
+void ExpectSameEstimate(const VisualEstimate& part, const VisualEstimate& whole) {
+  ExpectSameEstimateFields(part, whole);
   EXPECT_TRUE(std::isnan(part.features.illumination_image));
+}
+
+// Two estimates alike in every field, illumination_image included.
+void ExpectIdentical(const VisualEstimate& a, const VisualEstimate& b) {
+  ExpectSameEstimateFields(a, b);
+  EXPECT_EQ(a.features.illumination_image, b.features.illumination_image);
+}
+
+// A whole left image and, of the right, only the epipolar bands of the left detections: the
+// whole pair's estimate bit for bit, from a fraction of the right image; nothing of the right
+// image when the left one shows nothing; and a band cut by another region of the object's colour
+// widens to its columns, then to the whole image, with the estimate still the whole pair's.
+TEST_F(StereoLocalizerTest, BandsOfTheRightImageGiveTheWholePairsEstimate) {
+  StereoLocalizerOptions options = Options();
+  options.min_range_m = 0.25;  // the head pair's: half the near end of its working range
+  const StereoLocalizer localizer(model_, options);
+  RandomStream rng(78);
+  const cv::Size size = model_.left.size();
+  const cv::Rect image({0, 0}, size);
+  for (int i = 0; i < 30; ++i) {
+    const cv::Vec3d p_LO = RandomPlacement(model_, rng, 0.5, 1.4);
+    auto [left, right] = scene_.Capture(p_LO, rng);
+    // every third placement: a red block across the band's top edge (every sixth: across its
+    // right edge, which its columns share)
+    int variant = i % 6 == 5 ? 2 : i % 3 == 2 ? 1 : 0;
+    const Eigen::Vector3d p_C(p_LO[0], p_LO[1], p_LO[2]);
+    if (variant > 0) {
+      const cv::Mat left_rect = localizer.Rectify(left, 0);
+      const auto sighting = localizer.LocateLeftInPart(ImagePart::Whole(left_rect), red_, p_C);
+      ASSERT_TRUE(sighting) << "placement " << i;
+      // the band's top edge, or the right edge it shares with its columns (when that is not
+      // the image's); 24 px across, beyond the few pixels rectification moves it
+      const cv::Rect& band = sighting->right_band;
+      if (band.br().x > size.width - 16) variant = 1;
+      const cv::Point at = variant == 1 ? cv::Point(band.x + band.width / 2, band.y)
+                                        : cv::Point(band.br().x, band.y + band.height / 2);
+      ASSERT_GT(band.y, 16) << "placement " << i;
+      right(cv::Rect(at - cv::Point(12, 12), cv::Size(24, 24)) & image)
+          .setTo(cv::Scalar(kRed[2], kRed[1], kRed[0]));
+    }
+    const VisualEstimate whole = localizer.Locate(left, right, red_, 0.5, p_C);
+    ASSERT_TRUE(whole.detected) << "placement " << i;
+    cv::Rect asked;
+    long pixels = 0;
+    const auto right_raw = [&](const cv::Rect& rect) {
+      asked |= rect;
+      pixels += rect.area();
+      return ImagePart{right(rect).clone(), rect.tl(), size};
+    };
+    const VisualEstimate banded = localizer.LocateInBands(left, right_raw, red_, 0.5, p_C);
+    ExpectIdentical(banded, whole);
+    if (variant == 2) {
+      EXPECT_EQ(asked, image) << "placement " << i;
+    } else {
+      // a ball of at most 30 px at 0.5 m: its band is under a third of the image, its columns
+      // under two thirds
+      EXPECT_LT(pixels, (variant == 0 ? 0.34 : 1.0) * image.area()) << "placement " << i;
+      EXPECT_LT(asked.area(), 0.67 * image.area()) << "placement " << i;
+    }
+  }
+  // nothing of the object's colour on the left: the right image is not asked for
+  const auto [left, right] = scene_.Capture({0.0, 0.0, 0.8}, rng, 1.0, /*occluded=*/true);
+  bool asked = false;
+  const auto right_raw = [&](const cv::Rect& rect) {
+    asked = true;
+    return ImagePart{right(rect).clone(), rect.tl(), size};
+  };
+  ExpectIdentical(localizer.LocateInBands(left, right_raw, red_, 0.5, std::nullopt),
+                  localizer.Locate(left, right, red_, 0.5));
+  EXPECT_FALSE(asked);
 }
 
 // Render a window, perceive a window: rectifying a raw window gives the whole rectified image's
