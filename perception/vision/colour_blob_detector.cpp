@@ -1,6 +1,8 @@
 #include "perception/vision/colour_blob_detector.h"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -66,6 +68,43 @@ cv::Mat ColourBlobDetector::RangeMask(const cv::Mat& bgr, const ColourRange& ran
   const float s_hi = static_cast<float>(range.saturation_max) + 1e-6f;
   const float value_lo = static_cast<float>(v_lo * 255.0) - 1e-3f;
   const float value_hi = static_cast<float>(v_hi * 255.0) + 1e-3f;
+  // the value and saturation tests of a pixel as bounds on max - min for each max: value max in
+  // [value_lo, value_hi] and saturation (max - min) / max in [s_lo, s_hi]. Float division is
+  // monotone in its dividend, so the bounds give the division's own answers without a division
+  // per pixel; a max outside the value range gets an empty interval.
+  [[maybe_unused]] const auto passes = [&](int delta, int max) {
+    const float saturation = static_cast<float>(delta) / static_cast<float>(max);
+    return max >= value_lo && max <= value_hi && max > 0 && saturation >= s_lo &&
+           saturation <= s_hi;
+  };
+  std::array<int, 256> delta_lo, delta_hi;
+  delta_lo.fill(256);
+  delta_hi.fill(-1);
+  for (int max = 1; max < 256; ++max) {
+    if (!(max >= value_lo && max <= value_hi)) continue;
+    // the first delta at or above s_lo: bisect [0, max + 1)
+    int lo = 0, hi = max + 1;
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (static_cast<float>(mid) / static_cast<float>(max) >= s_lo) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    delta_lo[max] = lo;
+    // the last delta at or below s_hi
+    lo = -1, hi = max;
+    while (lo < hi) {
+      const int mid = (lo + hi + 1) / 2;
+      if (static_cast<float>(mid) / static_cast<float>(max) <= s_hi) {
+        lo = mid;
+      } else {
+        hi = mid - 1;
+      }
+    }
+    delta_hi[max] = lo;
+  }
   cv::Mat mask(bgr.size(), CV_8U);
   for (int r = 0; r < bgr.rows; ++r) {
     const unsigned char* in = bgr.ptr<unsigned char>(r);
@@ -73,26 +112,24 @@ cv::Mat ColourBlobDetector::RangeMask(const cv::Mat& bgr, const ColourRange& ran
     for (int c = 0; c < bgr.cols; ++c, in += 3) {
       const int b = in[0], g = in[1], red = in[2];
       const int max = std::max({b, g, red});
-      const int min = std::min({b, g, red});
-      bool keep = max >= value_lo && max <= value_hi && max > 0;
-      if (keep) {
-        const float delta = static_cast<float>(max - min);
-        const float saturation = delta / static_cast<float>(max);
-        keep = saturation >= s_lo && saturation <= s_hi;
-        if (keep && !any_hue) {
-          float hue = 0.0f;
-          if (delta > 0.0f) {
-            if (max == red) {
-              hue = 60.0f * static_cast<float>(g - b) / delta;
-              if (hue < 0.0f) hue += 360.0f;
-            } else if (max == g) {
-              hue = 60.0f * static_cast<float>(b - red) / delta + 120.0f;
-            } else {
-              hue = 60.0f * static_cast<float>(red - g) / delta + 240.0f;
-            }
+      const int d = max - std::min({b, g, red});
+      // both bounds at once, without a branch: most pixels fail here
+      bool keep = (d >= delta_lo[max]) & (d <= delta_hi[max]);
+      assert(keep == passes(d, max));
+      if (keep && !any_hue) {
+        const float delta = static_cast<float>(d);
+        float hue = 0.0f;
+        if (delta > 0.0f) {
+          if (max == red) {
+            hue = 60.0f * static_cast<float>(g - b) / delta;
+            if (hue < 0.0f) hue += 360.0f;
+          } else if (max == g) {
+            hue = 60.0f * static_cast<float>(b - red) / delta + 120.0f;
+          } else {
+            hue = 60.0f * static_cast<float>(red - g) / delta + 240.0f;
           }
-          keep = wraps ? (hue >= h_lo || hue <= h_hi) : (hue >= h_lo && hue <= h_hi);
         }
+        keep = wraps ? (hue >= h_lo || hue <= h_hi) : (hue >= h_lo && hue <= h_hi);
       }
       out[c] = keep ? 255 : 0;
     }

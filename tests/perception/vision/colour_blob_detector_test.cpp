@@ -194,6 +194,64 @@ TEST(ColourBlobDetectorTest, BrightReferenceNeedsItsRegionInThePart) {
   EXPECT_NEAR(*BrightReference(part, cv::Rect(20, 20, 10, 10)), 40.0 / 255.0, 1e-12);
 }
 
+// The colour test of a pixel as ColourRange defines it: value max(r, g, b) within the range,
+// saturation (max - min) / max, hue in degrees within its interval (wrapping through 0 when
+// lo > hi), each computed in float as the detector does.
+bool InRange(int b, int g, int r, const ColourRange& range) {
+  const int max = std::max({b, g, r}), min = std::min({b, g, r});
+  if (max == 0 || max < static_cast<float>(range.value_min * 255.0) - 1e-3f ||
+      max > static_cast<float>(range.value_max * 255.0) + 1e-3f) {
+    return false;
+  }
+  const float delta = static_cast<float>(max - min);
+  const float saturation = delta / static_cast<float>(max);
+  if (saturation < static_cast<float>(range.saturation_min) - 1e-6f ||
+      saturation > static_cast<float>(range.saturation_max) + 1e-6f) {
+    return false;
+  }
+  if (range.AnyHue()) return true;
+  float hue = 0.0f;
+  if (delta > 0.0f) {
+    if (max == r) {
+      hue = 60.0f * static_cast<float>(g - b) / delta;
+      if (hue < 0.0f) hue += 360.0f;
+    } else if (max == g) {
+      hue = 60.0f * static_cast<float>(b - r) / delta + 120.0f;
+    } else {
+      hue = 60.0f * static_cast<float>(r - g) / delta + 240.0f;
+    }
+  }
+  const float lo = static_cast<float>(range.hue_lo_deg), hi = static_cast<float>(range.hue_hi_deg);
+  return range.hue_lo_deg > range.hue_hi_deg ? (hue >= lo || hue <= hi) : (hue >= lo && hue <= hi);
+}
+
+// Every one of the 2^24 colours is in the mask exactly when the definition says so, for the
+// green can's range (the task's), the white plate's (any hue, low saturation) and a red one
+// whose hue wraps through 0.
+TEST(ColourBlobDetectorTest, TheMaskHoldsExactlyTheColoursInRange) {
+  DetectorOptions options;
+  options.open_radius_px = 0;
+  const ColourBlobDetector detector(options);
+  cv::Mat all(4096, 4096, CV_8UC3);
+  for (int i = 0; i < 1 << 24; ++i) {
+    all.at<cv::Vec3b>(i >> 12, i & 4095) = cv::Vec3b(i & 255, (i >> 8) & 255, i >> 16);
+  }
+  const ObjectCatalogue catalogue = DefaultCatalogue();
+  ColourRange plate = WithValueReference(catalogue.Find("white_plate").colour, 0.8);
+  for (const ColourRange& range :
+       {catalogue.Find("green_can").colour, plate, ColourRangeFromRgb(cv::Vec3b(200, 30, 30))}) {
+    const cv::Mat mask = detector.Mask(all, range);
+    long wrong = 0, in = 0;
+    for (int i = 0; i < 1 << 24; ++i) {
+      const bool expected = InRange(i & 255, (i >> 8) & 255, i >> 16, range);
+      in += expected;
+      wrong += (mask.at<unsigned char>(i >> 12, i & 4095) != 0) != expected;
+    }
+    EXPECT_EQ(wrong, 0) << in << " colours in range";
+    EXPECT_GT(in, 1000);
+  }
+}
+
 TEST(ColourBlobDetectorTest, RejectsImagesThatAreNotBgr) {
   const cv::Mat grey(10, 10, CV_8U, cv::Scalar(0));
   EXPECT_THROW(ColourBlobDetector().Detect(grey, ColourRange()), std::invalid_argument);
