@@ -167,6 +167,7 @@ class Episode {
   long window_fallbacks() const { return task_ ? task_->perception().window_fallbacks() : 0; }
   long cone_windows() const { return task_ ? task_->perception().cone_windows() : 0; }
   long partial_rights() const { return task_ ? task_->perception().partial_rights() : 0; }
+  double render_on_demand_s() const { return task_ ? task_->perception().render_s() : 0.0; }
 
   /// Physics substeps up to t: disturbances fire, contacts become impacts (and sounds), the
   /// robot's collisions are watched. False when the physics monitor found a fault (the episode
@@ -461,6 +462,9 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
     profile->window_fallbacks += episode.window_fallbacks();
     profile->cone_windows += episode.cone_windows();
     profile->partial_rights += episode.partial_rights();
+    // frames rendered on demand while perceiving count as rendering
+    profile->render_s += episode.render_on_demand_s();
+    profile->perception_s -= episode.render_on_demand_s();
   }
   return episode.summary();
 }

@@ -15,8 +15,10 @@ inline double ProcessCpuSeconds() {
 /// Where an episode's CPU time goes, stage by stage (DESIGN.md "One control tick"), for the
 /// episode benchmark. Clock readings never reach an episode's outputs, which stay deterministic.
 struct EpisodeProfile {
-  double physics_s = 0.0;     ///< world steps with their disturbances and contact events
-  double render_s = 0.0;      ///< camera frames (Embree) and their sensor model
+  double physics_s = 0.0;  ///< world steps with their disturbances and contact events
+  /// camera frames (Embree) and their sensor model, those rendered on demand while perceiving
+  /// (a window's rest, a right image's bands) included
+  double render_s = 0.0;
   double perception_s = 0.0;  ///< stereo and palm localisation, quality monitors
   double acoustics_s = 0.0;   ///< impact synthesis, propagation, sound events
   double decision_s = 0.0;    ///< the task executive: eqs. (5)-(8), the net, the arm control

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "cli/episode_profile.h"
 #include "common/input_error.h"
 #include "perception/vision/colour_blob_detector.h"
 #include "sim/render/camera_config.h"
@@ -204,7 +205,7 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
     // the right image's parts that pairing reads, rendered in this tick
     const cv::Size size = sensors_.spec().cameras[right].model.size();
     const auto right_raw = [&](const cv::Rect& raw) {
-      if (!sensors_.RenderAgain(right, &*second, raw)) {
+      if (!RenderAgain(right, &*second, raw)) {
         throw std::logic_error("PerceptionStage: the deferred frame of " + second->camera +
                                " is not of the latest sample");
       }
@@ -238,11 +239,16 @@ void PerceptionStage::Localise(CameraResource& r, const sim::SensorSample& sampl
   s.occluded = control::OcclusionEvidence(s, r.occlusion_frames);
 }
 
+bool PerceptionStage::RenderAgain(int camera, sim::CameraFrame* frame, const cv::Rect& rect) {
+  const StageTimer timer(&render_s_);
+  return sensors_.RenderAgain(camera, frame, rect);
+}
+
 void PerceptionStage::RenderWhole(int camera, sim::CameraFrame& frame) {
   const cv::Rect image({0, 0}, sensors_.spec().cameras[camera].model.size());
   if (frame.rendered && frame.window == image) return;
   // a window is only requested of cameras without latency, so its frame is this tick's
-  if (!sensors_.RenderAgain(camera, &frame, image)) {
+  if (!RenderAgain(camera, &frame, image)) {
     throw std::logic_error("PerceptionStage: the frame of " + frame.camera +
                            " to render whole is not of the latest sample");
   }
@@ -296,7 +302,7 @@ std::optional<perception::VisualEstimate> PerceptionStage::LocateInWindows(
   }
   for (const cv::Rect& band : bands) {
     const cv::Rect raw = r.stereo->RawWindowFor(band, 1);
-    if (raw.empty() || !sensors_.RenderAgain(r.cameras.back(), &second, raw)) return std::nullopt;
+    if (raw.empty() || !RenderAgain(r.cameras.back(), &second, raw)) return std::nullopt;
     const perception::ImagePart right_raw{second.bgr, second.window.tl(), size};
     const perception::ImagePart right_rect = r.stereo->RectifyPart(right_raw, band, 1);
     if (auto e = r.stereo->LocateRightInPart(*sighting, right_rect, colour, first.time_s)) {

@@ -76,6 +76,9 @@ class PerceptionStage {
   /// Whole left frames of a stereo pair whose right image was rendered only in the epipolar
   /// bands of the left detections, or not at all (the left had none).
   long partial_rights() const { return partial_rights_; }
+  /// CPU time spent rendering on demand while perceiving (windows' rests, right bands) [s]: the
+  /// episode profile counts it as rendering, not perception.
+  double render_s() const { return render_s_; }
 
  private:
   struct CameraResource;
@@ -100,6 +103,8 @@ class PerceptionStage {
   std::optional<perception::ColourRange> FrameColour(const CameraResource& r,
                                                      const sim::CameraFrame& first) const;
   void RenderWhole(int camera, sim::CameraFrame& frame);
+  /// The sensors' RenderAgain, its CPU time added to render_s_.
+  bool RenderAgain(int camera, sim::CameraFrame* frame, const cv::Rect& rect);
 
   const control::TaskModel& model_;
   sim::SensorSuite& sensors_;
@@ -115,6 +120,7 @@ class PerceptionStage {
   long window_fallbacks_ = 0;
   long cone_windows_ = 0;
   long partial_rights_ = 0;
+  double render_s_ = 0.0;
 };
 
 }  // namespace kitchensim::cli
