@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -105,34 +106,72 @@ cv::Mat ColourBlobDetector::RangeMask(const cv::Mat& bgr, const ColourRange& ran
     }
     delta_hi[max] = lo;
   }
+  // the value range as integers: a pixel's max passes exactly when it lies in [v_first, v_last]
+  int v_first = 256, v_last = -1;
+  for (int max = 1; max < 256; ++max) {
+    if (max >= value_lo && max <= value_hi) {
+      v_first = std::min(v_first, max);
+      v_last = max;
+    }
+  }
+  // a coarse test on 16 pixels at a time that every pixel passing the exact one passes: max in
+  // the value range and 255 (max - min) >= q max with q = floor(255 s_lo) - 1, one step below
+  // 255 s_lo to spare the float division's rounding
+  const int q = std::clamp(static_cast<int>(std::floor(255.0f * s_lo)) - 1, 0, 255);
+  const auto exact = [&](const unsigned char* in) {
+    const int b = in[0], g = in[1], red = in[2];
+    const int max = std::max({b, g, red});
+    const int d = max - std::min({b, g, red});
+    // both bounds at once, without a branch: most pixels fail here
+    bool keep = (d >= delta_lo[max]) & (d <= delta_hi[max]);
+    assert(keep == passes(d, max));
+    if (keep && !any_hue) {
+      const float delta = static_cast<float>(d);
+      float hue = 0.0f;
+      if (delta > 0.0f) {
+        if (max == red) {
+          hue = 60.0f * static_cast<float>(g - b) / delta;
+          if (hue < 0.0f) hue += 360.0f;
+        } else if (max == g) {
+          hue = 60.0f * static_cast<float>(b - red) / delta + 120.0f;
+        } else {
+          hue = 60.0f * static_cast<float>(red - g) / delta + 240.0f;
+        }
+      }
+      keep = wraps ? (hue >= h_lo || hue <= h_hi) : (hue >= h_lo && hue <= h_hi);
+    }
+    return keep;
+  };
+  constexpr int kLanes = cv::v_uint8x16::nlanes;
+  const cv::v_uint8x16 first = cv::v_setall_u8(static_cast<unsigned char>(std::min(v_first, 255)));
+  const cv::v_uint8x16 last = cv::v_setall_u8(static_cast<unsigned char>(std::max(v_last, 0)));
+  const cv::v_uint16x8 k255 = cv::v_setall_u16(255), kq = cv::v_setall_u16(static_cast<ushort>(q));
   cv::Mat mask(bgr.size(), CV_8U);
   for (int r = 0; r < bgr.rows; ++r) {
     const unsigned char* in = bgr.ptr<unsigned char>(r);
     unsigned char* out = mask.ptr<unsigned char>(r);
-    for (int c = 0; c < bgr.cols; ++c, in += 3) {
-      const int b = in[0], g = in[1], red = in[2];
-      const int max = std::max({b, g, red});
-      const int d = max - std::min({b, g, red});
-      // both bounds at once, without a branch: most pixels fail here
-      bool keep = (d >= delta_lo[max]) & (d <= delta_hi[max]);
-      assert(keep == passes(d, max));
-      if (keep && !any_hue) {
-        const float delta = static_cast<float>(d);
-        float hue = 0.0f;
-        if (delta > 0.0f) {
-          if (max == red) {
-            hue = 60.0f * static_cast<float>(g - b) / delta;
-            if (hue < 0.0f) hue += 360.0f;
-          } else if (max == g) {
-            hue = 60.0f * static_cast<float>(b - red) / delta + 120.0f;
-          } else {
-            hue = 60.0f * static_cast<float>(red - g) / delta + 240.0f;
-          }
+    int c = 0;
+    if (v_first <= v_last) {
+      for (; c + kLanes <= bgr.cols; c += kLanes) {
+        cv::v_uint8x16 b, g, red;
+        cv::v_load_deinterleave(in + 3 * c, b, g, red);
+        const cv::v_uint8x16 max = cv::v_max(b, cv::v_max(g, red));
+        const cv::v_uint8x16 d = max - cv::v_min(b, cv::v_min(g, red));
+        cv::v_uint16x8 max0, max1, d0, d1;
+        cv::v_expand(max, max0, max1);
+        cv::v_expand(d, d0, d1);
+        const cv::v_uint8x16 saturated =
+            cv::v_pack(cv::v_reinterpret_as_u16(d0 * k255 >= kq * max0),
+                       cv::v_reinterpret_as_u16(d1 * k255 >= kq * max1));
+        const cv::v_uint8x16 candidate = (max >= first) & (max <= last) & saturated;
+        if (!cv::v_check_any(candidate)) {
+          cv::v_store(out + c, cv::v_setzero_u8());
+          continue;
         }
-        keep = wraps ? (hue >= h_lo || hue <= h_hi) : (hue >= h_lo && hue <= h_hi);
+        for (int i = 0; i < kLanes; ++i) out[c + i] = exact(in + 3 * (c + i)) ? 255 : 0;
       }
-      out[c] = keep ? 255 : 0;
     }
+    for (; c < bgr.cols; ++c) out[c] = exact(in + 3 * c) ? 255 : 0;
   }
   return mask;
 }

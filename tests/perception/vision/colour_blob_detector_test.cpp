@@ -249,6 +249,15 @@ TEST(ColourBlobDetectorTest, TheMaskHoldsExactlyTheColoursInRange) {
     }
     EXPECT_EQ(wrong, 0) << in << " colours in range";
     EXPECT_GT(in, 1000);
+    // rows whose width is no multiple of 16: the pixels after the last whole group of 16
+    cv::Mat odd = all(cv::Rect(7, 0, 37, 2048)).clone();
+    const cv::Mat odd_mask = detector.Mask(odd, range);
+    for (int y = 0; y < odd.rows; ++y) {
+      for (int x = 0; x < odd.cols; ++x) {
+        const cv::Vec3b& p = odd.at<cv::Vec3b>(y, x);
+        ASSERT_EQ(odd_mask.at<unsigned char>(y, x) != 0, InRange(p[0], p[1], p[2], range));
+      }
+    }
   }
 }
 
