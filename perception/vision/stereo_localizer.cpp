@@ -110,60 +110,57 @@ cv::Rect AroundBox(const cv::Rect& box) {
 
 }  // namespace
 
-VisualEstimate StereoLocalizer::NotDetected(const cv::Mat& left, double time_s) const {
-  VisualEstimate estimate;
-  estimate.time_s = time_s;
-  estimate.camera = "stereo";  // the caller names the pair
-  estimate.features.illumination_image = MeanBrightness(left);
-  estimate.features.illumination = estimate.features.illumination_image;
-  return estimate;
+StereoLocalizer::LeftDetections StereoLocalizer::DetectLeft(
+    const cv::Mat& left, const ColourRange& colour, double time_s,
+    const std::optional<Eigen::Vector3d>& p_C_expected) const {
+  CheckImage(left, model_.left.size());
+  LeftDetections out;
+  out.none.time_s = time_s;
+  out.none.camera = "stereo";  // the caller names the pair
+  out.none.features.illumination_image = MeanBrightness(left);
+  out.none.features.illumination = out.none.features.illumination_image;
+  out.rectified = Rectify(left, 0);
+  out.blobs = detector_.Detect(out.rectified, colour);
+  if (p_C_expected) {
+    if (const auto px = RectifiedPixel(*p_C_expected)) OrderByDistanceTo(out.blobs, *px);
+  }
+  return out;
+}
+
+VisualEstimate StereoLocalizer::Paired(const LeftDetections& left, const Blob& l, const Blob& r,
+                                       double time_s) const {
+  VisualEstimate e = Triangulate(l, r, MeanBrightness(left.rectified, AroundBox(l.bbox)), time_s);
+  e.features.illumination_image = left.none.features.illumination_image;
+  return e;
+}
+
+// match: the first left blob (the largest, or the nearest the expected) with a partner
+VisualEstimate StereoLocalizer::PairWhole(const LeftDetections& left, const cv::Mat& right,
+                                          const ColourRange& colour, double time_s) const {
+  CheckImage(right, model_.left.size());
+  const std::vector<Blob> right_blobs = detector_.Detect(Rectify(right, 1), colour);
+  for (const Blob& l : left.blobs) {
+    if (const Blob* r = Partner(l, right_blobs)) return Paired(left, l, *r, time_s);
+  }
+  return left.none;
 }
 
 VisualEstimate StereoLocalizer::Locate(const cv::Mat& left, const cv::Mat& right,
                                        const ColourRange& colour, double time_s,
                                        const std::optional<Eigen::Vector3d>& p_C_expected) const {
-  CheckImage(left, model_.left.size());
-  CheckImage(right, model_.left.size());
-  const VisualEstimate none = NotDetected(left, time_s);
-  const cv::Mat left_rect = Rectify(left, 0);
-  std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
-  if (p_C_expected) {
-    if (const auto px = RectifiedPixel(*p_C_expected)) OrderByDistanceTo(left_blobs, *px);
-  }
-  const std::vector<Blob> right_blobs = detector_.Detect(Rectify(right, 1), colour);
-
-  // match: the first left blob (the largest, or the nearest the expected) with a partner
-  for (const Blob& l : left_blobs) {
-    if (const Blob* r = Partner(l, right_blobs)) {
-      VisualEstimate e = Triangulate(l, *r, MeanBrightness(left_rect, AroundBox(l.bbox)), time_s);
-      e.features.illumination_image = none.features.illumination_image;
-      return e;
-    }
-  }
-  return none;
+  return PairWhole(DetectLeft(left, colour, time_s, p_C_expected), right, colour, time_s);
 }
 
 VisualEstimate StereoLocalizer::LocateInBands(
     const cv::Mat& left, const std::function<ImagePart(const cv::Rect& raw)>& right_raw,
     const ColourRange& colour, double time_s,
     const std::optional<Eigen::Vector3d>& p_C_expected) const {
-  CheckImage(left, model_.left.size());
-  const VisualEstimate none = NotDetected(left, time_s);
-  const cv::Mat left_rect = Rectify(left, 0);
-  std::vector<Blob> left_blobs = detector_.Detect(left_rect, colour);
-  if (p_C_expected) {
-    if (const auto px = RectifiedPixel(*p_C_expected)) OrderByDistanceTo(left_blobs, *px);
-  }
+  const LeftDetections detections = DetectLeft(left, colour, time_s, p_C_expected);
   const cv::Size size = model_.left.size();
-  const auto estimate = [&](const Blob& l, const Blob& r) {
-    VisualEstimate e = Triangulate(l, r, MeanBrightness(left_rect, AroundBox(l.bbox)), time_s);
-    e.features.illumination_image = none.features.illumination_image;
-    return e;
-  };
   // a left blob's partner lies in its band, so the band's blobs pair it as the whole image's
   // do; a band that cannot tell (a region cut by its edge) widens to every row of its columns,
   // and then to the whole right image, paired as Locate does
-  for (const Blob& l : left_blobs) {
+  for (const Blob& l : detections.blobs) {
     LeftSighting band;
     SetRightBand(l, size, &band);
     if (band.right_band.empty()) continue;  // no column of positive disparity in the image
@@ -176,16 +173,11 @@ VisualEstimate StereoLocalizer::LocateInBands(
     if (!right_blobs) {
       const ImagePart whole = right_raw(cv::Rect({0, 0}, size));
       if (!whole.whole()) throw std::logic_error("StereoLocalizer: the right image is not whole");
-      CheckImage(whole.bgr, size);
-      const std::vector<Blob> all = detector_.Detect(Rectify(whole.bgr, 1), colour);
-      for (const Blob& l2 : left_blobs) {
-        if (const Blob* r = Partner(l2, all)) return estimate(l2, *r);
-      }
-      return none;
+      return PairWhole(detections, whole.bgr, colour, time_s);
     }
-    if (const Blob* r = Partner(l, *right_blobs)) return estimate(l, *r);
+    if (const Blob* r = Partner(l, *right_blobs)) return Paired(detections, l, *r, time_s);
   }
-  return none;
+  return detections.none;
 }
 
 VisualEstimate StereoLocalizer::Triangulate(const Blob& left, const Blob& right,

@@ -111,7 +111,21 @@ class StereoLocalizer {
  private:
   /// The rectified right pixels where a partner of left blob `l` must lie (LeftSighting).
   void SetRightBand(const Blob& l, const cv::Size& image_size, LeftSighting* out) const;
-  VisualEstimate NotDetected(const cv::Mat& left, double time_s) const;
+  /// The left image's half of Locate: its rectified image, its detections in Locate's order
+  /// and the estimate when none is paired (not detected, with the image's brightness).
+  struct LeftDetections {
+    cv::Mat rectified;
+    std::vector<Blob> blobs;
+    VisualEstimate none;
+  };
+  LeftDetections DetectLeft(const cv::Mat& left, const ColourRange& colour, double time_s,
+                            const std::optional<Eigen::Vector3d>& p_C_expected) const;
+  /// The estimate of left blob `l` paired with right blob `r`.
+  VisualEstimate Paired(const LeftDetections& left, const Blob& l, const Blob& r,
+                        double time_s) const;
+  /// The first left detection with a partner in the whole right image, or left.none.
+  VisualEstimate PairWhole(const LeftDetections& left, const cv::Mat& right,
+                           const ColourRange& colour, double time_s) const;
   StereoCameraModel model_;
   StereoLocalizerOptions options_;
   ColourBlobDetector detector_;
