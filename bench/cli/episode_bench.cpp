@@ -52,7 +52,7 @@ double BareBulletSeconds(const cli::Scenario& scenario, long steps) {
 double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets, long* hits) {
   const BareEmbreeKitchen bare(*scenario.scene);
   const sim::CameraRays frame(sim::DefaultCameraSpec("reference").model);
-  const long per_frame = static_cast<long>(frame.directions().size());
+  const long per_frame = frame.pixel_count();
   const long frames = (rays + per_frame / 2) / per_frame;
   const double start = cli::ProcessCpuSeconds();
   for (long f = 0; f < frames; ++f) {

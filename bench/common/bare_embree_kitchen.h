@@ -80,24 +80,26 @@ class BareEmbreeKitchen {
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     long hits = 0;
-    for (const Eigen::Vector3f& d_C : rays.directions()) {
-      const Eigen::Vector3f d_W = R_WC * d_C;
-      RTCRayHit rh;
-      rh.ray.org_x = p_WC.x();
-      rh.ray.org_y = p_WC.y();
-      rh.ray.org_z = p_WC.z();
-      rh.ray.dir_x = d_W.x();
-      rh.ray.dir_y = d_W.y();
-      rh.ray.dir_z = d_W.z();
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = std::numeric_limits<float>::infinity();
-      rh.ray.time = 0.0f;
-      rh.ray.mask = 0xFFFFFFFFu;
-      rh.ray.id = 0;
-      rh.ray.flags = 0;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(scene_, &context, &rh);
-      hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    for (int v = 0; v < rays.height_px(); ++v) {
+      for (int u = 0; u < rays.width_px(); ++u) {
+        const Eigen::Vector3f d_W = R_WC * rays.d_C(u, v);
+        RTCRayHit rh;
+        rh.ray.org_x = p_WC.x();
+        rh.ray.org_y = p_WC.y();
+        rh.ray.org_z = p_WC.z();
+        rh.ray.dir_x = d_W.x();
+        rh.ray.dir_y = d_W.y();
+        rh.ray.dir_z = d_W.z();
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = std::numeric_limits<float>::infinity();
+        rh.ray.time = 0.0f;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.ray.id = 0;
+        rh.ray.flags = 0;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene_, &context, &rh);
+        hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      }
     }
     return hits;
   }
@@ -116,11 +118,11 @@ class BareEmbreeKitchen {
       for (int u0 = 0; u0 < w; u0 += 4) {
         alignas(64) int valid[16];
         RTCRayHit16 rh;
+        const float* d_C = rays.Tile(u0, v0);  // the tile's x, then y; z = 1
         for (int i = 0; i < 16; ++i) {
           const int u = u0 + i % 4, v = v0 + i / 4;
           valid[i] = u < w && v < h ? -1 : 0;
-          const Eigen::Vector3f d_W =
-              valid[i] ? Eigen::Vector3f(R_WC * rays.d_C(u, v)) : Eigen::Vector3f::UnitZ();
+          const Eigen::Vector3f d_W = R_WC * Eigen::Vector3f(d_C[i], d_C[16 + i], 1.0f);
           rh.ray.org_x[i] = p_WC.x();
           rh.ray.org_y[i] = p_WC.y();
           rh.ray.org_z[i] = p_WC.z();

@@ -20,9 +20,20 @@ CameraRays::CameraRays(const perception::CameraModel& model) : model_(model) {
   cv::undistortPoints(pixels, normalised, model.K, model.DistortionCoefficients(), cv::noArray(),
                       cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-12));
-  d_C_.reserve(normalised.size());
-  for (const cv::Point2d& n : normalised) {
-    d_C_.emplace_back(static_cast<float>(n.x), static_cast<float>(n.y), 1.0f);
+  constexpr int kLanes = kTile * kTile;
+  tiles_x_ = static_cast<std::size_t>((w + kTile - 1) / kTile);
+  const std::size_t tiles_y = static_cast<std::size_t>((h + kTile - 1) / kTile);
+  tiles_.assign(tiles_x_ * tiles_y * 2 * kLanes, 0.0f);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const cv::Point2d& n = normalised[static_cast<std::size_t>(v) * w + u];
+      float* t = &tiles_[2 * kLanes *
+                         (static_cast<std::size_t>(v / kTile) * tiles_x_ +
+                          static_cast<std::size_t>(u / kTile))];
+      const int lane = (v % kTile) * kTile + u % kTile;
+      t[lane] = static_cast<float>(n.x);
+      t[kLanes + lane] = static_cast<float>(n.y);
+    }
   }
 }
 

@@ -250,13 +250,6 @@ void InitPacket(const Eigen::Vector3f& o, float tnear, float tfar, Packet* ray) 
   }
 }
 
-template <typename Packet>
-void SetDirection(const Eigen::Vector3f& d, int i, Packet* ray) {
-  ray->dir_x[i] = d.x();
-  ray->dir_y[i] = d.y();
-  ray->dir_z[i] = d.z();
-}
-
 // The surface points of a tile's 16 lanes, structure of arrays: where shadow rays start and the
 // normals there (W). A lane that hits nothing has hit = 0 and holds the camera's position and +z:
 // LightLanes computes on all 16 lanes, so its values must be finite, and hit = 0 masks them out.
@@ -343,15 +336,16 @@ struct TileLight {
   }
 };
 
-// Four consecutive pixel directions d_C (x, y, z interleaved) turned into W, into lanes
-// first .. first + 3 of a packet: R_WC * d_C with Eigen's order of the sums.
-void RotateRays(const Eigen::Matrix3f& R_WC, const float* d_C, int first, RTCRay16* ray) {
-  cv::v_float32x4 x, y, z;
-  cv::v_load_deinterleave(d_C, x, y, z);
-  float* out[3] = {ray->dir_x + first, ray->dir_y + first, ray->dir_z + first};
-  for (int r = 0; r < 3; ++r) {
-    cv::v_store(out[r], cv::v_setall_f32(R_WC(r, 0)) * x +
-                            (cv::v_setall_f32(R_WC(r, 1)) * y + cv::v_setall_f32(R_WC(r, 2)) * z));
+// A tile's 16 pixel directions d_C (CameraRays::Tile: x, then y; z = 1) turned into W, into
+// the packet's lanes: R_WC * d_C summed as R(r, 0) x + (R(r, 1) y + R(r, 2) z), with z = 1.
+void RotateTile(const Eigen::Matrix3f& R_WC, const float* d_C, RTCRay16* ray) {
+  float* out[3] = {ray->dir_x, ray->dir_y, ray->dir_z};
+  for (int j = 0; j < 16; j += 4) {
+    const cv::v_float32x4 x = cv::v_load(d_C + j), y = cv::v_load(d_C + 16 + j);
+    for (int r = 0; r < 3; ++r) {
+      cv::v_store(out[r] + j, cv::v_setall_f32(R_WC(r, 0)) * x + (cv::v_setall_f32(R_WC(r, 1)) * y +
+                                                                  cv::v_setall_f32(R_WC(r, 2))));
+    }
   }
 }
 
@@ -409,7 +403,7 @@ long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   // Rays go to Embree in packets of kTile x kTile pixels: neighbouring rays traverse the same
   // BVH nodes, and Embree tests them together. Each lane is the ray the pixel would cast alone,
   // shaded in the same order, so a frame is the same image as with one ray at a time.
-  constexpr int kTile = 4;
+  constexpr int kTile = CameraRays::kTile;
   constexpr int kLanes = kTile * kTile;
   static_assert(kLanes == 16, "RTCRayHit16 packets");
   RTCRayHit16 rh;
@@ -422,18 +416,13 @@ long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
   for (int v0 = window.y - window.y % kTile; v0 < v_end; v0 += kTile) {
     for (int u0 = window.x - window.x % kTile; u0 < u_end; u0 += kTile) {
       alignas(64) int valid[kLanes];
+      RotateTile(R_WC, rays.Tile(u0, v0), &rh.ray);
       if (u0 + kTile <= w && v0 + kTile <= h) {
-        // a whole tile: four rows of four directions at a time
-        for (int dv = 0; dv < kTile; ++dv) {
-          RotateRays(R_WC, rays.d_C(u0, v0 + dv).data(), kTile * dv, &rh.ray);
-        }
         std::fill(valid, valid + kLanes, -1);
       } else {
+        // a tile across the image's edge: its lanes beyond the image are not cast
         for (int i = 0; i < kLanes; ++i) {
-          const int u = u0 + i % kTile, v = v0 + i / kTile;
-          valid[i] = u < w && v < h ? -1 : 0;
-          SetDirection(valid[i] ? Eigen::Vector3f(R_WC * rays.d_C(u, v)) : Eigen::Vector3f::UnitZ(),
-                       i, &rh.ray);
+          valid[i] = u0 + i % kTile < w && v0 + i / kTile < h ? -1 : 0;
         }
       }
       for (int i = 0; i < kLanes; ++i) {

@@ -3,6 +3,7 @@
 kitchensim_add_test(sim_render_test
   SOURCES
     camera_config_test.cpp
+    camera_rays_test.cpp
     camera_sensor_test.cpp
     renderer_test.cpp
     sensor_model_test.cpp

@@ -285,29 +285,44 @@ TEST(RendererTest, DimmingTheLightLowersMeanBrightnessMonotonically) {
 }
 
 TEST(RendererTest, AWindowIsTheFullFramesPixelsBitForBit) {
-  // radiance before the sensor model, depth and ids, with distortion and a shadowed sphere
+  // radiance before the sensor model, depth and ids, with distortion and a shadowed sphere; the
+  // odd-sized camera's last column and row of packets lie across the image's edge
   const Scene scene = LoadInline(kWallAndSphere);
   const auto renderer = PosedRenderer(scene);
-  const CameraRays rays(DistortedCamera());
-  RenderedView full, part;
-  renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &full);
-  for (const cv::Rect window : {cv::Rect(130, 90, 61, 57), cv::Rect(0, 0, 320, 240),
-                                cv::Rect(317, 0, 3, 240), cv::Rect(5, 239, 300, 1)}) {
-    const long rays_cast =
-        renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &part, window);
-    EXPECT_EQ(part.window, window);
-    for (const auto& [a, b] :
-         {std::pair{&part.radiance_rgb, &full.radiance_rgb},
-          std::pair{&part.depth_C, &full.depth_C}, std::pair{&part.ids, &full.ids}}) {
-      ASSERT_EQ(a->size(), window.size());
-      const cv::Mat expected = (*b)(window);
-      for (int v = 0; v < window.height; ++v) {
-        EXPECT_EQ(std::memcmp(a->ptr(v), expected.ptr(v), window.width * a->elemSize()), 0)
-            << window << " row " << v;
+  perception::CameraModel odd = DistortedCamera();
+  odd.width_px = 101;
+  odd.height_px = 75;
+  odd.K(0, 2) = 50.5;
+  odd.K(1, 2) = 37.0;
+  const std::vector<std::pair<CameraRays, std::vector<cv::Rect>>> cameras = {
+      {CameraRays(DistortedCamera()),
+       {cv::Rect(130, 90, 61, 57), cv::Rect(0, 0, 320, 240), cv::Rect(317, 0, 3, 240),
+        cv::Rect(5, 239, 300, 1)}},
+      {CameraRays(odd),
+       {cv::Rect(97, 70, 4, 5), cv::Rect(100, 0, 1, 75), cv::Rect(30, 74, 71, 1),
+        cv::Rect(41, 20, 33, 29)}}};
+  for (const auto& [rays, windows] : cameras) {
+    RenderedView full, part;
+    renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &full);
+    for (const cv::Rect& window : windows) {
+      const long rays_cast =
+          renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &part, window);
+      EXPECT_EQ(part.window, window);
+      for (const auto& [a, b] :
+           {std::pair{&part.radiance_rgb, &full.radiance_rgb},
+            std::pair{&part.depth_C, &full.depth_C}, std::pair{&part.ids, &full.ids}}) {
+        ASSERT_EQ(a->size(), window.size());
+        const cv::Mat expected = (*b)(window);
+        for (int v = 0; v < window.height; ++v) {
+          EXPECT_EQ(std::memcmp(a->ptr(v), expected.ptr(v), window.width * a->elemSize()), 0)
+              << window << " row " << v;
+        }
       }
+      EXPECT_GE(rays_cast, window.area());
     }
-    EXPECT_GE(rays_cast, window.area());
   }
+  const CameraRays rays(DistortedCamera());
+  RenderedView part;
   EXPECT_THROW(renderer->Render(rays, CameraLookingAlongX({0, 0, 0}), 1.0, &part,
                                 cv::Rect(300, 200, 30, 10)),
                std::invalid_argument);
