@@ -14,8 +14,9 @@ namespace kitchensim::cli {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// after a region crossed the epipolar band: the frames that render all its columns' rows first
-constexpr int kTallBandFrames = 10;
+// after a region crossed the epipolar band's top or bottom edge: the frames whose right image
+// starts from the band grown past that edge
+constexpr int kWidenedBandFrames = 10;
 
 int SuiteCamera(const sim::SensorSuite& sensors, const control::TaskResource& resource,
                 const std::string& name) {
@@ -95,8 +96,10 @@ struct PerceptionStage::CameraResource {
   // a stereo pair's requested window: rectified left pixels, and the raw left window it reads
   cv::Rect rectified_window;
   cv::Rect raw_window;
-  // frames to come whose right image renders every row of the band's columns at once
-  int tall_band_frames = 0;
+  // frames to come whose right image starts from the band grown past the edges in
+  // widened_band_cut (a region crossed them lately)
+  int widened_band_frames = 0;
+  perception::CutEdges widened_band_cut;
   double object_size_m = 0.0;  // the object's characteristic diameter [m]
 };
 
@@ -294,21 +297,32 @@ std::optional<perception::VisualEstimate> PerceptionStage::LocateInWindows(
   const perception::ImagePart left_rect = r.stereo->RectifyPart(left_raw, r.rectified_window, 0);
   const auto sighting = r.stereo->LocateLeftInPart(left_rect, colour, p_C_expected);
   if (!sighting) return std::nullopt;
-  // the epipolar band, or every row of its columns when a region crossed the band lately
-  std::vector<cv::Rect> bands = {sighting->right_band, sighting->right_columns};
-  if (r.tall_band_frames > 0) {
-    --r.tall_band_frames;
-    bands.erase(bands.begin());
+  // the epipolar band, grown at once past the edges that a region crossed lately, and widened
+  // while a region crosses its edges (Widened); the whole frame when that cannot tell
+  std::optional<cv::Rect> band = sighting->right_band;
+  if (r.widened_band_frames > 0) {
+    --r.widened_band_frames;
+    if (auto grown = perception::StereoLocalizer::Widened(*band, r.widened_band_cut, size)) {
+      band = grown;
+    }
+  } else {
+    r.widened_band_cut = perception::CutEdges{};
   }
-  for (const cv::Rect& band : bands) {
-    const cv::Rect raw = r.stereo->RawWindowFor(band, 1);
+  while (band) {
+    const cv::Rect raw = r.stereo->RawWindowFor(*band, 1);
     if (raw.empty() || !RenderAgain(r.cameras.back(), &second, raw)) return std::nullopt;
     const perception::ImagePart right_raw{second.bgr, second.window.tl(), size};
-    const perception::ImagePart right_rect = r.stereo->RectifyPart(right_raw, band, 1);
-    if (auto e = r.stereo->LocateRightInPart(*sighting, right_rect, colour, first.time_s)) {
+    const perception::ImagePart right_rect = r.stereo->RectifyPart(right_raw, *band, 1);
+    perception::CutEdges cut;
+    if (auto e = r.stereo->LocateRightInPart(*sighting, right_rect, colour, first.time_s, &cut)) {
       return e;
     }
-    if (band == sighting->right_band) r.tall_band_frames = kTallBandFrames;
+    if (cut.top || cut.bottom) {
+      r.widened_band_cut.top |= cut.top;
+      r.widened_band_cut.bottom |= cut.bottom;
+      r.widened_band_frames = kWidenedBandFrames;
+    }
+    band = perception::StereoLocalizer::Widened(*band, cut, size);
   }
   return std::nullopt;
 }

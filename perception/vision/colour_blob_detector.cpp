@@ -191,7 +191,9 @@ std::vector<Blob> ColourBlobDetector::Detect(const cv::Mat& bgr, const ColourRan
 std::optional<std::vector<Blob>> ColourBlobDetector::DetectInPart(const cv::Mat& part,
                                                                   cv::Point origin,
                                                                   cv::Size image_size,
-                                                                  const ColourRange& range) const {
+                                                                  const ColourRange& range,
+                                                                  CutEdges* cut) const {
+  if (cut) *cut = CutEdges{};
   if (range.value_relative) return std::nullopt;
   cv::Mat mask = RangeMask(part, range);
   // an opened pixel depends on the in-range pixels within 2 r of it; a region within 2 r + 1 of
@@ -200,12 +202,15 @@ std::optional<std::vector<Blob>> ColourBlobDetector::DetectInPart(const cv::Mat&
   const int band = 2 * std::max(0, options_.open_radius_px) + 1;
   const cv::Rect inside(0, 0, mask.cols, mask.rows);
   const auto any_in = [&](cv::Rect r) { return cv::countNonZero(mask(r & inside)) > 0; };
-  if (origin.x > 0 && any_in({0, 0, band, mask.rows})) return std::nullopt;
-  if (origin.y > 0 && any_in({0, 0, mask.cols, band})) return std::nullopt;
-  if (origin.x + mask.cols < image_size.width && any_in({mask.cols - band, 0, band, mask.rows})) {
-    return std::nullopt;
-  }
-  if (origin.y + mask.rows < image_size.height && any_in({0, mask.rows - band, mask.cols, band})) {
+  CutEdges edges;
+  edges.left = origin.x > 0 && any_in({0, 0, band, mask.rows});
+  edges.top = origin.y > 0 && any_in({0, 0, mask.cols, band});
+  edges.right =
+      origin.x + mask.cols < image_size.width && any_in({mask.cols - band, 0, band, mask.rows});
+  edges.bottom =
+      origin.y + mask.rows < image_size.height && any_in({0, mask.rows - band, mask.cols, band});
+  if (edges.any()) {
+    if (cut) *cut = edges;
     return std::nullopt;
   }
   Open(mask);

@@ -33,6 +33,13 @@ struct DetectorOptions {
   int open_radius_px = 1;          ///< morphological opening that removes single-pixel noise
 };
 
+/// The edges of a part of an image (ColourBlobDetector::DetectInPart) that in-range pixels lie
+/// at, so that a region may continue beyond them: where a caller must widen the part.
+struct CutEdges {
+  bool left = false, top = false, right = false, bottom = false;
+  bool any() const { return left || top || right || bottom; }
+};
+
 /// Finds object-coloured regions by thresholding hue and saturation, which a change of light
 /// level leaves nearly unchanged, then checks each region's shape.
 class ColourBlobDetector {
@@ -50,9 +57,11 @@ class ColourBlobDetector {
   /// depends on pixels outside), or the range's value is relative (ColourRange::value_relative:
   /// its reference is the whole image's; a caller that knows a reference from part of the image
   /// passes WithValueReference's absolute range). Regions outside the part are not found.
+  /// @param cut when the part cannot tell and `cut` is not null: every inner edge with an
+  ///        in-range pixel near it (none when the range's value is relative).
   std::optional<std::vector<Blob>> DetectInPart(const cv::Mat& part, cv::Point origin,
-                                                cv::Size image_size,
-                                                const ColourRange& range) const;
+                                                cv::Size image_size, const ColourRange& range,
+                                                CutEdges* cut = nullptr) const;
   /// The binary mask (CV_8U, 255 = in range) before the shape checks.
   cv::Mat Mask(const cv::Mat& bgr, const ColourRange& range) const;
 

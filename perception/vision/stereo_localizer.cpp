@@ -158,17 +158,19 @@ VisualEstimate StereoLocalizer::LocateInBands(
   const LeftDetections detections = DetectLeft(left, colour, time_s, p_C_expected);
   const cv::Size size = model_.left.size();
   // a left blob's partner lies in its band, so the band's blobs pair it as the whole image's
-  // do; a band that cannot tell (a region cut by its edge) widens to every row of its columns,
-  // and then to the whole right image, paired as Locate does
+  // do; a band that cannot tell (a region cut by its edge) is widened, and then the whole right
+  // image is paired as Locate does
   for (const Blob& l : detections.blobs) {
     LeftSighting band;
     SetRightBand(l, size, &band);
     if (band.right_band.empty()) continue;  // no column of positive disparity in the image
     std::optional<std::vector<Blob>> right_blobs;
-    for (const cv::Rect& part : {band.right_band, band.right_columns}) {
-      const ImagePart raw = right_raw(RawWindowFor(part, 1));
-      right_blobs = detector_.DetectInPart(RectifyPart(raw, part, 1).bgr, part.tl(), size, colour);
-      if (right_blobs) break;
+    for (std::optional<cv::Rect> part = band.right_band; part && !right_blobs;) {
+      const ImagePart raw = right_raw(RawWindowFor(*part, 1));
+      CutEdges cut;
+      right_blobs =
+          detector_.DetectInPart(RectifyPart(raw, *part, 1).bgr, part->tl(), size, colour, &cut);
+      if (!right_blobs) part = Widened(*part, cut, size);
     }
     if (!right_blobs) {
       const ImagePart whole = right_raw(cv::Rect({0, 0}, size));
@@ -284,7 +286,17 @@ void StereoLocalizer::SetRightBand(const Blob& l, const cv::Size& image_size,
   const cv::Point tl(std::max(0, x0), l.bbox.y - spare);
   const cv::Point br(l.bbox.br().x + l.bbox.width / 2 + spare, l.bbox.br().y + spare);
   out->right_band = cv::Rect(tl, br) & image;
-  out->right_columns = cv::Rect(cv::Point(tl.x, 0), cv::Point(br.x, image.height)) & image;
+}
+
+std::optional<cv::Rect> StereoLocalizer::Widened(const cv::Rect& part, const CutEdges& cut,
+                                                 const cv::Size& image_size) {
+  if (cut.left || cut.right || !(cut.top || cut.bottom)) return std::nullopt;
+  const int top = cut.top ? 0 : part.y;
+  const int bottom = cut.bottom ? image_size.height : part.y + part.height;
+  const cv::Rect widened =
+      cv::Rect(part.x, top, part.width, bottom - top) & cv::Rect({0, 0}, image_size);
+  if (widened == part) return std::nullopt;
+  return widened;
 }
 
 std::optional<StereoLocalizer::LeftSighting> StereoLocalizer::LocateLeftInPart(
@@ -310,10 +322,12 @@ std::optional<StereoLocalizer::LeftSighting> StereoLocalizer::LocateLeftInPart(
 std::optional<VisualEstimate> StereoLocalizer::LocateRightInPart(const LeftSighting& left,
                                                                  const ImagePart& right_rect,
                                                                  const ColourRange& colour,
-                                                                 double time_s) const {
+                                                                 double time_s,
+                                                                 CutEdges* cut) const {
+  if (cut) *cut = CutEdges{};
   if ((right_rect.rect() & left.right_band) != left.right_band) return std::nullopt;
   const std::optional<std::vector<Blob>> right_blobs =
-      detector_.DetectInPart(right_rect.bgr, right_rect.origin, right_rect.image_size, colour);
+      detector_.DetectInPart(right_rect.bgr, right_rect.origin, right_rect.image_size, colour, cut);
   if (!right_blobs) return std::nullopt;
   const Blob* r = Partner(left.blob, *right_blobs);
   if (!r) return std::nullopt;

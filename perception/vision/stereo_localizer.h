@@ -54,8 +54,8 @@ class StereoLocalizer {
   /// when the left image has no detection, else the epipolar band of each left detection in
   /// Locate's order until one has a partner. `right_raw(rect)` returns a part of the raw right
   /// image that holds `rect` (it may render it on demand). When a band cannot tell (a region cut
-  /// by its edge), the whole right image is asked for and paired as Locate does. The estimate is
-  /// Locate's on the whole images.
+  /// by its edge), it is widened (Widened) and, when that cannot tell either, the whole right
+  /// image is asked for and paired as Locate does. The estimate is Locate's on the whole images.
   VisualEstimate LocateInBands(const cv::Mat& left,
                                const std::function<ImagePart(const cv::Rect& raw)>& right_raw,
                                const ColourRange& colour, double time_s,
@@ -80,7 +80,6 @@ class StereoLocalizer {
   struct LeftSighting {
     Blob blob;                ///< in rectified left pixels
     cv::Rect right_band;      ///< rectified right pixels where its partner must lie
-    cv::Rect right_columns;   ///< the band's columns, every row: when a region crosses the band
     double illumination = 0;  ///< mean brightness around it (QualityFeatures::illumination)
   };
   /// The first step of Locate on parts: the left detection that Locate on whole images pairs
@@ -93,13 +92,23 @@ class StereoLocalizer {
   std::optional<LeftSighting> LocateLeftInPart(const ImagePart& left_rect,
                                                const ColourRange& colour,
                                                const Eigen::Vector3d& p_C_expected) const;
+  /// The part of an image to try after `part` could not tell because regions crossed its edges
+  /// `cut` (ColourBlobDetector::DetectInPart): `part` grown to the image's top past a crossed
+  /// top edge and to its bottom past a crossed bottom edge. A taller part keeps its other edges'
+  /// pixels, so it tells unless its new left or right pixels are cut. Nothing when a region
+  /// crossed a left or right edge (every taller part of those columns has it on its edge too) or
+  /// nothing was crossed: only the whole image tells.
+  static std::optional<cv::Rect> Widened(const cv::Rect& part, const CutEdges& cut,
+                                         const cv::Size& image_size);
   /// The second step: the partner of `left` in `right_rect` (a part of the rectified right
-  /// image that holds left.right_band, or left.right_columns when a region crossed the band) and
+  /// image that holds left.right_band, widened when a region crossed the band) and
   /// the estimate Locate gives on whole images, with features.illumination_image NaN. Nothing when
-  /// the part cannot tell or has no partner.
+  /// the part cannot tell (`cut`, when not null, then says the edges that regions crossed) or has
+  /// no partner.
   std::optional<VisualEstimate> LocateRightInPart(const LeftSighting& left,
                                                   const ImagePart& right_rect,
-                                                  const ColourRange& colour, double time_s) const;
+                                                  const ColourRange& colour, double time_s,
+                                                  CutEdges* cut = nullptr) const;
 
   const StereoCameraModel& model() const { return model_; }
   /// Rectified focal length [px] and baseline [m].

@@ -124,6 +124,51 @@ TEST(ColourBlobDetectorTest, ShapeChecksRejectThinAndSmallRegions) {
   EXPECT_NEAR(blobs[0].centroid_px.y, 400.0, 0.1);
 }
 
+// A part whose regions all lie inside it finds what the whole image finds there; a region near
+// an edge of the part that is not the image's makes it unable to tell, and the part says which
+// edges, so that a caller widens it only there.
+TEST(ColourBlobDetectorTest, APartSaysWhichOfItsInnerEdgesARegionCrosses) {
+  RandomStream rng(5);
+  SyntheticImage image(Pinhole(), rng);
+  cv::Mat bgr = image.Capture(1.0, 0.0, rng);
+  const cv::Scalar red(30, 30, 200);
+  cv::circle(bgr, cv::Point(300, 200), 20, red, cv::FILLED);
+  const ColourRange range = ColourRangeFromRgb({200, 30, 30});
+  const ColourBlobDetector detector;
+  const cv::Size size = bgr.size();
+  const auto detect = [&](const cv::Rect& part, CutEdges* cut) {
+    return detector.DetectInPart(bgr(part).clone(), part.tl(), size, range, cut);
+  };
+  CutEdges cut;
+  const auto inside = detect(cv::Rect(250, 150, 100, 100), &cut);
+  ASSERT_TRUE(inside);
+  ASSERT_EQ(inside->size(), 1u);
+  EXPECT_NEAR((*inside)[0].centroid_px.x, 300.0, 0.1);
+  EXPECT_FALSE(cut.any());
+  // the disc spans rows 180 .. 220 and columns 280 .. 320; the open radius spares 3 pixels
+  const struct {
+    cv::Rect part;
+    CutEdges expected;
+  } cases[] = {
+      {cv::Rect(250, 210, 100, 100), {false, true, false, false}},
+      {cv::Rect(250, 100, 100, 95), {false, false, false, true}},
+      {cv::Rect(310, 150, 100, 100), {true, false, false, false}},
+      {cv::Rect(200, 150, 90, 100), {false, false, true, false}},
+      {cv::Rect(290, 190, 20, 20), {true, true, true, true}},
+      // a part at the image's corner has inner edges only at its right and bottom
+      {cv::Rect(0, 0, 340, 240), {false, false, false, false}},
+      {cv::Rect(0, 0, 310, 210), {false, false, true, true}},
+  };
+  for (const auto& c : cases) {
+    const auto found = detect(c.part, &cut);
+    EXPECT_EQ(found.has_value(), !c.expected.any()) << c.part;
+    EXPECT_EQ(cut.left, c.expected.left) << c.part;
+    EXPECT_EQ(cut.top, c.expected.top) << c.part;
+    EXPECT_EQ(cut.right, c.expected.right) << c.part;
+    EXPECT_EQ(cut.bottom, c.expected.bottom) << c.part;
+  }
+}
+
 // A relative range against the whole image's bright reference is the detector's own relative
 // detection, bit for bit.
 TEST(ColourBlobDetectorTest, TheWholeImagesReferenceDetectsAsTheRelativeRange) {

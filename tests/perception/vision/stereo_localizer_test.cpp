@@ -282,15 +282,15 @@ TEST_F(StereoLocalizerTest, BandsOfTheRightImageGiveTheWholePairsEstimate) {
     const cv::Vec3d p_LO = RandomPlacement(model_, rng, 0.5, 1.4);
     auto [left, right] = scene_.Capture(p_LO, rng);
     // every third placement: a red block across the band's top edge (every sixth: across its
-    // right edge, which its columns share)
+    // right edge, which every taller part of its columns shares)
     int variant = i % 6 == 5 ? 2 : i % 3 == 2 ? 1 : 0;
     const Eigen::Vector3d p_C(p_LO[0], p_LO[1], p_LO[2]);
     if (variant > 0) {
       const cv::Mat left_rect = localizer.Rectify(left, 0);
       const auto sighting = localizer.LocateLeftInPart(ImagePart::Whole(left_rect), red_, p_C);
       ASSERT_TRUE(sighting) << "placement " << i;
-      // the band's top edge, or the right edge it shares with its columns (when that is not
-      // the image's); 24 px across, beyond the few pixels rectification moves it
+      // the band's top edge, or its right edge (when that is not the image's); 24 px across,
+      // beyond the few pixels rectification moves it
       const cv::Rect& band = sighting->right_band;
       if (band.br().x > size.width - 16) variant = 1;
       const cv::Point at = variant == 1 ? cv::Point(band.x + band.width / 2, band.y)
@@ -301,22 +301,36 @@ TEST_F(StereoLocalizerTest, BandsOfTheRightImageGiveTheWholePairsEstimate) {
     }
     const VisualEstimate whole = localizer.Locate(left, right, red_, 0.5, p_C);
     ASSERT_TRUE(whole.detected) << "placement " << i;
-    cv::Rect asked;
+    std::vector<cv::Rect> asked;
     long pixels = 0;
     const auto right_raw = [&](const cv::Rect& rect) {
-      asked |= rect;
+      asked.push_back(rect);
       pixels += rect.area();
       return ImagePart{right(rect).clone(), rect.tl(), size};
     };
     const VisualEstimate banded = localizer.LocateInBands(left, right_raw, red_, 0.5, p_C);
     ExpectIdentical(banded, whole);
+    ASSERT_FALSE(asked.empty());
     if (variant == 2) {
-      EXPECT_EQ(asked, image) << "placement " << i;
+      // the band, then the whole image: a taller part has the block on its edge too
+      ASSERT_EQ(asked.size(), 2u) << "placement " << i;
+      EXPECT_EQ(asked.back(), image) << "placement " << i;
+    } else if (variant == 1) {
+      // the band, then the band grown to the image's top only
+      const cv::Rect left_rect_band =
+          localizer.LocateLeftInPart(ImagePart::Whole(localizer.Rectify(left, 0)), red_, p_C)
+              ->right_band;
+      const auto grown =
+          StereoLocalizer::Widened(left_rect_band, CutEdges{false, true, false, false}, size);
+      ASSERT_TRUE(grown);
+      ASSERT_EQ(asked.size(), 2u) << "placement " << i;
+      EXPECT_EQ(asked.back(), localizer.RawWindowFor(*grown, 1)) << "placement " << i;
+      EXPECT_EQ(asked.back().y, 0) << "placement " << i;
+      EXPECT_LT(asked.back().br().y, size.height) << "placement " << i;
     } else {
-      // a ball of at most 30 px at 0.5 m: its band is under a third of the image, its columns
-      // under two thirds
-      EXPECT_LT(pixels, (variant == 0 ? 0.34 : 1.0) * image.area()) << "placement " << i;
-      EXPECT_LT(asked.area(), 0.67 * image.area()) << "placement " << i;
+      // a ball of at most 30 px at 0.5 m: its band is under a third of the image
+      ASSERT_EQ(asked.size(), 1u) << "placement " << i;
+      EXPECT_LT(pixels, 0.34 * image.area()) << "placement " << i;
     }
   }
   // nothing of the object's colour on the left: the right image is not asked for
@@ -329,6 +343,23 @@ TEST_F(StereoLocalizerTest, BandsOfTheRightImageGiveTheWholePairsEstimate) {
   ExpectIdentical(localizer.LocateInBands(left, right_raw, red_, 0.5, std::nullopt),
                   localizer.Locate(left, right, red_, 0.5));
   EXPECT_FALSE(asked);
+}
+
+// A band that a region crossed grows past the crossed top or bottom edge to the image's edge;
+// across its left or right edge (which taller parts share) or with nothing crossed, only the
+// whole image tells.
+TEST(StereoLocalizerWidenedTest, GrowsPastTheCrossedTopOrBottomEdgeOnly) {
+  const cv::Size size(320, 240);
+  const cv::Rect band(40, 100, 90, 50);
+  const auto widened = [&](CutEdges cut) { return StereoLocalizer::Widened(band, cut, size); };
+  EXPECT_EQ(widened({false, true, false, false}), cv::Rect(40, 0, 90, 150));
+  EXPECT_EQ(widened({false, false, false, true}), cv::Rect(40, 100, 90, 140));
+  EXPECT_EQ(widened({false, true, false, true}), cv::Rect(40, 0, 90, 240));
+  EXPECT_FALSE(widened({true, true, false, false}));
+  EXPECT_FALSE(widened({false, false, true, false}));
+  EXPECT_FALSE(widened({}));
+  // grown already: nothing more to grow
+  EXPECT_FALSE(StereoLocalizer::Widened({40, 0, 90, 150}, {false, true, false, false}, size));
 }
 
 // Render a window, perceive a window: rectifying a raw window gives the whole rectified image's
