@@ -27,12 +27,9 @@ CameraRays::CameraRays(const perception::CameraModel& model) : model_(model) {
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const cv::Point2d& n = normalised[static_cast<std::size_t>(v) * w + u];
-      float* t = &tiles_[2 * kLanes *
-                         (static_cast<std::size_t>(v / kTile) * tiles_x_ +
-                          static_cast<std::size_t>(u / kTile))];
-      const int lane = (v % kTile) * kTile + u % kTile;
-      t[lane] = static_cast<float>(n.x);
-      t[kLanes + lane] = static_cast<float>(n.y);
+      const std::size_t x = XIndex(u, v);
+      tiles_[x] = static_cast<float>(n.x);
+      tiles_[x + kLanes] = static_cast<float>(n.y);
     }
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 #include "perception/vision/camera_model.h"
@@ -33,18 +34,21 @@ class CameraRays {
   long pixel_count() const { return static_cast<long>(model_.width_px) * model_.height_px; }
   /// Direction of pixel (u, v) in C. @pre 0 <= u < width_px, 0 <= v < height_px.
   Eigen::Vector3f d_C(int u, int v) const {
-    const float* t = Tile(u - u % kTile, v - v % kTile);
-    const int lane = (v % kTile) * kTile + u % kTile;
-    return {t[lane], t[kTile * kTile + lane], 1.0f};
+    const std::size_t x = XIndex(u, v);
+    return {tiles_[x], tiles_[x + kTile * kTile], 1.0f};
   }
   /// The tile whose top-left pixel is (u0, v0): 16 x_n, then 16 y_n; lanes beyond the image
   /// hold 0. @pre u0 and v0 are multiples of kTile inside the image.
-  const float* Tile(int u0, int v0) const {
-    return &tiles_[2 * kTile * kTile *
-                   (static_cast<std::size_t>(v0 / kTile) * tiles_x_ + u0 / kTile)];
-  }
+  const float* Tile(int u0, int v0) const { return &tiles_[XIndex(u0, v0)]; }
 
  private:
+  // where pixel (u, v)'s x_n is in tiles_ (its y_n is kTile * kTile further on)
+  std::size_t XIndex(int u, int v) const {
+    const std::size_t tile =
+        static_cast<std::size_t>(v / kTile) * tiles_x_ + static_cast<std::size_t>(u / kTile);
+    return 2 * kTile * kTile * tile + static_cast<std::size_t>((v % kTile) * kTile + u % kTile);
+  }
+
   perception::CameraModel model_;
   std::size_t tiles_x_ = 0;  // tiles per row of tiles
   std::vector<float> tiles_;

@@ -417,13 +417,9 @@ long Renderer::Render(const CameraRays& rays, const Eigen::Isometry3d& X_WC, dou
     for (int u0 = window.x - window.x % kTile; u0 < u_end; u0 += kTile) {
       alignas(64) int valid[kLanes];
       RotateTile(R_WC, rays.Tile(u0, v0), &rh.ray);
-      if (u0 + kTile <= w && v0 + kTile <= h) {
-        std::fill(valid, valid + kLanes, -1);
-      } else {
-        // a tile across the image's edge: its lanes beyond the image are not cast
-        for (int i = 0; i < kLanes; ++i) {
-          valid[i] = u0 + i % kTile < w && v0 + i / kTile < h ? -1 : 0;
-        }
+      // lanes beyond the image (a tile across its edge) are not cast
+      for (int i = 0; i < kLanes; ++i) {
+        valid[i] = u0 + i % kTile < w && v0 + i / kTile < h ? -1 : 0;
       }
       for (int i = 0; i < kLanes; ++i) {
         rh.ray.tfar[i] = inf;
