@@ -163,6 +163,7 @@ class Episode {
     trace_.Set(time_column_, t_s);
   }
   long rays_cast() const { return task_ ? task_->sensors().rays_cast() : 0; }
+  long shadow_rays() const { return task_ ? task_->sensors().shadow_rays() : 0; }
   long window_frames() const { return task_ ? task_->perception().window_frames() : 0; }
   long window_fallbacks() const { return task_ ? task_->perception().window_fallbacks() : 0; }
   long cone_windows() const { return task_ ? task_->perception().cone_windows() : 0; }
@@ -458,6 +459,7 @@ EpisodeSummary RunEpisode(const Scenario& scenario, const EpisodeOverrides& over
   episode.Finish(duration, outputs);
   if (profile) {
     profile->camera_rays += episode.rays_cast();
+    profile->shadow_rays += episode.shadow_rays();
     profile->window_frames += episode.window_frames();
     profile->window_fallbacks += episode.window_fallbacks();
     profile->cone_windows += episode.cone_windows();

@@ -26,6 +26,7 @@ struct EpisodeProfile {
   double total_s = 0.0;       ///< the whole episode, recorders and setup included
   long physics_steps = 0;
   long camera_rays = 0;       ///< primary rays of every frame rendered (one per pixel)
+  long shadow_rays = 0;       ///< their shadow rays (one per lit pixel and light it faces)
   long window_frames = 0;     ///< frames perceived through their windows alone
   long window_fallbacks = 0;  ///< frames whose window needed the rest of the image
   /// Camera rays cast in the ticks whose frames a search after a sound asked for (the head

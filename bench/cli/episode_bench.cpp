@@ -6,8 +6,9 @@
 // In the same iteration it measures the episode's floor: a bare Bullet world stepping the same
 // bodies (the scene's and the robot's, built by sim/, stepped by Bullet alone, no pose sync, no
 // impacts, no sensors) as many steps as the episode took, plus a bare Embree loop casting as many
-// primary rays at the same geometry (bench/common/bare_embree_kitchen.h). The ratio total/floor
-// is what our code adds to the two libraries that do the work.
+// primary rays at the same geometry (bench/common/bare_embree_kitchen.h), and as many shadow rays
+// from such a frame's hits to the scene's lights. The ratio total/floor is what our code adds to
+// the two libraries that do the work.
 // A second configuration, the same episode with all three cameras at 160x120 (a quarter of the
 // rays), shows what the factor owes to the camera settings.
 //
@@ -62,6 +63,20 @@ double BareEmbreeSeconds(const cli::Scenario& scenario, long rays, bool packets,
   return SecondsSince(start);
 }
 
+// The shadow-ray floor: `rays` shadow rays cast by bare Embree in packets of 16 (rtcOccluded16),
+// those of whole head-camera frames of the counter (from every hit to each light), made before
+// the clock starts.
+double BareShadowSeconds(const cli::Scenario& scenario, long rays, long* blocked) {
+  const BareEmbreeKitchen bare(*scenario.scene);
+  const sim::CameraRays frame(sim::DefaultCameraSpec("reference").model);
+  const BareEmbreeKitchen::ShadowPackets packets = bare.MakeShadowPackets(frame, KitchenHeadView());
+  if (packets.count == 0) return 0.0;
+  const long frames = (rays + packets.count / 2) / packets.count;
+  const double start = cli::ProcessCpuSeconds();
+  for (long f = 0; f < frames; ++f) *blocked += bare.CastShadows(packets);
+  return SecondsSince(start);
+}
+
 // The stage times of one run of the episode, as benchmark counters.
 cli::EpisodeSummary RunProfiled(const cli::Scenario& scenario, cli::EpisodeProfile* p,
                                 bool every_frame = false, bool full_frames = false) {
@@ -84,6 +99,7 @@ void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::Sta
   state.counters["setup_s"] = p.setup_s;
   state.counters["steps"] = static_cast<double>(p.physics_steps);
   state.counters["rays"] = static_cast<double>(p.camera_rays);
+  state.counters["shadow_rays"] = static_cast<double>(p.shadow_rays);
   state.counters["window_frames"] = static_cast<double>(p.window_frames);
   state.counters["window_fallbacks"] = static_cast<double>(p.window_fallbacks);
   state.counters["search_rays"] = static_cast<double>(p.search_rays);
@@ -112,6 +128,7 @@ void BM_DefaultEpisode(benchmark::State& state) {
   double floor_physics_s = 0.0;
   double floor_render_s = 0.0;
   double floor_packets_s = 0.0;
+  double floor_shadow_s = 0.0;
   long hits = 0;
   for (auto _ : state) {
     const cli::EpisodeSummary s = RunProfiled(scenario, &p);
@@ -120,11 +137,13 @@ void BM_DefaultEpisode(benchmark::State& state) {
     floor_physics_s = BareBulletSeconds(scenario, p.physics_steps);
     floor_render_s = BareEmbreeSeconds(scenario, p.camera_rays, false, &hits);
     floor_packets_s = BareEmbreeSeconds(scenario, p.camera_rays, true, &hits);
+    floor_shadow_s = BareShadowSeconds(scenario, p.shadow_rays, &hits);
   }
   benchmark::DoNotOptimize(hits);
   state.counters["floor_physics_s"] = floor_physics_s;
   state.counters["floor_render_s"] = floor_render_s;
   state.counters["floor_packets_s"] = floor_packets_s;
+  state.counters["floor_shadow_s"] = floor_shadow_s;
   SetStageCounters(p, sim_s, state);
 }
 
@@ -199,8 +218,8 @@ int main(int argc, char** argv) {
             std::printf("  %-13s %7.2f s  %5.1f %%\n", stage, k(stage), 100.0 * k(stage) / t);
           }
           std::printf("  %-13s %7.2f s  %5.1f %%\n", "other", t - staged, 100.0 * (t - staged) / t);
-          std::printf("  (of which setup %.3f s; %.2f M camera rays)\n", k("setup_s"),
-                      1e-6 * k("rays"));
+          std::printf("  (of which setup %.3f s; %.2f M camera rays, %.2f M shadow rays)\n",
+                      k("setup_s"), 1e-6 * k("rays"), 1e-6 * k("shadow_rays"));
           std::printf(
               "  %.0f frames perceived in windows, %.0f window fallbacks to the whole frame\n",
               k("window_frames"), k("window_fallbacks"));
@@ -220,6 +239,12 @@ int main(int argc, char** argv) {
         const double strict = c("floor_physics_s") + c("floor_packets_s");
         std::printf("  strict floor (Embree in 4x4 packets %.2f s): episode / floor %.2fx\n",
                     c("floor_packets_s"), total / strict);
+        // the same, with the episode's shadow rays: every ray it cast
+        const double every_ray = strict + c("floor_shadow_s");
+        std::printf(
+            "  floor of every ray cast (+ %.2f M shadow rays in packets, %.2f s = %.2f s): "
+            "episode / floor %.2fx\n",
+            1e-6 * c("shadow_rays"), c("floor_shadow_s"), every_ray, total / every_ray);
         std::printf("  %.0f physics steps (%.1f us each), %.2f M camera rays (%.1f ns each)\n",
                     c("steps"), 1e6 * c("physics_s") / c("steps"), 1e-6 * c("rays"),
                     1e9 * c("render_s") / c("rays"));

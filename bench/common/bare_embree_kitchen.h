@@ -3,13 +3,17 @@
 // The rendering floor of the benchmarks: a bare Embree loop casting primary rays at a scene's
 // geometry, built directly with Embree calls as one flat world-space scene (every shape's
 // tessellation moved to its world pose, spheres as Embree spheres as in the renderer), no
-// instancing, no shading. Used by bench/render (per frame) and bench/cli (per episode).
+// instancing, no shading; and the shadow rays from a frame's hits to the scene's lights, cast
+// the same way. Used by bench/render (per frame) and bench/cli (per episode).
 
 #include <embree3/rtcore.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <vector>
 
 #include "sim/render/camera_rays.h"
 #include "sim/scene/scene.h"
@@ -66,6 +70,14 @@ class BareEmbreeKitchen {
       rtcReleaseGeometry(g);
     }
     rtcCommitScene(scene_);
+    for (int i = 0; i < static_cast<int>(scene.nodes().size()); ++i) {
+      const sim::SceneNode& n = scene.node(i);
+      if (!n.light) continue;
+      const Eigen::Isometry3d& X_WN = scene.initial_world_poses()[i];
+      // a directional light shines along its node's -z: towards it is +z
+      lights_.push_back({n.light->type == sim::LightSpec::Type::kDirectional,
+                         X_WN.translation().cast<float>(), X_WN.linear().col(2).cast<float>()});
+    }
   }
   ~BareEmbreeKitchen() {
     rtcReleaseScene(scene_);
@@ -106,7 +118,10 @@ class BareEmbreeKitchen {
 
   // The same frame in packets of 4x4 pixels (rtcIntersect16), the way the renderer casts: the
   // best primary-ray rate Embree gives on this geometry.
-  long CastPackets(const sim::CameraRays& rays, const Eigen::Isometry3d& X_WC) const {
+  // `on_tile`, when set, sees every tile's packet after it was cast.
+  using OnTile = std::function<void(const int* valid, const RTCRayHit16& rh)>;
+  long CastPackets(const sim::CameraRays& rays, const Eigen::Isometry3d& X_WC,
+                   const OnTile& on_tile) const {
     const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
     const Eigen::Vector3f p_WC = X_WC.translation().cast<float>();
     RTCIntersectContext context;
@@ -140,14 +155,85 @@ class BareEmbreeKitchen {
         rtcIntersect16(valid, scene_, &context, &rh);
         for (int i = 0; i < 16; ++i)
           hits += valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+        if (on_tile) on_tile(valid, rh);
       }
     }
     return hits;
   }
+  long CastPackets(const sim::CameraRays& rays, const Eigen::Isometry3d& X_WC) const {
+    return CastPackets(rays, X_WC, nullptr);
+  }
+
+  // The shadow rays of one frame, made once: from every hit of the frame's primary rays (moved
+  // 1 mm back along its ray) to each light, a packet per tile and light as the renderer casts
+  // them (a directional light's rays end at its plane, and a point beyond the plane casts none).
+  struct ShadowPackets {
+    std::vector<RTCRay16> rays;
+    std::vector<std::array<int, 16>> valid;
+    long count = 0;  // lanes that cast
+  };
+  ShadowPackets MakeShadowPackets(const sim::CameraRays& rays,
+                                  const Eigen::Isometry3d& X_WC) const {
+    ShadowPackets out;
+    CastPackets(rays, X_WC, [&](const int* valid, const RTCRayHit16& rh) {
+      for (const Light& l : lights_) {
+        RTCRay16 shadow{};
+        std::array<int, 16> cast{};
+        for (int i = 0; i < 16; ++i) {
+          if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+          const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+          const Eigen::Vector3f p_W =
+              Eigen::Vector3f(rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]) +
+              (rh.ray.tfar[i] - 1e-3f / d.norm()) * d;
+          Eigen::Vector3f to_light = l.l_W;
+          float tfar = (l.p_WL - p_W).dot(l.l_W);
+          if (!l.directional) {
+            to_light = l.p_WL - p_W;
+            tfar = to_light.norm();
+            to_light /= tfar;
+          }
+          if (!(tfar > 0.0f)) continue;
+          shadow.org_x[i] = p_W.x();
+          shadow.org_y[i] = p_W.y();
+          shadow.org_z[i] = p_W.z();
+          shadow.dir_x[i] = to_light.x();
+          shadow.dir_y[i] = to_light.y();
+          shadow.dir_z[i] = to_light.z();
+          shadow.tfar[i] = tfar;
+          shadow.mask[i] = 0xFFFFFFFFu;
+          cast[i] = -1;
+          ++out.count;
+        }
+        out.rays.push_back(shadow);
+        out.valid.push_back(cast);
+      }
+    });
+    return out;
+  }
+
+  // Casts every packet of `packets` (rtcOccluded16); returns the rays found blocked. The packets
+  // keep their rays: Embree marks a blocked one by setting its tfar to -inf in a copy here.
+  long CastShadows(const ShadowPackets& packets) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    long blocked = 0;
+    for (std::size_t k = 0; k < packets.rays.size(); ++k) {
+      RTCRay16 shadow = packets.rays[k];
+      rtcOccluded16(packets.valid[k].data(), scene_, &context, &shadow);
+      for (int i = 0; i < 16; ++i) blocked += packets.valid[k][i] && shadow.tfar[i] < 0.0f;
+    }
+    return blocked;
+  }
 
  private:
+  struct Light {
+    bool directional;
+    Eigen::Vector3f p_WL;  // point: the position; directional: a point of its plane
+    Eigen::Vector3f l_W;   // directional: the unit vector towards the light
+  };
   RTCDevice device_;
   RTCScene scene_;
+  std::vector<Light> lights_;
 };
 
 }  // namespace kitchensim::bench

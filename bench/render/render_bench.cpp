@@ -49,6 +49,18 @@ void BM_BareEmbreePacketRays(benchmark::State& state) {
   benchmark::DoNotOptimize(hits);
 }
 
+// The floor of the head view's shadow rays: the same view's hits to the kitchen's two lights,
+// made once, cast by bare Embree in packets of 16 per tile and light.
+void BM_BareEmbreeShadowRays(benchmark::State& state) {
+  const BareEmbreeKitchen bare(Kitchen());
+  const BareEmbreeKitchen::ShadowPackets packets =
+      bare.MakeShadowPackets(HeadRays(), KitchenHeadView());
+  long blocked = 0;
+  for (auto _ : state) blocked += bare.CastShadows(packets);
+  benchmark::DoNotOptimize(blocked);
+  state.counters["shadow_rays"] = static_cast<double>(packets.count);
+}
+
 void BM_RenderHeadFrame(benchmark::State& state) {
   sim::Renderer renderer(std::make_shared<const sim::RenderGeometry>(Kitchen()));
   sim::RenderedView view;
@@ -214,6 +226,10 @@ BENCHMARK(BM_BareEmbreePacketRays)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
+BENCHMARK(BM_BareEmbreeShadowRays)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_RenderHeadFrame)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(9)
@@ -286,6 +302,14 @@ int main(int argc, char** argv) {
               "shadow rays, %.1f ns each\n",
               view, with, without, with - without, 100.0 * (with - without) / with, rays / 1e3,
               1e6 * (with - without) / rays);
+        }
+        const double bare_shadow = reporter.Median("BM_BareEmbreeShadowRays");
+        const double bare_shadow_rays = reporter.Counter("BM_BareEmbreeShadowRays", "shadow_rays");
+        if (bare_shadow > 0 && bare_shadow_rays > 0) {
+          std::printf(
+              "  bare Embree, the head view's hits to both lights in packets: %.3f ms, "
+              "%.0f k rays, %.1f ns each\n",
+              bare_shadow, bare_shadow_rays / 1e3, 1e6 * bare_shadow / bare_shadow_rays);
         }
         const double head_rays =
             reporter.Median("BM_ShadowHead/1") - reporter.Median("BM_ShadowHead/0");

@@ -116,6 +116,7 @@ void CameraSensor::RenderInto(const Renderer& renderer, CameraFrame* frame,
   frame->rendered = true;
   frame->deferred = false;
   rays_cast_ += renderer.Render(rays_, frame->X_WA, frame->light_level, &view_, window);
+  shadow_rays_ += view_.shadow_rays;
   frame->bgr = ExposeWindow(view_.radiance_rgb, spec_,
                             CameraFrameSeed(episode_seed_, spec_.name, frame->index), window.tl(),
                             rays_.width_px());

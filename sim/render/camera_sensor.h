@@ -146,6 +146,8 @@ class CameraSensor {
   std::uint64_t frames_rendered_again() const { return rendered_again_; }
   /// Primary rays cast for this camera's frames so far (Renderer::Render's counts).
   long rays_cast() const { return rays_cast_; }
+  /// Shadow rays cast for those frames (RenderedView::shadow_rays).
+  long shadow_rays() const { return shadow_rays_; }
 
  private:
   CameraSpec spec_;
@@ -155,6 +157,7 @@ class CameraSensor {
   std::uint64_t next_index_ = 0;
   std::uint64_t lost_link_ = 0, dropped_ = 0, skipped_ = 0, rendered_again_ = 0;
   long rays_cast_ = 0;
+  long shadow_rays_ = 0;
   std::deque<CameraFrame> in_flight_;
   RenderedView view_;  // reused between frames
 

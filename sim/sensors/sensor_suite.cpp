@@ -119,6 +119,12 @@ void SensorSuite::ReadTaxels(const std::vector<PadReading>& pads, SensorSample& 
   s.pressure_accuracy_m = spec_.tactile->accuracy_m;
 }
 
+long SensorSuite::shadow_rays() const {
+  long rays = 0;
+  for (const CameraSensor& camera : cameras_) rays += camera.shadow_rays();
+  return rays;
+}
+
 bool SensorSuite::RenderAgain(int index, CameraFrame* frame, const cv::Rect& window) {
   CameraSensor& camera = cameras_.at(index);
   if (taken_now_[index] < 0 || frame->index != static_cast<std::uint64_t>(taken_now_[index]) ||

@@ -76,6 +76,8 @@ class SensorSuite {
   /// Primary rays of every frame rendered so far (one per pixel rendered; a window casts the
   /// 4x4 packets that cover it, a skipped frame none).
   long rays_cast() const { return rays_cast_; }
+  /// Shadow rays of those frames, every camera's.
+  long shadow_rays() const;
 
   /// What camera `index` renders of the frames it takes at the next Sample() (a window, or
   /// nothing: FrameRequest::Skip); afterwards it takes full frames again unless asked anew.

@@ -157,7 +157,14 @@ TEST(CameraSensorTest, WindowPixelsEqualTheFullFramesBitForBit) {
     ASSERT_EQ(full.window, cv::Rect(0, 0, w, h));
     EXPECT_EQ(full_camera.rays_cast(), static_cast<long>(w) * h);
     // the frame shows the counter and its props: a window over it tests shading and shadows
-    EXPECT_GT(cv::countNonZero(full.ids >= 0), w * h / 2) << name;
+    const int hits = cv::countNonZero(full.ids >= 0);
+    EXPECT_GT(hits, w * h / 2) << name;
+    // a shadow ray per lit hit and light that it faces: the kitchen's lamp and window light
+    int lights = 0;
+    for (const SceneNode& n : Kitchen().nodes()) lights += n.light.has_value();
+    ASSERT_EQ(lights, 2);
+    EXPECT_GT(full_camera.shadow_rays(), hits / 2) << name;
+    EXPECT_LE(full_camera.shadow_rays(), static_cast<long>(lights) * hits) << name;
     for (const cv::Rect window :
          {cv::Rect(0, 0, w, h), cv::Rect(w / 2 - 37, h / 2 - 20, 75, 41), cv::Rect(1, 2, 3, 5),
           cv::Rect(w - 9, h - 6, 9, 6), cv::Rect(w / 3, 0, 1, h), cv::Rect(0, h / 4, w, 1),
@@ -372,6 +379,8 @@ TEST(CameraSensorTest, SkippedFramesKeepTheTimingAndFaultModel) {
   EXPECT_GE(skipping.frames_skipped(), skipped.size());
   EXPECT_LE(skipping.frames_skipped(), skipped.size() + 2);
   EXPECT_EQ(skipping.rays_cast(), 0);
+  EXPECT_EQ(skipping.shadow_rays(), 0);
+  EXPECT_GT(rendering.shadow_rays(), 0);
 }
 
 }  // namespace
