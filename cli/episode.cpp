@@ -222,6 +222,7 @@ void Episode::SetUpTask() {
   task_ = std::make_unique<TaskEpisode>(scenario_, world_, *robots_.front(), summary_.seed,
                                         summary_.policy, overrides_.memory);
   task_->Begin();
+  if (profile_) task_->executive().ProfileMotion(&ProcessCpuSeconds, &profile_->motion_s);
   // collisions of the task's robot with props, furniture and walls
   collisions_.emplace(scenario_.task->collision_force_N, scenario_.task->object_node);
 }
@@ -320,8 +321,13 @@ void Episode::TickTask(double t_s, double dt, const std::vector<SoundEventRecord
   // 3. decide: the executive and the decision unit
   control::TaskCommand command;
   {
-    const StageTimer timer(profile_ ? &profile_->decision_s : nullptr);
-    command = task.executive().Tick(observation, dt);
+    // the executive's tick but its arm and head controllers, which it times as motion_s
+    const double motion_before_s = profile_ ? profile_->motion_s : 0.0;
+    {
+      const StageTimer timer(profile_ ? &profile_->decision_s : nullptr);
+      command = task.executive().Tick(observation, dt);
+    }
+    if (profile_) profile_->decision_s -= profile_->motion_s - motion_before_s;
   }
   // the next tick's frames: only what a skill may read is rendered
   if (!overrides_.render_every_frame) {

@@ -21,9 +21,12 @@ struct EpisodeProfile {
   double render_s = 0.0;
   double perception_s = 0.0;  ///< stereo and palm localisation, quality monitors
   double acoustics_s = 0.0;   ///< impact synthesis, propagation, sound events
-  double decision_s = 0.0;    ///< the task executive: eqs. (5)-(8), the net, the arm control
-  double setup_s = 0.0;       ///< the episode's construction: world, robot, start posture, task
-  double total_s = 0.0;       ///< the whole episode, recorders and setup included
+  /// the task executive but its controllers: beliefs, eqs. (5)-(8) with the fuzzy rule bases,
+  /// the net, the decision unit
+  double decision_s = 0.0;
+  double motion_s = 0.0;  ///< the arm and head controllers (TaskExecutive::ProfileMotion)
+  double setup_s = 0.0;   ///< the episode's construction: world, robot, start posture, task
+  double total_s = 0.0;   ///< the whole episode, recorders and setup included
   long physics_steps = 0;
   long camera_rays = 0;       ///< primary rays of every frame rendered (one per pixel)
   long shadow_rays = 0;       ///< their shadow rays (one per lit pixel and light it faces)

@@ -2,7 +2,8 @@
 // fall) at its default sensor settings, full sensing: head stereo pair and palm camera rendered
 // and localised, the microphone array synthesised and analysed, the task executive deciding, on
 // one core. Reports the real-time factor (simulated time / wall time) and where the wall time
-// goes: physics, rendering, perception, acoustics, decision and the rest (recorders, setup).
+// goes: physics, rendering, perception, acoustics, decision (with its fuzzy rule bases), the arm
+// and head controllers, and the rest (recorders, setup).
 // In the same iteration it measures the episode's floor: a bare Bullet world stepping the same
 // bodies (the scene's and the robot's, built by sim/, stepped by Bullet alone, no pose sync, no
 // impacts, no sensors) as many steps as the episode took, plus a bare Embree loop casting as many
@@ -96,6 +97,7 @@ void SetStageCounters(const cli::EpisodeProfile& p, double sim_s, benchmark::Sta
   state.counters["perception_s"] = p.perception_s;
   state.counters["acoustics_s"] = p.acoustics_s;
   state.counters["decision_s"] = p.decision_s;
+  state.counters["motion_s"] = p.motion_s;
   state.counters["setup_s"] = p.setup_s;
   state.counters["steps"] = static_cast<double>(p.physics_steps);
   state.counters["rays"] = static_cast<double>(p.camera_rays);
@@ -212,9 +214,9 @@ int main(int argc, char** argv) {
           std::printf("  simulated %.2f s in %.2f s wall: real-time factor %.2fx (target 20x)\n",
                       k("sim_s"), t, k("sim_s") / t);
           const double staged = k("physics_s") + k("render_s") + k("perception_s") +
-                                k("acoustics_s") + k("decision_s");
+                                k("acoustics_s") + k("decision_s") + k("motion_s");
           for (const char* stage :
-               {"physics_s", "render_s", "perception_s", "acoustics_s", "decision_s"}) {
+               {"physics_s", "render_s", "perception_s", "acoustics_s", "decision_s", "motion_s"}) {
             std::printf("  %-13s %7.2f s  %5.1f %%\n", stage, k(stage), 100.0 * k(stage) / t);
           }
           std::printf("  %-13s %7.2f s  %5.1f %%\n", "other", t - staged, 100.0 * (t - staged) / t);

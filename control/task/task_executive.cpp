@@ -482,7 +482,9 @@ TaskCommand TaskExecutive::Tick(const TaskObservation& o, double dt) {
   decisions_ = step.records;
   FireAll(step.fire, tick);
   decision_.OnFired(step.fire, o.time_s);
+  const double motion_start_s = motion_clock_ ? motion_clock_() : 0.0;
   const TaskCommand command = Move(tick);
+  if (motion_clock_) *motion_s_ += motion_clock_() - motion_start_s;
   done_ = IsGoalFinal(tick);
   CheckTimeouts(dt);
   return command;

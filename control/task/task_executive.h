@@ -45,6 +45,14 @@ class TaskExecutive {
   /// One control tick of period dt [s]. Returns the joint and gripper commands.
   TaskCommand Tick(const TaskObservation& observation, double dt);
 
+  /// For a profile of the tick: from now on the time the arm and head controllers take in each
+  /// tick (from the moving skill's step to the joint commands), read with `clock` [s], is added
+  /// to `*seconds`. Off (null) by default; nothing of the tick depends on it.
+  void ProfileMotion(double (*clock)(), double* seconds) {
+    motion_clock_ = clock;
+    motion_s_ = seconds;
+  }
+
   /// What happened in the last tick, for the recorders.
   struct Fired {
     int transition = -1;
@@ -136,6 +144,8 @@ class TaskExecutive {
   std::deque<HandSample> hand_history_;
   std::vector<int> own_sounds_;  // ids of sound events judged the robot's own
   bool started_ = false;
+  double (*motion_clock_)() = nullptr;  // ProfileMotion
+  double* motion_s_ = nullptr;
   bool done_ = false;
   std::string failure_;
 };

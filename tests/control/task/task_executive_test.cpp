@@ -95,6 +95,30 @@ TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher
   EXPECT_EQ(executive.process_skill(0), "approach_palm_camera");
 }
 
+// A clock that advances 1 s at every reading.
+double TickingClock() {
+  static double now_s = 0.0;
+  return now_s += 1.0;
+}
+
+TEST(TaskExecutiveTest, ProfilingTheControllersTimesOneStretchPerTickAndChangesNoCommand) {
+  const Shipped s;
+  TaskExecutive plain = s.Executive(), profiled = s.Executive();
+  double motion_s = 0.0;
+  profiled.ProfileMotion(&TickingClock, &motion_s);
+  TaskObservation o = HeadSeesTheCan(s);
+  const double dt = 0.01;
+  for (int tick = 0; tick < 60; ++tick) {
+    o.time_s = tick * dt;
+    if (tick == 40) o.sightings[s.palm] = Seen(kCan, 0.5, 0.001);
+    const TaskCommand a = plain.Tick(o, dt), b = profiled.Tick(o, dt);
+    ASSERT_TRUE(a.q == b.q && a.v == b.v) << "tick " << tick;
+    EXPECT_EQ(a.gripper_width_m, b.gripper_width_m) << "tick " << tick;
+  }
+  // two readings a tick, around the controllers: one second each
+  EXPECT_EQ(motion_s, 60.0);
+}
+
 // Eq. (6)'s memory factor on the same run: localisation reached its goal (located_head completes
 // it) and stays at its maximum 1; the head-camera approach was left before its goal by the switch
 // and drops by its abort step 0.1; the palm camera's approach has not ended yet.
