@@ -167,6 +167,8 @@ class BareEmbreeKitchen {
   // The shadow rays of one frame, made once: from every hit of the frame's primary rays (moved
   // 1 mm back along its ray) to each light, a packet per tile and light as the renderer casts
   // them (a directional light's rays end at its plane, and a point beyond the plane casts none).
+  // With no normals here, a surface facing away from a light casts a ray too, which the renderer
+  // skips; the episode's floor scales to the episode's count, so only the cost per ray counts.
   struct ShadowPackets {
     std::vector<RTCRay16> rays;
     std::vector<std::array<int, 16>> valid;

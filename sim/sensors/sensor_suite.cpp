@@ -52,11 +52,9 @@ SensorSample SensorSuite::Sample(double t_s, const DisturbanceSchedule& disturba
         renderer_.SetPoses(world_.world_poses());
         posed = true;
       }
-      const long rays_before = camera.rays_cast();
       taken_now_[i] = static_cast<long long>(camera.frames_attempted());
       camera.Capture(renderer_, world_.world_pose(mounts_[i]), disturbances.LightLevel(t_s), faults,
                      requests_[i]);
-      rays_cast_ += camera.rays_cast() - rays_before;
     }
     requests_[i] = FrameRequest::Full();
     out.delivered = camera.Deliver(t_s, faults);
@@ -119,6 +117,12 @@ void SensorSuite::ReadTaxels(const std::vector<PadReading>& pads, SensorSample& 
   s.pressure_accuracy_m = spec_.tactile->accuracy_m;
 }
 
+long SensorSuite::rays_cast() const {
+  long rays = 0;
+  for (const CameraSensor& camera : cameras_) rays += camera.rays_cast();
+  return rays;
+}
+
 long SensorSuite::shadow_rays() const {
   long rays = 0;
   for (const CameraSensor& camera : cameras_) rays += camera.shadow_rays();
@@ -131,9 +135,7 @@ bool SensorSuite::RenderAgain(int index, CameraFrame* frame, const cv::Rect& win
       frame->camera != camera.spec().name) {
     return false;
   }
-  const long rays_before = camera.rays_cast();
   camera.RenderAgain(renderer_, frame, window);
-  rays_cast_ += camera.rays_cast() - rays_before;
   return true;
 }
 

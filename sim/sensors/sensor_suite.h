@@ -75,7 +75,7 @@ class SensorSuite {
   Eigen::Isometry3d CameraPose(int index) const;
   /// Primary rays of every frame rendered so far (one per pixel rendered; a window casts the
   /// 4x4 packets that cover it, a skipped frame none).
-  long rays_cast() const { return rays_cast_; }
+  long rays_cast() const;
   /// Shadow rays of those frames, every camera's.
   long shadow_rays() const;
 
@@ -111,7 +111,6 @@ class SensorSuite {
   std::vector<long long> taken_now_;
   RandomStream force_noise_;
   RandomStream tactile_noise_;
-  long rays_cast_ = 0;
 };
 
 }  // namespace kitchensim::sim
