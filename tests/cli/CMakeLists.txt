@@ -17,3 +17,12 @@ kitchensim_add_test(cli_window_acceptance
   SOURCES window_equivalence_test.cpp
   LIBS kitchensim_experiment
   LABELS acceptance)
+# render on demand decides as with every frame rendered: two episodes by default, 30 as acceptance
+kitchensim_add_test(cli_render_on_demand_test
+  SOURCES render_on_demand_test.cpp
+  LIBS kitchensim_experiment
+  LABELS scenario)
+kitchensim_add_test(cli_render_on_demand_acceptance
+  SOURCES render_on_demand_test.cpp
+  LIBS kitchensim_experiment
+  LABELS acceptance)
