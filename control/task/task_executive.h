@@ -2,9 +2,11 @@
 
 #include <Eigen/Geometry>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/random.h"
@@ -48,8 +50,8 @@ class TaskExecutive {
   /// For a profile of the tick: from now on the time the arm and head controllers take in each
   /// tick (from the moving skill's step to the joint commands), read with `clock` [s], is added
   /// to `*seconds`. Off (null) by default; nothing of the tick depends on it.
-  void ProfileMotion(double (*clock)(), double* seconds) {
-    motion_clock_ = clock;
+  void ProfileMotion(std::function<double()> clock, double* seconds) {
+    motion_clock_ = std::move(clock);
     motion_s_ = seconds;
   }
 
@@ -144,7 +146,7 @@ class TaskExecutive {
   std::deque<HandSample> hand_history_;
   std::vector<int> own_sounds_;  // ids of sound events judged the robot's own
   bool started_ = false;
-  double (*motion_clock_)() = nullptr;  // ProfileMotion
+  std::function<double()> motion_clock_;  // ProfileMotion
   double* motion_s_ = nullptr;
   bool done_ = false;
   std::string failure_;

@@ -6,8 +6,8 @@
 // E*a, every transition, every note. (trace.csv differs by design: a camera that is not
 // rendering has empty columns.)
 //
-// The default suite runs two episodes that a read set ignoring that history got wrong: seed 13
-// of the default acceptance sweep, and seed 12 of the policy ranking under hand-only, where the
+// The default suite runs two episodes that a read set ignoring that history got wrong: episode 13
+// of the default acceptance sweep, and episode 12 of the policy ranking under hand-only, where the
 // palm camera, rendered while the listener searches, sees the occluder board close over the can
 // and reports the occlusion when the approach resumes (rendering only what the next decision
 // reads took 41 of the 100 acceptance episodes and 14 of hand-only's 100 ranking episodes

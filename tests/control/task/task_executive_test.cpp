@@ -95,17 +95,13 @@ TEST(TaskExecutiveTest, TheApproachSwitchesToThePalmCameraWhenItsUtilityIsHigher
   EXPECT_EQ(executive.process_skill(0), "approach_palm_camera");
 }
 
-// A clock that advances 1 s at every reading.
-double TickingClock() {
-  static double now_s = 0.0;
-  return now_s += 1.0;
-}
-
 TEST(TaskExecutiveTest, ProfilingTheControllersTimesOneStretchPerTickAndChangesNoCommand) {
   const Shipped s;
   TaskExecutive plain = s.Executive(), profiled = s.Executive();
   double motion_s = 0.0;
-  profiled.ProfileMotion(&TickingClock, &motion_s);
+  // a clock that advances 1 s at every reading
+  double now_s = 0.0;
+  profiled.ProfileMotion([&now_s] { return now_s += 1.0; }, &motion_s);
   TaskObservation o = HeadSeesTheCan(s);
   const double dt = 0.01;
   for (int tick = 0; tick < 60; ++tick) {
